@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.25)
+project(shadowplay VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SHADOWPLAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SHADOWPLAY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+# The stage engine and the shared model.
+add_library(sp_pipeline STATIC
+  pipeline/build_lock.cpp
+  pipeline/diagnostic.cpp
+  pipeline/file_system.cpp
+  pipeline/hash.cpp
+  pipeline/interrupt.cpp
+  pipeline/progress.cpp
+  pipeline/scene_model.cpp
+  pipeline/stage_engine.cpp)
+target_include_directories(sp_pipeline PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads)
+
+# The stages, one folder each.
+add_library(sp_stages STATIC
+  stages/registry.cpp
+  stages/parse/asset_check.cpp
+  stages/parse/parse_stage.cpp
+  stages/parse/puppet_parser.cpp
+  stages/parse/scene_parser.cpp
+  stages/parse/yaml_reader.cpp)
+target_link_libraries(sp_stages PUBLIC sp_pipeline yaml-cpp assimp::assimp ${OpenCV_LIBS})
+target_include_directories(sp_stages PUBLIC ${OpenCV_INCLUDE_DIRS})
+
+add_executable(shadowplay cli/main.cpp)
+target_link_libraries(shadowplay PRIVATE sp_stages CLI11::CLI11)
+target_compile_definitions(shadowplay PRIVATE SHADOWPLAY_VERSION="${PROJECT_VERSION}")
+
+# Asset generator for the shipped puppet's meshes and textures (tools/).
+add_executable(make_puppet_assets tools/make_puppet_assets.cpp)
+target_link_libraries(make_puppet_assets PRIVATE sp_stages)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,212 @@
+// shadowplay: the command line. Only this file prints and picks exit codes.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "pipeline/build_lock.h"
+#include "pipeline/diagnostic.h"
+#include "pipeline/interrupt.h"
+#include "pipeline/stage_engine.h"
+#include "stages/registry.h"
+
+#ifndef SHADOWPLAY_VERSION
+#define SHADOWPLAY_VERSION "0.0.0"
+#endif
+
+namespace {
+
+using namespace sp;
+
+int exitCodeFor(const Status& s) {
+  switch (s.code()) {
+    case StatusCode::kOk: return 0;
+    case StatusCode::kUsage: return 2;
+    case StatusCode::kInterrupted: return 130;
+    case StatusCode::kInternal: return 3;
+    default: return 1;
+  }
+}
+
+std::string sceneOutDir(const std::string& out, const std::string& scene) {
+  return joinPath(out, fileStem(scene));
+}
+
+void sayWaiting(const std::string& who) { std::fprintf(stderr, "shadowplay: %s; waiting...\n", who.c_str()); }
+
+std::string formatLog(const std::string& scene, const std::vector<StageOutcome>& outcomes, const Status& status) {
+  std::ostringstream log;
+  log << "scene " << scene << "\n";
+  for (auto& o : outcomes) {
+    log << o.stage << "\t" << (o.ran ? "ran" : "cached") << "\t" << o.seconds << " s";
+    if (o.ran) log << "\t" << o.reason;
+    log << "\n";
+    for (auto& n : o.notes) log << "\t" << n << "\n";
+  }
+  log << (status.isOk() ? "ok" : "failed: " + status.message()) << "\n";
+  return log.str();
+}
+
+Status checkUntil(const std::string& until, bool& existsNow, const std::vector<std::string>& built) {
+  existsNow = true;
+  if (until.empty()) return Status::ok();
+  const auto& all = pipelineStageNames();
+  if (std::find(all.begin(), all.end(), until) == all.end()) {
+    std::string list;
+    for (auto& n : all) list += (list.empty() ? "" : ", ") + n;
+    return Status::usage("unknown stage '" + until + "'" + didYouMean(until, all) + " (stages: " + list + ")");
+  }
+  existsNow = std::find(built.begin(), built.end(), until) != built.end();
+  return Status::ok();
+}
+
+Status buildOne(const std::string& scene, const std::string& out, const BuildOptions& options,
+                const std::string& until, bool explain, bool wait) {
+  RealFileSystem fs;
+  auto progress = makeStderrProgress();
+  StageEngine engine(fs, *progress);
+  SP_RETURN_IF_ERROR(registerStages(engine));
+  std::vector<std::string> built = engine.stageNames();
+  bool untilExists = true;
+  SP_RETURN_IF_ERROR(checkUntil(until, untilExists, built));
+  if (!fs.exists(scene)) return Status::badInput(scene + ": error: scene file not found");
+
+  std::string outDir = sceneOutDir(out, scene);
+  SP_RETURN_IF_ERROR(fs.makeDirs(outDir));
+  BuildLock lock;
+  SP_RETURN_IF_ERROR(lock.acquire(outDir, wait, sayWaiting));
+
+  std::vector<StageOutcome> outcomes;
+  Status status = engine.build(scene, outDir, options, untilExists ? until : "", outcomes);
+  (void)fs.writeFileAtomic(joinPath(outDir, "build.log"), formatLog(scene, outcomes, status));
+
+  std::string stem = fileStem(scene);
+  int ran = 0;
+  for (auto& o : outcomes) {
+    if (!o.ran) continue;
+    ++ran;
+    if (explain) std::printf("%s: %s ran: %s\n", stem.c_str(), o.stage.c_str(), o.reason.c_str());
+  }
+  if (status.code() == StatusCode::kInterrupted) {
+    std::string kept;
+    for (auto& o : outcomes)
+      if (!o.failed) kept += (kept.empty() ? "" : ", ") + o.stage;
+    return Status::interrupted(status.message() + "; kept finished stages: " + (kept.empty() ? "none" : kept));
+  }
+  if (!status.isOk()) return status;
+  if (ran == 0)
+    std::printf("%s: nothing to do; %zu stage%s up to date\n", stem.c_str(), outcomes.size(),
+                outcomes.size() == 1 ? "" : "s");
+  else
+    std::printf("%s: %d stage%s ran, %zu cached -> %s/\n", stem.c_str(), ran, ran == 1 ? "" : "s",
+                outcomes.size() - static_cast<size_t>(ran), outDir.c_str());
+  if (!untilExists || until.empty()) {
+    std::vector<std::string> missing;
+    for (auto& n : pipelineStageNames())
+      if (std::find(built.begin(), built.end(), n) == built.end()) missing.push_back(n);
+    if (!missing.empty()) {
+      std::string list;
+      for (auto& n : missing) list += (list.empty() ? "" : ", ") + n;
+      std::printf("%s: stopped after '%s': the stages %s are not implemented yet, so no video was made\n",
+                  stem.c_str(), built.back().c_str(), list.c_str());
+    }
+  }
+  return Status::ok();
+}
+
+Status statusOne(const std::string& scene, const std::string& out, const BuildOptions& options) {
+  RealFileSystem fs;
+  SilentProgress progress;
+  StageEngine engine(fs, progress);
+  SP_RETURN_IF_ERROR(registerStages(engine));
+  if (!fs.exists(scene)) return Status::badInput(scene + ": error: scene file not found");
+  auto states = engine.status(scene, sceneOutDir(out, scene), options);
+  auto built = engine.stageNames();
+  for (auto& s : states)
+    std::printf("%-10s %s%s%s\n", s.stage.c_str(), s.fresh ? "fresh" : "stale", s.fresh ? "" : ": ",
+                s.reason.c_str());
+  for (auto& n : pipelineStageNames())
+    if (std::find(built.begin(), built.end(), n) == built.end())
+      std::printf("%-10s not implemented yet\n", n.c_str());
+  return Status::ok();
+}
+
+Status cleanOne(const std::string& scene, const std::string& out) {
+  RealFileSystem fs;
+  std::string outDir = sceneOutDir(out, scene);
+  if (!fs.exists(outDir)) {
+    std::printf("%s: nothing to clean\n", outDir.c_str());
+    return Status::ok();
+  }
+  BuildLock lock;
+  SP_RETURN_IF_ERROR(lock.acquire(outDir, false));
+  for (auto& name : fs.listDir(outDir))
+    if (name != ".lock") SP_RETURN_IF_ERROR(fs.removeTree(joinPath(outDir, name)));
+  lock.release();
+  SP_RETURN_IF_ERROR(fs.removeFile(joinPath(outDir, ".lock")));
+  SP_RETURN_IF_ERROR(fs.removeTree(outDir));
+  std::printf("%s: removed\n", outDir.c_str());
+  return Status::ok();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"shadowplay: turns a shadow-play scene (puppets, layered scenery, a few key frames) into a film.\n"
+               "Stages: parse -> primary -> secondary -> legs -> render -> encode -> report; each caches its\n"
+               "output under <out>/<scene>/ and reruns only when its inputs changed.",
+               "shadowplay"};
+  app.set_version_flag("--version", std::string("shadowplay ") + SHADOWPLAY_VERSION);
+  app.require_subcommand(1);
+
+  std::vector<std::string> scenes;
+  std::string out = "out", until, sceneArg;
+  BuildOptions options;
+  bool explain = false, noWait = false;
+
+  auto* build = app.add_subcommand("build", "Build scenes up to a stage (default: all stages)");
+  build->add_option("SCENE", scenes, "Scene files (scenes/<name>.yaml)")->required()->check(CLI::ExistingFile);
+  build->add_option("--out", out, "Output folder; a scene's files go to <out>/<scene>/")->capture_default_str();
+  build->add_option("-j,--jobs", options.jobs, "Parallel jobs for stages that parallelise")
+      ->check(CLI::Range(1, 256))->capture_default_str();
+  build->add_flag("--explain", explain, "Print one line per stage that ran, saying why");
+  build->add_option("--until", until, "Stop after this stage (parse, primary, secondary, legs, render, encode, report)");
+  build->add_option("--planner", options.planner, "Primary planner: biased (the paper's) or plain (OMPL RRTConnect)")
+      ->check(CLI::IsMember({"biased", "plain"}))->capture_default_str();
+  build->add_option("--gl", options.gl, "GL backend for rendering")
+      ->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
+  build->add_flag("--no-wait", noWait, "Fail instead of waiting when another build holds the output folder");
+
+  auto* status = app.add_subcommand("status", "Say for each stage whether it is fresh or stale, and why");
+  status->add_option("SCENE", sceneArg, "Scene file")->required()->check(CLI::ExistingFile);
+  status->add_option("--out", out, "Output folder")->capture_default_str();
+
+  auto* clean = app.add_subcommand("clean", "Remove a scene's outputs");
+  clean->add_option("SCENE", sceneArg, "Scene file")->required();
+  clean->add_option("--out", out, "Output folder")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  installInterruptHandlers();
+  Status result;
+  if (*build) {
+    for (auto& scene : scenes) {
+      result = buildOne(scene, out, options, until, explain, !noWait);
+      if (!result.isOk()) break;
+    }
+  } else if (*status) {
+    result = statusOne(sceneArg, out, options);
+  } else if (*clean) {
+    result = cleanOne(sceneArg, out);
+  }
+  if (!result.isOk()) {
+    std::fprintf(stderr, "%s\n", result.message().c_str());
+    if (result.code() == StatusCode::kUsage) std::fprintf(stderr, "Run 'shadowplay --help' for usage.\n");
+  }
+  return exitCodeFor(result);
+}

@@ -1,0 +1,73 @@
+#include "pipeline/diagnostic.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace sp {
+
+std::string SourceLocation::str() const {
+  if (line <= 0) return file;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column > 0 ? column : 1);
+}
+
+std::string formatDiagnostic(const SourceLocation& where, const std::string& message,
+                             std::string_view sourceText) {
+  std::string out = where.str() + ": error: " + message;
+  if (where.line <= 0) return out;
+  // Find the line.
+  size_t start = 0;
+  for (int line = 1; line < where.line && start != std::string_view::npos; ++line) {
+    start = sourceText.find('\n', start);
+    if (start != std::string_view::npos) ++start;
+  }
+  if (start == std::string_view::npos || start > sourceText.size()) return out;
+  size_t end = sourceText.find('\n', start);
+  std::string_view text = sourceText.substr(start, end == std::string_view::npos ? end : end - start);
+  if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
+  out += "\n  ";
+  out += text;
+  out += "\n  ";
+  int column = std::max(where.column, 1);
+  for (int i = 1; i < column && static_cast<size_t>(i - 1) < text.size(); ++i)
+    out += text[static_cast<size_t>(i - 1)] == '\t' ? '\t' : ' ';
+  out += '^';
+  return out;
+}
+
+size_t editDistance(std::string_view a, std::string_view b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      size_t above = row[j];
+      bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                  std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t bestDistance = std::string::npos;
+  for (auto& candidate : candidates) {
+    size_t d = editDistance(word, candidate);
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = candidate;
+    }
+  }
+  size_t allowed = std::max<size_t>(1, std::max(word.size(), best.size()) / 3);
+  return bestDistance <= allowed ? best : "";
+}
+
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string match = closestMatch(word, candidates);
+  return match.empty() ? "" : "; did you mean '" + match + "'?";
+}
+
+}  // namespace sp

@@ -1,0 +1,79 @@
+// FileSystem: the only way pipeline code touches files, so tests can use a fake.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "pipeline/status.h"
+
+namespace sp {
+
+// Side effects on files, behind an interface (a real and a fake implementation).
+class FileSystem {
+ public:
+  virtual ~FileSystem() = default;
+  // Whole contents of a file.
+  virtual StatusOr<std::string> readFile(const std::string& path) = 0;
+  // Writes to a temporary sibling and renames it into place: readers see the old file or the
+  // new one, never a part.
+  virtual Status writeFileAtomic(const std::string& path, const std::string& bytes) = 0;
+  // True when a regular file or folder exists at path.
+  virtual bool exists(const std::string& path) = 0;
+  // Creates path and its parents.
+  virtual Status makeDirs(const std::string& path) = 0;
+  // Removes a file; no error when it does not exist.
+  virtual Status removeFile(const std::string& path) = 0;
+  // Removes a folder and everything under it; no error when it does not exist.
+  virtual Status removeTree(const std::string& path) = 0;
+  // Names (not paths) of the entries of a folder, sorted; empty when it does not exist.
+  virtual std::vector<std::string> listDir(const std::string& path) = 0;
+};
+
+// The machine's file system (POSIX).
+class RealFileSystem : public FileSystem {
+ public:
+  StatusOr<std::string> readFile(const std::string& path) override;
+  Status writeFileAtomic(const std::string& path, const std::string& bytes) override;
+  bool exists(const std::string& path) override;
+  Status makeDirs(const std::string& path) override;
+  Status removeFile(const std::string& path) override;
+  Status removeTree(const std::string& path) override;
+  std::vector<std::string> listDir(const std::string& path) override;
+};
+
+// An in-memory file system for tests. It can simulate a crash in the middle of a write.
+class FakeFileSystem : public FileSystem {
+ public:
+  StatusOr<std::string> readFile(const std::string& path) override;
+  Status writeFileAtomic(const std::string& path, const std::string& bytes) override;
+  bool exists(const std::string& path) override;
+  Status makeDirs(const std::string& path) override;
+  Status removeFile(const std::string& path) override;
+  Status removeTree(const std::string& path) override;
+  std::vector<std::string> listDir(const std::string& path) override;
+
+  // The next `count`-th write (1 = the next one) dies after writing half its bytes to its temp
+  // file, as a SIGKILL would: the temp file stays, the target is untouched.
+  void crashOnWrite(int count) { crashCountdown_ = count; }
+  // Number of completed writes so far.
+  int writeCount() const { return writes_; }
+
+  std::map<std::string, std::string> files;
+
+ private:
+  int crashCountdown_ = 0;
+  int writes_ = 0;
+};
+
+// Suffix that marks temporary files; a file whose name contains it is never a real output.
+inline constexpr const char* kTempMarker = ".tmp.";
+
+// The folder part of a path ("a/b/c" -> "a/b"; "c" -> ".").
+std::string parentDir(const std::string& path);
+// Joins two path parts with one slash.
+std::string joinPath(const std::string& a, const std::string& b);
+// The file name without folders and without its last extension ("a/b.yaml" -> "b").
+std::string fileStem(const std::string& path);
+
+}  // namespace sp

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian packages shadowplay needs, only those that are missing.
+# Run as root on Debian 12 (CI and the README's quick start do).
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libompl-dev libfcl-dev libosmesa6-dev libegl-dev libgles-dev
+  libopencv-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libssl-dev
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libgtest-dev googletest libbenchmark-dev ffmpeg
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} Debian packages present"
+  exit 0
+fi
+echo "setup: installing ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then
+  echo "setup: not root; run as root: apt-get install ${missing[*]}" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"

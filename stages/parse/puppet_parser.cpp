@@ -1,0 +1,178 @@
+#include "stages/parse/puppet_parser.h"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "pipeline/hash.h"
+#include "stages/parse/asset_check.h"
+#include "stages/parse/yaml_reader.h"
+
+namespace sp {
+
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+const char* const kPaperJointNames[] = {"",          "pelvis",       "torso",
+                                        "upper arm", "forearm",      "upper arm",
+                                        "forearm",   "thigh",        "shin",
+                                        "thigh",     "shin"};
+
+// Reads an asset path, checks the file exists and loads, records it and its hash.
+Status readAsset(const YamlMap& map, const std::string& key, const std::string& ownerFile, FileSystem& fs,
+                 ParseDeps& deps, bool isMesh, std::string& path, std::string& hash) {
+  std::string relative;
+  SP_RETURN_IF_ERROR(map.string(key, relative));
+  path = resolveRelative(ownerFile, relative);
+  auto bytes = fs.readFile(path);
+  std::string kind = isMesh ? "mesh" : "texture";
+  if (!bytes.isOk())
+    return map.source().error(map.node(key), kind + " file '" + relative + "' not found (looked for " + path + ")");
+  Status loaded = isMesh ? loadMeshTriangles(*bytes, path, true).status() : checkTexture(*bytes, path, true);
+  if (!loaded.isOk()) return map.source().error(map.node(key), loaded.message());
+  deps.files.push_back(path);
+  hash = sha256Hex(*bytes);
+  return Status::ok();
+}
+
+Status parseJoint(const YAML::Node& node, const YamlSource& src, const std::string& path, FileSystem& fs,
+                  ParseDeps& deps, Joint& joint) {
+  YamlMap map(node, src, path, {"id", "name", "parent", "pivot", "limits", "rest", "part", "pendulum"});
+  SP_RETURN_IF_ERROR(map.status());
+  long id = 0;
+  SP_RETURN_IF_ERROR(map.integer("id", id, Range{1, 10, ""}));
+  joint.id = static_cast<int>(id);
+  SP_RETURN_IF_ERROR(map.string("name", joint.name));
+  if (!map.has("parent")) return map.missing("parent");
+  YAML::Node parent = map.node("parent");
+  if (parent.IsScalar() && parent.Scalar() == "none") {
+    joint.parent = 0;
+  } else {
+    double p = 0;
+    SP_RETURN_IF_ERROR(readNumber(parent, src, map.pathOf("parent"), Range{1, 10, ""}, p));
+    if (p != std::floor(p)) return src.error(parent, map.pathOf("parent") + " must be a joint id or 'none'");
+    joint.parent = static_cast<int>(p);
+  }
+  if (joint.id == 1 && joint.parent != 0)
+    return src.error(parent, "joint 1 (the pelvis) is the root; its parent must be 'none'");
+  if (joint.id != 1 && joint.parent == 0)
+    return src.error(parent, "only joint 1 (the pelvis) may have parent 'none'");
+  if (joint.parent == joint.id) return src.error(parent, "joint " + std::to_string(joint.id) + " cannot be its own parent");
+  SP_RETURN_IF_ERROR(map.vec2("pivot", joint.pivot, Range{-10, 10, "m"}, Eigen::Vector2d(0, 0)));
+  Eigen::Vector2d limits;
+  SP_RETURN_IF_ERROR(map.vec2("limits", limits, Range{-180, 180, "deg"}));
+  if (limits[0] >= limits[1])
+    return src.error(map.node("limits"), map.pathOf("limits") + " must be [min, max] with min < max; got [" +
+                                             std::to_string(limits[0]) + ", " + std::to_string(limits[1]) + "]");
+  joint.minAngle = limits[0] * kDegToRad;
+  joint.maxAngle = limits[1] * kDegToRad;
+  double rest = 0;
+  SP_RETURN_IF_ERROR(map.number("rest", rest, Range{limits[0], limits[1], "deg"}, 0.0));
+  if (!map.has("rest") && (0 < limits[0] || 0 > limits[1]))
+    return src.error(map.node("limits"), "the limits of joint " + std::to_string(joint.id) +
+                                             " exclude 0 deg; give a 'rest' angle inside them");
+  joint.rest = rest * kDegToRad;
+
+  bool isLeg = joint.id >= 7;
+  if (map.has("pendulum")) {
+    if (!isLeg) return src.error(map.node("pendulum"), "only the leg joints 7-10 swing as pendulums");
+    YamlMap pend(map.node("pendulum"), src, map.pathOf("pendulum"), {"length", "damping"});
+    SP_RETURN_IF_ERROR(pend.status());
+    Pendulum p;
+    SP_RETURN_IF_ERROR(pend.number("length", p.length, Range{0, 10, "m", true}));
+    SP_RETURN_IF_ERROR(pend.number("damping", p.damping, Range{0, 100, "1/s"}, 1.0));
+    joint.pendulum = p;
+  } else if (isLeg) {
+    return map.missing("pendulum");
+  }
+
+  if (!map.has("part")) return map.missing("part");
+  YamlMap part(map.node("part"), src, map.pathOf("part"), {"name", "outline", "mesh", "texture", "draw_order"});
+  SP_RETURN_IF_ERROR(part.status());
+  SP_RETURN_IF_ERROR(part.string("name", joint.part.name, joint.name));
+  if (!part.has("outline")) return part.missing("outline");
+  SP_RETURN_IF_ERROR(readPolygon(part.node("outline"), src, part.pathOf("outline"), joint.part.outline));
+  SP_RETURN_IF_ERROR(readAsset(part, "mesh", src.file, fs, deps, true, joint.part.mesh, joint.part.meshHash));
+  SP_RETURN_IF_ERROR(
+      readAsset(part, "texture", src.file, fs, deps, false, joint.part.texture, joint.part.textureHash));
+  long order = 0;
+  SP_RETURN_IF_ERROR(part.integer("draw_order", order, Range{-1000, 1000, ""}, 0L));
+  joint.part.drawOrder = static_cast<int>(order);
+  return Status::ok();
+}
+
+}  // namespace
+
+std::string resolveRelative(const std::string& fromFile, const std::string& relative) {
+  std::filesystem::path p(relative);
+  if (p.is_relative()) p = std::filesystem::path(parentDir(fromFile)) / p;
+  return p.lexically_normal().string();
+}
+
+StatusOr<Puppet> parsePuppetFile(FileSystem& fs, const std::string& path, ParseDeps& deps) {
+  auto text = fs.readFile(path);
+  if (!text.isOk()) return Status::badInput(path + ": error: cannot read puppet file");
+  deps.files.push_back(path);
+  YamlSource src{path, *text};
+  auto root = src.load();
+  if (!root.isOk()) return root.status();
+  YamlMap top(*root, src, "", {"name", "joints", "rods"});
+  SP_RETURN_IF_ERROR(top.status());
+  Puppet puppet;
+  puppet.file = path;
+  SP_RETURN_IF_ERROR(top.string("name", puppet.name));
+  if (!top.has("joints")) return top.missing("joints");
+  YAML::Node joints = top.node("joints");
+  if (!joints.IsSequence()) return src.error(joints, "'joints' must be a list of the ten joints");
+
+  std::map<int, Joint> byId;
+  std::map<int, YAML::Node> parentNodes;
+  for (size_t i = 0; i < joints.size(); ++i) {
+    Joint joint;
+    std::string jpath = "joints[" + std::to_string(i) + "]";
+    SP_RETURN_IF_ERROR(parseJoint(joints[i], src, jpath, fs, deps, joint));
+    if (byId.count(joint.id))
+      return src.error(joints[i]["id"], "joint " + std::to_string(joint.id) + " is defined twice");
+    parentNodes.emplace(joint.id, joints[i]["parent"]);
+    byId[joint.id] = joint;
+  }
+  for (int id = 1; id <= kJointCount; ++id)
+    if (!byId.count(id))
+      return src.error(joints, "the puppet has no joint " + std::to_string(id) + " (" + kPaperJointNames[id] +
+                                   "); a puppet has the ten joints 1-10 of the paper's Figure 4");
+  // Every chain of parents must end at the pelvis.
+  for (auto& [id, joint] : byId) {
+    std::set<int> seen{id};
+    int at = joint.parent;
+    while (at != 0) {
+      if (seen.count(at)) {
+        std::string chain;
+        for (int s : seen) chain += (chain.empty() ? "" : ", ") + std::to_string(s);
+        return src.error(parentNodes.at(id), "joints " + chain + " form a cycle through their parents");
+      }
+      seen.insert(at);
+      at = byId[at].parent;
+    }
+  }
+  for (auto& [id, joint] : byId) puppet.joints.push_back(joint);
+
+  if (top.has("rods")) {
+    YAML::Node rods = top.node("rods");
+    if (!rods.IsSequence()) return src.error(rods, "'rods' must be a list");
+    for (size_t i = 0; i < rods.size(); ++i) {
+      YamlMap r(rods[i], src, "rods[" + std::to_string(i) + "]", {"joint", "at"});
+      SP_RETURN_IF_ERROR(r.status());
+      Rod rod;
+      long joint = 0;
+      SP_RETURN_IF_ERROR(r.integer("joint", joint, Range{1, 10, ""}));
+      rod.joint = static_cast<int>(joint);
+      SP_RETURN_IF_ERROR(r.vec2("at", rod.attach, Range{-10, 10, "m"}));
+      puppet.rods.push_back(rod);
+    }
+  }
+  return puppet;
+}
+
+}  // namespace sp

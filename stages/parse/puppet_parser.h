@@ -1,0 +1,23 @@
+// Reads and validates a puppet file (docs/puppet-format.md) into the shared model.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pipeline/file_system.h"
+#include "pipeline/scene_model.h"
+
+namespace sp {
+
+// Files the parser read, for the stage engine's dependency record.
+struct ParseDeps {
+  std::vector<std::string> files;
+};
+
+// Resolves `relative` against the folder of `fromFile`, lexically normalised.
+std::string resolveRelative(const std::string& fromFile, const std::string& relative);
+
+// Parses puppets/<name>/puppet.yaml. Errors are bad-input Statuses with file:line:col.
+StatusOr<Puppet> parsePuppetFile(FileSystem& fs, const std::string& path, ParseDeps& deps);
+
+}  // namespace sp

@@ -1,0 +1,387 @@
+#include "stages/parse/scene_parser.h"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "pipeline/hash.h"
+#include "stages/parse/asset_check.h"
+#include "stages/parse/yaml_reader.h"
+
+namespace sp {
+
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string listNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+Status parseScreen(const YamlMap& top, Scene& scene) {
+  if (!top.has("screen")) return top.missing("screen");
+  YamlMap m(top.node("screen"), top.source(), "screen", {"size", "resolution", "fps"});
+  SP_RETURN_IF_ERROR(m.status());
+  SP_RETURN_IF_ERROR(m.vec2("size", scene.screen.size, Range{0, 1000, "m", true}));
+  Eigen::Vector2d res;
+  SP_RETURN_IF_ERROR(m.vec2("resolution", res, Range{16, 8192, "px"}, Eigen::Vector2d(1280, 720)));
+  if (res[0] != std::floor(res[0]) || res[1] != std::floor(res[1]))
+    return top.source().error(m.node("resolution"), "screen.resolution must be whole pixels");
+  if (static_cast<long>(res[0]) % 2 || static_cast<long>(res[1]) % 2)
+    return top.source().error(m.node("resolution"),
+                              "screen.resolution must be even in both directions (H.264 yuv420p needs it)");
+  scene.screen.width = static_cast<int>(res[0]);
+  scene.screen.height = static_cast<int>(res[1]);
+  SP_RETURN_IF_ERROR(m.number("fps", scene.screen.fps, Range{1, 120, "frames/s"}, 25.0));
+  return Status::ok();
+}
+
+Status parseColour(const YamlMap& m, const std::string& key, Eigen::Vector3d& out, Eigen::Vector3d fallback) {
+  if (!m.has(key)) {
+    out = fallback;
+    return Status::ok();
+  }
+  YAML::Node n = m.node(key);
+  if (!n.IsSequence() || n.size() != 3)
+    return m.source().error(n, m.pathOf(key) + " must be a list of three numbers [r, g, b] from 0 to 1");
+  for (size_t i = 0; i < 3; ++i)
+    SP_RETURN_IF_ERROR(readNumber(n[i], m.source(), m.pathOf(key) + "[" + std::to_string(i) + "]", Range{0, 1, ""},
+                                  out[static_cast<long>(i)]));
+  return Status::ok();
+}
+
+Status parseLantern(const YamlMap& top, Scene& scene) {
+  if (!top.has("lantern")) return top.missing("lantern");
+  YamlMap m(top.node("lantern"), top.source(), "lantern", {"position", "distance", "size", "colour", "flicker"});
+  SP_RETURN_IF_ERROR(m.status());
+  Lantern& l = scene.lantern;
+  SP_RETURN_IF_ERROR(m.vec2("position", l.position, Range{-1000, 1000, "m"}));
+  SP_RETURN_IF_ERROR(m.number("distance", l.distance, Range{0, 1000, "m", true}));
+  SP_RETURN_IF_ERROR(m.number("size", l.size, Range{0, 100, "m"}, 0.1));
+  SP_RETURN_IF_ERROR(parseColour(m, "colour", l.colour, {1.0, 0.78, 0.48}));
+  SP_RETURN_IF_ERROR(m.number("flicker", l.flicker, Range{0, 1, ""}, 0.05));
+  return Status::ok();
+}
+
+Status parseLayers(const YamlMap& top, Scene& scene) {
+  if (!top.has("layers")) return top.missing("layers");
+  YAML::Node list = top.node("layers");
+  const YamlSource& src = top.source();
+  if (!list.IsSequence() || list.size() == 0) return src.error(list, "'layers' must be a non-empty list");
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap m(list[i], src, "layers[" + std::to_string(i) + "]", {"name", "depth"});
+    SP_RETURN_IF_ERROR(m.status());
+    Layer layer;
+    SP_RETURN_IF_ERROR(m.string("name", layer.name));
+    SP_RETURN_IF_ERROR(m.number("depth", layer.depth, Range{0, 1000, "m"}));
+    if (scene.findLayer(layer.name)) return src.error(m.node("name"), "layer '" + layer.name + "' is defined twice");
+    if (layer.depth >= scene.lantern.distance)
+      return src.error(m.node("depth"), "layer '" + layer.name + "' at depth " + num(layer.depth) +
+                                            " m is not between the screen and the lantern (lantern.distance is " +
+                                            num(scene.lantern.distance) + " m)");
+    scene.layers.push_back(layer);
+  }
+  return Status::ok();
+}
+
+Status checkLayer(const YamlMap& m, const Scene& scene, const std::string& layer) {
+  if (scene.findLayer(layer)) return Status::ok();
+  std::vector<std::string> names;
+  for (auto& l : scene.layers) names.push_back(l.name);
+  return m.source().error(m.node("layer"), "layer '" + layer + "' does not exist" + didYouMean(layer, names) +
+                                               " (layers: " + listNames(names) + ")");
+}
+
+Status parseObjects(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps& deps) {
+  if (!top.has("objects")) return Status::ok();
+  YAML::Node list = top.node("objects");
+  const YamlSource& src = top.source();
+  if (!list.IsSequence()) return src.error(list, "'objects' must be a list");
+  std::set<std::string> names;
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap m(list[i], src, "objects[" + std::to_string(i) + "]",
+              {"name", "layer", "polygon", "polygons", "mesh", "position", "scale", "texture", "colour",
+               "opacity", "draw_order"});
+    SP_RETURN_IF_ERROR(m.status());
+    SceneObject o;
+    SP_RETURN_IF_ERROR(m.string("name", o.name));
+    if (!names.insert(o.name).second) return src.error(m.node("name"), "object '" + o.name + "' is defined twice");
+    SP_RETURN_IF_ERROR(m.string("layer", o.layer));
+    SP_RETURN_IF_ERROR(checkLayer(m, scene, o.layer));
+    int shapes = m.has("polygon") + m.has("polygons") + m.has("mesh");
+    if (shapes != 1)
+      return src.error(m.self(), "object '" + o.name + "' needs exactly one of 'polygon', 'polygons' or 'mesh'");
+    if (m.has("polygon")) {
+      Polygon p;
+      SP_RETURN_IF_ERROR(readPolygon(m.node("polygon"), src, m.pathOf("polygon"), p));
+      o.outlines.push_back(p);
+    } else if (m.has("polygons")) {
+      YAML::Node ps = m.node("polygons");
+      if (!ps.IsSequence() || ps.size() == 0) return src.error(ps, m.pathOf("polygons") + " must be a list of polygons");
+      for (size_t k = 0; k < ps.size(); ++k) {
+        Polygon p;
+        SP_RETURN_IF_ERROR(readPolygon(ps[k], src, m.pathOf("polygons") + "[" + std::to_string(k) + "]", p));
+        o.outlines.push_back(p);
+      }
+    } else {
+      std::string relative;
+      SP_RETURN_IF_ERROR(m.string("mesh", relative));
+      o.mesh = resolveRelative(src.file, relative);
+      auto bytes = fs.readFile(o.mesh);
+      if (!bytes.isOk())
+        return src.error(m.node("mesh"), "mesh file '" + relative + "' not found (looked for " + o.mesh + ")");
+      auto triangles = loadMeshTriangles(*bytes, o.mesh, false);
+      if (!triangles.isOk()) return src.error(m.node("mesh"), triangles.status().message());
+      deps.files.push_back(o.mesh);
+      o.meshHash = sha256Hex(*bytes);
+      Eigen::Vector2d position;
+      double scale = 1;
+      SP_RETURN_IF_ERROR(m.vec2("position", position, Range{-1000, 1000, "m"}, Eigen::Vector2d(0, 0)));
+      SP_RETURN_IF_ERROR(m.number("scale", scale, Range{0, 1000, "", true}, 1.0));
+      for (auto& tri : *triangles) {
+        Polygon p;
+        for (auto& v : tri) p.push_back(position + scale * v);
+        o.outlines.push_back(p);
+      }
+    }
+    if (!m.has("mesh") && (m.has("position") || m.has("scale")))
+      return src.error(m.node(m.has("position") ? "position" : "scale"),
+                       "'position' and 'scale' apply only to an object given by 'mesh'");
+    if (m.has("texture")) {
+      std::string relative;
+      SP_RETURN_IF_ERROR(m.string("texture", relative));
+      o.texture = resolveRelative(src.file, relative);
+      auto bytes = fs.readFile(o.texture);
+      if (!bytes.isOk())
+        return src.error(m.node("texture"), "texture file '" + relative + "' not found (looked for " + o.texture + ")");
+      Status ok = checkTexture(*bytes, o.texture, false);
+      if (!ok.isOk()) return src.error(m.node("texture"), ok.message());
+      deps.files.push_back(o.texture);
+      o.textureHash = sha256Hex(*bytes);
+    }
+    SP_RETURN_IF_ERROR(parseColour(m, "colour", o.colour, {0.35, 0.2, 0.1}));
+    SP_RETURN_IF_ERROR(m.number("opacity", o.opacity, Range{0, 1, ""}, 1.0));
+    long order = 0;
+    SP_RETURN_IF_ERROR(m.integer("draw_order", order, Range{-1000, 1000, ""}, 0L));
+    o.drawOrder = static_cast<int>(order);
+    scene.objects.push_back(o);
+  }
+  return Status::ok();
+}
+
+std::vector<std::string> keyframeKeys() {
+  std::vector<std::string> keys{"t"};
+  for (int i = 0; i < kDof; ++i) keys.push_back(configEntryName(i));
+  return keys;
+}
+
+Status parseKeyframes(const YamlMap& am, const Scene& scene, Actor& actor) {
+  const YamlSource& src = am.source();
+  if (!am.has("keyframes")) return am.missing("keyframes");
+  YAML::Node list = am.node("keyframes");
+  if (!list.IsSequence() || list.size() < 2)
+    return src.error(list, am.pathOf("keyframes") + " must be a list of at least two key frames (start and goal)");
+  for (size_t i = 0; i < list.size(); ++i) {
+    std::string path = am.pathOf("keyframes") + "[" + std::to_string(i) + "]";
+    YamlMap m(list[i], src, path, keyframeKeys());
+    SP_RETURN_IF_ERROR(m.status());
+    KeyFrame k;
+    k.where = src.locate(list[i]).str();
+    SP_RETURN_IF_ERROR(m.number("t", k.time, Range{0, 1e6, "s"}));
+    std::string label = "key frame " + std::to_string(i + 1) + " (t = " + num(k.time) + " s)";
+    if (!actor.keyframes.empty() && k.time <= actor.keyframes.back().time)
+      return src.error(m.node("t"), label + " must come after the key frame before it (t = " +
+                                        num(actor.keyframes.back().time) + " s)");
+    for (int q = 0; q < kDof; ++q) {
+      std::string key = configEntryName(q);
+      if (!m.has(key)) continue;
+      double v = 0;
+      SP_RETURN_IF_ERROR(readNumber(m.node(key), src, path + "." + key, Range{}, v));
+      if (q == 0 || q == 1) {
+        double extent = scene.screen.size[q];
+        if (v < 0 || v > extent)
+          return src.error(m.node(key), label + " puts the pelvis outside the screen: " + key + " = " + num(v) +
+                                            " m, but the screen spans 0 to " + num(extent) + " m in " + key);
+        k.q[static_cast<size_t>(q)] = v;
+        continue;
+      }
+      int jointId = q == 2 ? 1 : q - 1;
+      const Joint& joint = actor.puppet.joint(jointId);
+      double lo = joint.minAngle / kDegToRad, hi = joint.maxAngle / kDegToRad;
+      if (v < lo - 1e-9 || v > hi + 1e-9)
+        return src.error(m.node(key), label + ": " + key + " = " + num(v) + " deg is outside the limits of joint " +
+                                          std::to_string(jointId) + " '" + joint.name + "' [" + num(lo) + ", " +
+                                          num(hi) + "] deg");
+      k.q[static_cast<size_t>(q)] = v * kDegToRad;
+    }
+    if (i == 0) {
+      for (const char* key : {"x", "y"})
+        if (!m.has(key)) return m.missing(key);
+      // The start must be a full configuration: left-out joints take the puppet's rest pose.
+      for (auto& joint : actor.puppet.joints) {
+        auto& slot = k.q[static_cast<size_t>(configIndexOfJoint(joint.id))];
+        if (!slot) slot = joint.rest;
+      }
+    }
+    actor.keyframes.push_back(k);
+  }
+  return Status::ok();
+}
+
+Status parseActors(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps& deps) {
+  if (!top.has("actors")) return top.missing("actors");
+  YAML::Node list = top.node("actors");
+  const YamlSource& src = top.source();
+  if (!list.IsSequence() || list.size() == 0) return src.error(list, "'actors' must be a non-empty list");
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap m(list[i], src, "actors[" + std::to_string(i) + "]", {"name", "puppet", "layer", "draw_order", "keyframes"});
+    SP_RETURN_IF_ERROR(m.status());
+    Actor a;
+    SP_RETURN_IF_ERROR(m.string("name", a.name));
+    for (auto& other : scene.actors)
+      if (other.name == a.name) return src.error(m.node("name"), "actor '" + a.name + "' is defined twice");
+    SP_RETURN_IF_ERROR(m.string("layer", a.layer));
+    SP_RETURN_IF_ERROR(checkLayer(m, scene, a.layer));
+    long order = 0;
+    SP_RETURN_IF_ERROR(m.integer("draw_order", order, Range{-1000, 1000, ""}, 0L));
+    a.drawOrder = static_cast<int>(order);
+    std::string relative;
+    SP_RETURN_IF_ERROR(m.string("puppet", relative));
+    std::string path = resolveRelative(src.file, relative);
+    if (!fs.exists(path))
+      return src.error(m.node("puppet"), "puppet file '" + relative + "' not found (looked for " + path + ")");
+    auto puppet = parsePuppetFile(fs, path, deps);
+    if (!puppet.isOk()) return puppet.status();
+    a.puppet = *puppet;
+    SP_RETURN_IF_ERROR(parseKeyframes(m, scene, a));
+    scene.actors.push_back(a);
+  }
+  return Status::ok();
+}
+
+Status parsePattern(const YamlMap& top, Scene& scene) {
+  MotionPattern& p = scene.pattern;
+  if (!top.has("pattern")) {
+    p.enabled = false;
+    return Status::ok();
+  }
+  const YamlSource& src = top.source();
+  YamlMap m(top.node("pattern"), src, "pattern", {"enabled", "stride", "groups"});
+  SP_RETURN_IF_ERROR(m.status());
+  SP_RETURN_IF_ERROR(m.boolean("enabled", p.enabled, true));
+  SP_RETURN_IF_ERROR(m.number("stride", p.stride, Range{0, 100, "m", true}));
+  if (!m.has("groups")) return m.missing("groups");
+  YAML::Node groups = m.node("groups");
+  if (!groups.IsSequence() || groups.size() == 0) return src.error(groups, "pattern.groups must be a non-empty list");
+  const Puppet& puppet = scene.actors.front().puppet;
+  std::set<int> used;
+  for (size_t i = 0; i < groups.size(); ++i) {
+    std::string path = "pattern.groups[" + std::to_string(i) + "]";
+    YamlMap g(groups[i], src, path, {"name", "joints", "limits", "start"});
+    SP_RETURN_IF_ERROR(g.status());
+    SwingGroup group;
+    SP_RETURN_IF_ERROR(g.string("name", group.name));
+    if (!g.has("joints")) return g.missing("joints");
+    if (!g.has("limits")) return g.missing("limits");
+    YAML::Node joints = g.node("joints"), limits = g.node("limits");
+    if (!joints.IsSequence() || joints.size() == 0) return src.error(joints, path + ".joints must be a list of joint ids");
+    if (!limits.IsSequence() || limits.size() != joints.size())
+      return src.error(limits, path + ".limits must hold one [min, max] per joint (" + std::to_string(joints.size()) + ")");
+    for (size_t k = 0; k < joints.size(); ++k) {
+      double id = 0;
+      SP_RETURN_IF_ERROR(readNumber(joints[k], src, path + ".joints[" + std::to_string(k) + "]", Range{2, 10, ""}, id));
+      int jointId = static_cast<int>(id);
+      if (id != jointId) return src.error(joints[k], "joint ids are whole numbers");
+      if (!used.insert(jointId).second) return src.error(joints[k], "joint " + std::to_string(jointId) + " is in two swing groups");
+      Eigen::Vector2d lim;
+      SP_RETURN_IF_ERROR(readVec2(limits[k], src, path + ".limits[" + std::to_string(k) + "]", Range{-180, 180, "deg"}, lim));
+      const Joint& joint = puppet.joint(jointId);
+      if (lim[0] >= lim[1]) return src.error(limits[k], "swing limits must be [min, max] with min < max");
+      if (lim[0] * kDegToRad < joint.minAngle - 1e-9 || lim[1] * kDegToRad > joint.maxAngle + 1e-9)
+        return src.error(limits[k], "swing limits [" + num(lim[0]) + ", " + num(lim[1]) + "] deg go beyond joint " +
+                                        std::to_string(jointId) + " '" + joint.name + "' limits [" +
+                                        num(joint.minAngle / kDegToRad) + ", " + num(joint.maxAngle / kDegToRad) + "] deg");
+      group.joints.push_back(jointId);
+      group.limits.emplace_back(lim[0] * kDegToRad, lim[1] * kDegToRad);
+    }
+    std::string start;
+    SP_RETURN_IF_ERROR(g.choice("start", start, {"forward", "back"}, std::string("forward")));
+    group.startForward = start == "forward";
+    p.groups.push_back(group);
+  }
+  return Status::ok();
+}
+
+Status parseSettings(const YamlMap& top, Scene& scene) {
+  const YamlSource& src = top.source();
+  if (top.has("planner")) {
+    YamlMap m(top.node("planner"), src, "planner", {"seed", "step", "iterations", "restarts"});
+    SP_RETURN_IF_ERROR(m.status());
+    long seed = 1, iterations = 20000, restarts = 4;
+    SP_RETURN_IF_ERROR(m.integer("seed", seed, Range{0, 4294967295.0, ""}, 1L));
+    SP_RETURN_IF_ERROR(m.number("step", scene.planner.step, Range{0, 10, "", true}, 0.05));
+    SP_RETURN_IF_ERROR(m.integer("iterations", iterations, Range{1, 1e9, "iterations"}, 20000L));
+    SP_RETURN_IF_ERROR(m.integer("restarts", restarts, Range{1, 1000, ""}, 4L));
+    scene.planner.seed = static_cast<unsigned long long>(seed);
+    scene.planner.iterations = iterations;
+    scene.planner.restarts = static_cast<int>(restarts);
+  }
+  if (top.has("timing")) {
+    YamlMap m(top.node("timing"), src, "timing", {"easing"});
+    SP_RETURN_IF_ERROR(m.status());
+    SP_RETURN_IF_ERROR(m.choice("easing", scene.timing.easing, {"ease", "linear"}, std::string("ease")));
+  }
+  if (top.has("render")) {
+    YamlMap m(top.node("render"), src, "render", {"rods", "weave", "vignette", "png_compression"});
+    SP_RETURN_IF_ERROR(m.status());
+    SP_RETURN_IF_ERROR(m.boolean("rods", scene.render.rods, true));
+    SP_RETURN_IF_ERROR(m.number("weave", scene.render.weave, Range{0, 1, ""}, 0.15));
+    SP_RETURN_IF_ERROR(m.number("vignette", scene.render.vignette, Range{0, 1, ""}, 0.6));
+    long level = 1;
+    SP_RETURN_IF_ERROR(m.integer("png_compression", level, Range{0, 9, ""}, 1L));
+    scene.render.pngCompression = static_cast<int>(level);
+  }
+  if (top.has("video")) {
+    YamlMap m(top.node("video"), src, "video", {"quality", "format"});
+    SP_RETURN_IF_ERROR(m.status());
+    long quality = 90;
+    SP_RETURN_IF_ERROR(m.integer("quality", quality, Range{1, 100, ""}, 90L));
+    scene.video.quality = static_cast<int>(quality);
+    SP_RETURN_IF_ERROR(m.choice("format", scene.video.format, {"mp4", "png"}, std::string("mp4")));
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+StatusOr<Scene> parseSceneFile(FileSystem& fs, const std::string& path, ParseDeps& deps) {
+  auto text = fs.readFile(path);
+  if (!text.isOk()) return Status::badInput(path + ": error: cannot read scene file");
+  YamlSource src{path, *text};
+  auto root = src.load();
+  if (!root.isOk()) return root.status();
+  YamlMap top(*root, src, "",
+              {"screen", "lantern", "layers", "objects", "actors", "pattern", "planner", "timing", "render", "video"});
+  SP_RETURN_IF_ERROR(top.status());
+  Scene scene;
+  scene.name = fileStem(path);
+  scene.file = path;
+  SP_RETURN_IF_ERROR(parseScreen(top, scene));
+  SP_RETURN_IF_ERROR(parseLantern(top, scene));
+  SP_RETURN_IF_ERROR(parseLayers(top, scene));
+  SP_RETURN_IF_ERROR(parseObjects(top, scene, fs, deps));
+  SP_RETURN_IF_ERROR(parseActors(top, scene, fs, deps));
+  SP_RETURN_IF_ERROR(parsePattern(top, scene));
+  SP_RETURN_IF_ERROR(parseSettings(top, scene));
+  return scene;
+}
+
+}  // namespace sp

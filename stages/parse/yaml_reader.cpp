@@ -1,0 +1,214 @@
+#include "stages/parse/yaml_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace sp {
+
+namespace {
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string describeRange(const Range& r) {
+  std::string unit = r.unit.empty() ? "" : " " + r.unit;
+  bool hasMin = r.min > -1e299, hasMax = r.max < 1e299;
+  if (hasMin && hasMax) return "between " + formatNumber(r.min) + " and " + formatNumber(r.max) + unit;
+  if (hasMin) return (r.minExclusive ? "greater than " : "at least ") + formatNumber(r.min) + unit;
+  if (hasMax) return "at most " + formatNumber(r.max) + unit;
+  return "a number";
+}
+
+std::string scalarText(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+}  // namespace
+
+SourceLocation YamlSource::locate(const YAML::Node& node) const {
+  YAML::Mark mark = node.Mark();
+  if (mark.line < 0) return {file, 0, 0};
+  return {file, mark.line + 1, mark.column + 1};
+}
+
+Status YamlSource::error(const YAML::Node& node, const std::string& message) const {
+  return Status::badInput(formatDiagnostic(locate(node), message, text));
+}
+
+StatusOr<YAML::Node> YamlSource::load() const {
+  try {
+    YAML::Node root = YAML::Load(text);
+    return root;
+  } catch (const YAML::Exception& e) {
+    SourceLocation where{file, e.mark.line + 1, e.mark.column + 1};
+    if (e.mark.line < 0) where = {file, 0, 0};
+    return Status::badInput(formatDiagnostic(where, "malformed YAML: " + e.msg, text));
+  }
+}
+
+Status readNumber(const YAML::Node& node, const YamlSource& source, const std::string& what,
+                  const Range& range, double& out) {
+  if (!node.IsScalar()) return source.error(node, what + " must be a number; got " + scalarText(node));
+  double v = 0;
+  try {
+    v = node.as<double>();
+  } catch (const YAML::Exception&) {
+    return source.error(node, what + " must be a number; got " + scalarText(node));
+  }
+  if (!std::isfinite(v)) return source.error(node, what + " must be a finite number; got " + scalarText(node));
+  bool below = range.minExclusive ? v <= range.min : v < range.min;
+  if (below || v > range.max)
+    return source.error(node, what + " must be " + describeRange(range) + "; got " + formatNumber(v));
+  out = v;
+  return Status::ok();
+}
+
+Status readVec2(const YAML::Node& node, const YamlSource& source, const std::string& what,
+                const Range& range, Eigen::Vector2d& out) {
+  if (!node.IsSequence() || node.size() != 2)
+    return source.error(node, what + " must be a list of two numbers [a, b]; got " + scalarText(node));
+  double a = 0, b = 0;
+  SP_RETURN_IF_ERROR(readNumber(node[0], source, what + "[0]", range, a));
+  SP_RETURN_IF_ERROR(readNumber(node[1], source, what + "[1]", range, b));
+  out = {a, b};
+  return Status::ok();
+}
+
+Status readPolygon(const YAML::Node& node, const YamlSource& source, const std::string& what,
+                   std::vector<Eigen::Vector2d>& out) {
+  if (!node.IsSequence() || node.size() < 3)
+    return source.error(node, what + " must be a list of at least three points [[x, y], ...]");
+  out.clear();
+  for (size_t i = 0; i < node.size(); ++i) {
+    Eigen::Vector2d p;
+    SP_RETURN_IF_ERROR(readVec2(node[i], source, what + "[" + std::to_string(i) + "]", Range{}, p));
+    out.push_back(p);
+  }
+  double area = 0;
+  for (size_t i = 0; i < out.size(); ++i) {
+    const auto& a = out[i];
+    const auto& b = out[(i + 1) % out.size()];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  if (std::abs(area) * 0.5 < 1e-8) return source.error(node, what + " has no area (its points are on a line)");
+  return Status::ok();
+}
+
+YamlMap::YamlMap(const YAML::Node& node, const YamlSource& source, std::string path,
+                 std::vector<std::string> knownKeys)
+    : node_(node), source_(source), path_(std::move(path)), known_(std::move(knownKeys)) {
+  std::string name = path_.empty() ? "the file" : "'" + path_ + "'";
+  if (!node_.IsMap()) {
+    status_ = source_.error(node_, name + " must be a mapping of keys to values; got " + scalarText(node_));
+    return;
+  }
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    std::string key = it->first.Scalar();
+    if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
+    std::string where = path_.empty() ? "at the top level" : "in '" + path_ + "'";
+    std::string hint = didYouMean(key, known_);
+    if (hint.empty()) {
+      std::string all;
+      for (auto& k : known_) all += (all.empty() ? "" : ", ") + k;
+      hint = " (known keys: " + all + ")";
+    }
+    status_ = source_.error(it->first, "unknown key '" + key + "' " + where + hint);
+    return;
+  }
+}
+
+bool YamlMap::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
+
+YAML::Node YamlMap::node(const std::string& key) const { return node_[key]; }
+
+std::string YamlMap::pathOf(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+Status YamlMap::missing(const std::string& key) const {
+  std::string where = path_.empty() ? "at the top level" : "in '" + path_ + "'";
+  return source_.error(node_, "missing key '" + key + "' " + where);
+}
+
+Status YamlMap::number(const std::string& key, double& out, const Range& range,
+                       std::optional<double> fallback) const {
+  if (!has(key)) {
+    if (!fallback) return missing(key);
+    out = *fallback;
+    return Status::ok();
+  }
+  return readNumber(node_[key], source_, pathOf(key), range, out);
+}
+
+Status YamlMap::integer(const std::string& key, long& out, const Range& range,
+                        std::optional<long> fallback) const {
+  if (!has(key)) {
+    if (!fallback) return missing(key);
+    out = *fallback;
+    return Status::ok();
+  }
+  double v = 0;
+  SP_RETURN_IF_ERROR(readNumber(node_[key], source_, pathOf(key), range, v));
+  if (v != std::floor(v)) return source_.error(node_[key], pathOf(key) + " must be a whole number; got " + formatNumber(v));
+  out = static_cast<long>(v);
+  return Status::ok();
+}
+
+Status YamlMap::string(const std::string& key, std::string& out,
+                       std::optional<std::string> fallback) const {
+  if (!has(key)) {
+    if (!fallback) return missing(key);
+    out = *fallback;
+    return Status::ok();
+  }
+  const YAML::Node& n = node_[key];
+  if (!n.IsScalar() || n.Scalar().empty())
+    return source_.error(n, pathOf(key) + " must be a non-empty text; got " + scalarText(n));
+  out = n.Scalar();
+  return Status::ok();
+}
+
+Status YamlMap::boolean(const std::string& key, bool& out, std::optional<bool> fallback) const {
+  if (!has(key)) {
+    if (!fallback) return missing(key);
+    out = *fallback;
+    return Status::ok();
+  }
+  const YAML::Node& n = node_[key];
+  try {
+    if (!n.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "");
+    out = n.as<bool>();
+  } catch (const YAML::Exception&) {
+    return source_.error(n, pathOf(key) + " must be true or false; got " + scalarText(n));
+  }
+  return Status::ok();
+}
+
+Status YamlMap::vec2(const std::string& key, Eigen::Vector2d& out, const Range& range,
+                     std::optional<Eigen::Vector2d> fallback) const {
+  if (!has(key)) {
+    if (!fallback) return missing(key);
+    out = *fallback;
+    return Status::ok();
+  }
+  return readVec2(node_[key], source_, pathOf(key), range, out);
+}
+
+Status YamlMap::choice(const std::string& key, std::string& out, const std::vector<std::string>& allowed,
+                       std::optional<std::string> fallback) const {
+  SP_RETURN_IF_ERROR(string(key, out, std::move(fallback)));
+  if (std::find(allowed.begin(), allowed.end(), out) != allowed.end()) return Status::ok();
+  std::string all;
+  for (auto& a : allowed) all += (all.empty() ? "" : ", ") + a;
+  std::string hint = didYouMean(out, allowed);
+  return source_.error(node_[key], pathOf(key) + " must be one of " + all + "; got '" + out + "'" + hint);
+}
+
+}  // namespace sp

@@ -33,9 +33,11 @@ add_library(sp_pipeline STATIC
   pipeline/file_system.cpp
   pipeline/hash.cpp
   pipeline/interrupt.cpp
+  pipeline/kinematics.cpp
   pipeline/progress.cpp
   pipeline/scene_model.cpp
-  pipeline/stage_engine.cpp)
+  pipeline/stage_engine.cpp
+  pipeline/unit_cache.cpp)
 target_include_directories(sp_pipeline PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads)
 
@@ -49,6 +51,11 @@ add_library(sp_stages STATIC
   stages/parse/yaml_reader.cpp)
 target_link_libraries(sp_stages PUBLIC sp_pipeline yaml-cpp assimp::assimp ${OpenCV_LIBS})
 target_include_directories(sp_stages PUBLIC ${OpenCV_INCLUDE_DIRS})
+
+# Each later stage adds its sources, libraries and tests from its own folder.
+foreach(stage primary secondary legs render encode report)
+  include(${CMAKE_SOURCE_DIR}/stages/${stage}/stage.cmake OPTIONAL)
+endforeach()
 
 add_executable(shadowplay cli/main.cpp)
 target_link_libraries(shadowplay PRIVATE sp_stages CLI11::CLI11)

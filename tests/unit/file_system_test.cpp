@@ -58,3 +58,21 @@ TEST(PathHelpers, ParentJoinStem) {
 }
 
 }  // namespace sp
+
+#include "pipeline/unit_cache.h"
+
+namespace sp {
+
+TEST(UnitCache, FreshOnlyWithSameKeyAndIntactOutput) {
+  FakeFileSystem fs;
+  UnitCache cache(fs, "out/s", "render");
+  ASSERT_TRUE(fs.writeFileAtomic("out/s/frames/00001.png", "pixels").isOk());
+  EXPECT_FALSE(cache.fresh("00001", "k1", "frames/00001.png"));
+  ASSERT_TRUE(cache.record("00001", "k1", "frames/00001.png").isOk());
+  EXPECT_TRUE(cache.fresh("00001", "k1", "frames/00001.png"));
+  EXPECT_FALSE(cache.fresh("00001", "k2", "frames/00001.png"));
+  fs.files["out/s/frames/00001.png"] = "pixe";  // truncated by hand
+  EXPECT_FALSE(cache.fresh("00001", "k1", "frames/00001.png"));
+}
+
+}  // namespace sp

@@ -1,0 +1,38 @@
+// Forward kinematics of a puppet: joint frames and world-space part outlines for a configuration.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <vector>
+
+#include "pipeline/scene_model.h"
+
+namespace sp {
+
+using Frame2 = Eigen::Transform<double, 2, Eigen::Isometry>;
+
+// Computes world frames of the ten joints. A joint's frame is its parent's frame, moved to the
+// pivot and turned by the joint's angle; the pelvis frame is at (x, y), turned by theta.
+class Kinematics {
+ public:
+  explicit Kinematics(const Puppet& puppet);
+
+  // worldFromJoint[i] for joint id i + 1.
+  std::array<Frame2, kJointCount> jointFrames(const Configuration& q) const;
+  // World-space outline of every part, index = joint id - 1.
+  std::vector<Polygon> worldOutlines(const Configuration& q) const;
+  // World position of a joint's pivot.
+  Eigen::Vector2d pivotWorld(const Configuration& q, int jointId) const;
+  // The joint's absolute angle in the world (sum of angles down from the pelvis).
+  double worldAngle(const Configuration& q, int jointId) const;
+  const Puppet& puppet() const { return puppet_; }
+
+ private:
+  Puppet puppet_;
+  std::vector<int> order_;  // joint ids, parents before children
+};
+
+// A configuration with every joint at its rest angle and the pelvis at (x, y, 0).
+Configuration restConfiguration(const Puppet& puppet, double x, double y);
+
+}  // namespace sp

@@ -19,7 +19,8 @@ TEST(Diagnostic, LineBeyondTheTextGivesNoSourceLine) {
 }
 
 TEST(Diagnostic, EditDistance) {
-  EXPECT_EQ(editDistance("lantern", "lantren"), 2u);
+  EXPECT_EQ(editDistance("lantern", "lantren"), 1u);
+  EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
   EXPECT_EQ(editDistance("", "abc"), 3u);
   EXPECT_EQ(editDistance("fps", "FPS"), 0u);
 }

@@ -1,1 +1,236 @@
+// Parse-stage tests: the shipped scenes parse, and every kind of bad input gets its exact message.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <regex>
+
+#include "stages/parse/scene_parser.h"
+
+namespace sp {
+
+namespace {
+
+// The shipped puppet and textures, copied into a fake file system, plus a scene text.
+class ParseTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    RealFileSystem real;
+    for (auto& dir : {"puppets/scholar", "scenes/textures"})
+      for (auto& entry : std::filesystem::recursive_directory_iterator(dir))
+        if (entry.is_regular_file()) fs.files[entry.path().string()] = *real.readFile(entry.path().string());
+    base = *real.readFile("scenes/terrain.yaml");
+    puppet = fs.files["puppets/scholar/puppet.yaml"];
+  }
+
+  // Parses `text` as scenes/t.yaml; returns the error message ("" when it parsed).
+  std::string errorOf(const std::string& text) {
+    fs.files["scenes/t.yaml"] = text;
+    ParseDeps deps;
+    auto scene = parseSceneFile(fs, "scenes/t.yaml", deps);
+    return scene.isOk() ? "" : scene.status().message();
+  }
+  // The same with a changed puppet file.
+  std::string puppetErrorOf(const std::string& puppetText) {
+    fs.files["puppets/scholar/puppet.yaml"] = puppetText;
+    return errorOf(base);
+  }
+  // `base` with the first occurrence of `from` replaced by `to`.
+  std::string edit(const std::string& from, const std::string& to, const std::string* text = nullptr) {
+    std::string s = text ? *text : base;
+    auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return s.replace(at, from.size(), to);
+  }
+
+  FakeFileSystem fs;
+  std::string base, puppet;
+};
+
+}  // namespace
+
+TEST(ShippedScenes, AllThreeParse) {
+  RealFileSystem fs;
+  for (auto* name : {"scenes/bridge.yaml", "scenes/boiler.yaml", "scenes/terrain.yaml"}) {
+    ParseDeps deps;
+    auto scene = parseSceneFile(fs, name, deps);
+    ASSERT_TRUE(scene.isOk()) << scene.status().message();
+    EXPECT_EQ(scene->actors.size(), 1u);
+    EXPECT_EQ(scene->actors[0].puppet.joints.size(), 10u);
+    EXPECT_GE(deps.files.size(), 11u);  // the puppet file and its ten textures at least
+    EXPECT_TRUE(scene->pattern.enabled);
+  }
+}
+
+TEST_F(ParseTest, NormalisesUnitsAndFillsTheStartFromRest) {
+  fs.files["scenes/t.yaml"] = edit("{t: 0, x: 0.4, y: 0.56}", "{t: 0, x: 0.4, y: 0.56, j3: 45}");
+  ParseDeps deps;
+  auto scene = parseSceneFile(fs, "scenes/t.yaml", deps);
+  ASSERT_TRUE(scene.isOk()) << scene.status().message();
+  const KeyFrame& start = scene->actors[0].keyframes[0];
+  EXPECT_NEAR(*start.q[configIndexOfJoint(3)], M_PI / 4, 1e-12);
+  for (auto& q : start.q) EXPECT_TRUE(q.has_value());
+  const KeyFrame& goal = scene->actors[0].keyframes[1];
+  EXPECT_FALSE(goal.q[configIndexOfJoint(3)].has_value());  // free
+  EXPECT_EQ(start.where, "scenes/t.yaml:41:9");
+  EXPECT_EQ(scene->actors[0].puppet.joint(8).parent, 7);
+  EXPECT_NEAR(scene->actors[0].puppet.joint(3).maxAngle, 70 * M_PI / 180, 1e-12);
+}
+
+TEST_F(ParseTest, UnknownTopLevelKeySuggestsTheRightOne) {
+  EXPECT_EQ(errorOf(edit("lantern:", "lantren:")),
+            "scenes/t.yaml:8:1: error: unknown key 'lantren' at the top level; did you mean 'lantern'?\n"
+            "  lantren:\n"
+            "  ^");
+}
+
+TEST_F(ParseTest, UnknownNestedKeySuggestsTheRightOne) {
+  EXPECT_EQ(errorOf(edit("  fps: 25", "  fsp: 25")),
+            "scenes/t.yaml:7:3: error: unknown key 'fsp' in 'screen'; did you mean 'fps'?\n"
+            "    fsp: 25\n"
+            "    ^");
+}
+
+TEST_F(ParseTest, UnknownKeyWithNoNearMatchListsTheKnownKeys) {
+  EXPECT_EQ(errorOf(edit("  fps: 25", "  banana: 25")),
+            "scenes/t.yaml:7:3: error: unknown key 'banana' in 'screen' (known keys: size, resolution, fps)\n"
+            "    banana: 25\n"
+            "    ^");
+}
+
+TEST_F(ParseTest, MalformedYamlIsLocated) {
+  std::string message = errorOf(edit("  fps: 25", "  fps: [25"));
+  EXPECT_EQ(message.rfind("scenes/t.yaml:", 0), 0u) << message;
+  EXPECT_NE(message.find("error: malformed YAML: "), std::string::npos) << message;
+}
+
+TEST_F(ParseTest, WrongTypeNamesTheKeyAndTheValue) {
+  EXPECT_EQ(errorOf(edit("  fps: 25", "  fps: fast")),
+            "scenes/t.yaml:7:8: error: screen.fps must be a number; got 'fast'\n"
+            "    fps: fast\n"
+            "         ^");
+}
+
+TEST_F(ParseTest, OutOfRangeAndNanAreRefused) {
+  EXPECT_EQ(errorOf(edit("  fps: 25", "  fps: 0")),
+            "scenes/t.yaml:7:8: error: screen.fps must be between 1 and 120 frames/s; got 0\n"
+            "    fps: 0\n"
+            "         ^");
+  EXPECT_EQ(errorOf(edit("  size: 0.12", "  size: .nan")),
+            "scenes/t.yaml:11:9: error: lantern.size must be a finite number; got '.nan'\n"
+            "    size: .nan\n"
+            "          ^");
+}
+
+TEST_F(ParseTest, MissingKey) {
+  EXPECT_EQ(errorOf(edit("  distance: 1.0\n", "")),
+            "scenes/t.yaml:9:3: error: missing key 'distance' in 'lantern'\n"
+            "    position: [1.7, 1.1]\n"
+            "    ^");
+}
+
+TEST_F(ParseTest, KeyFrameOffScreen) {
+  EXPECT_EQ(errorOf(edit("{t: 9, x: 2.7, y: 0.72}", "{t: 9, x: 3.7, y: 0.72}")),
+            "scenes/t.yaml:42:19: error: key frame 2 (t = 9 s) puts the pelvis outside the screen: x = 3.7 m, "
+            "but the screen spans 0 to 3.2 m in x\n"
+            "        - {t: 9, x: 3.7, y: 0.72}\n"
+            "                    ^");
+}
+
+TEST_F(ParseTest, JointAngleOutsideItsLimits) {
+  EXPECT_EQ(errorOf(edit("{t: 9, x: 2.7, y: 0.72}", "{t: 9, x: 2.7, y: 0.72, j4: 120}")),
+            "scenes/t.yaml:42:37: error: key frame 2 (t = 9 s): j4 = 120 deg is outside the limits of joint 4 "
+            "'near_forearm' [-10, 100] deg\n"
+            "        - {t: 9, x: 2.7, y: 0.72, j4: 120}\n"
+            "                                      ^");
+}
+
+TEST_F(ParseTest, KeyFramesMustMoveForwardInTime) {
+  std::string message = errorOf(edit("{t: 9, x: 2.7", "{t: 0, x: 2.7"));
+  EXPECT_EQ(message.substr(0, message.find('\n')),
+            "scenes/t.yaml:42:13: error: key frame 2 (t = 0 s) must come after the key frame before it (t = 0 s)");
+}
+
+TEST_F(ParseTest, LayerThatDoesNotExist) {
+  EXPECT_EQ(errorOf(edit("    layer: stage\n    keyframes", "    layer: stag\n    keyframes")),
+            "scenes/t.yaml:39:12: error: layer 'stag' does not exist; did you mean 'stage'? (layers: sky, stage)\n"
+            "      layer: stag\n"
+            "             ^");
+}
+
+TEST_F(ParseTest, LayerBehindTheLantern) {
+  std::string message = errorOf(edit("{name: sky, depth: 0.5}", "{name: sky, depth: 1.5}"));
+  EXPECT_EQ(message.substr(0, message.find('\n')),
+            "scenes/t.yaml:15:24: error: layer 'sky' at depth 1.5 m is not between the screen and the lantern "
+            "(lantern.distance is 1 m)");
+}
+
+TEST_F(ParseTest, MissingPuppetFile) {
+  std::string message = errorOf(edit("../puppets/scholar/puppet.yaml", "../puppets/nobody/puppet.yaml"));
+  EXPECT_EQ(message.substr(0, message.find('\n')),
+            "scenes/t.yaml:38:13: error: puppet file '../puppets/nobody/puppet.yaml' not found (looked for "
+            "puppets/nobody/puppet.yaml)");
+}
+
+TEST_F(ParseTest, MissingMeshFile) {
+  std::string message = puppetErrorOf(edit("mesh: meshes/skirt.obj", "mesh: meshes/skrt.obj", &puppet));
+  EXPECT_EQ(message.substr(0, message.find('\n')),
+            "puppets/scholar/puppet.yaml:17:13: error: mesh file 'meshes/skrt.obj' not found (looked for "
+            "puppets/scholar/meshes/skrt.obj)");
+}
+
+TEST_F(ParseTest, CorruptMeshAndTextureFiles) {
+  fs.files["puppets/scholar/meshes/skirt.obj"] = "this is not a mesh";
+  std::string message = errorOf(base);
+  EXPECT_NE(message.find("puppets/scholar/puppet.yaml:17:13: error: mesh file 'puppets/scholar/meshes/skirt.obj' "
+                         "cannot be loaded"),
+            std::string::npos)
+      << message;
+  SetUp();
+  fs.files["puppets/scholar/textures/skirt.png"] = "\x89PNG broken";
+  message = errorOf(base);
+  EXPECT_EQ(message.substr(0, message.find('\n')),
+            "puppets/scholar/puppet.yaml:18:16: error: texture file 'puppets/scholar/textures/skirt.png' is not a "
+            "readable image");
+}
+
+TEST_F(ParseTest, MissingTextureFile) {
+  std::string message = puppetErrorOf(edit("texture: textures/skirt.png", "texture: textures/none.png", &puppet));
+  EXPECT_EQ(message.substr(0, message.find('\n')),
+            "puppets/scholar/puppet.yaml:18:16: error: texture file 'textures/none.png' not found (looked for "
+            "puppets/scholar/textures/none.png)");
+}
+
+TEST_F(ParseTest, JointsThatFormACycle) {
+  std::string cyclic = edit("    parent: 2\n", "    parent: 4\n", &puppet);
+  std::string message = puppetErrorOf(cyclic);
+  EXPECT_EQ(message.substr(0, message.find('\n')),
+            "puppets/scholar/puppet.yaml:36:13: error: joints 3, 4 form a cycle through their parents")
+      << message;
+}
+
+TEST_F(ParseTest, MissingJoint) {
+  std::string text = puppet;
+  auto from = text.find("  - id: 6");
+  auto to = text.find("  - id: 7");
+  text.erase(from, to - from);
+  std::string message = puppetErrorOf(text);
+  EXPECT_EQ(message.substr(0, message.find('\n')),
+            "puppets/scholar/puppet.yaml:9:3: error: the puppet has no joint 6 (forearm); a puppet has the ten "
+            "joints 1-10 of the paper's Figure 4");
+}
+
+TEST_F(ParseTest, PatternLimitsBeyondTheJointsOwn) {
+  std::string message = errorOf(edit("joints: [3, 4], limits: [[-30, 30]", "joints: [3, 4], limits: [[-80, 30]"));
+  EXPECT_EQ(message.substr(0, message.find('\n')),
+            "scenes/t.yaml:46:49: error: swing limits [-80, 30] deg go beyond joint 3 'near_upper_arm' limits [-70, "
+            "70] deg");
+}
+
+TEST_F(ParseTest, ChoiceSuggests) {
+  std::string message = errorOf(base + "timing:\n  easing: eaze\n");
+  EXPECT_EQ(message.substr(0, message.find('\n')),
+            "scenes/t.yaml:54:11: error: timing.easing must be one of ease, linear; got 'eaze'; did you mean 'ease'?");
+}
+
+}  // namespace sp

@@ -17,6 +17,8 @@ std::string formatNumber(double v) {
 std::string describeRange(const Range& r) {
   std::string unit = r.unit.empty() ? "" : " " + r.unit;
   bool hasMin = r.min > -1e299, hasMax = r.max < 1e299;
+  if (hasMin && hasMax && r.minExclusive)
+    return "greater than " + formatNumber(r.min) + " and at most " + formatNumber(r.max) + unit;
   if (hasMin && hasMax) return "between " + formatNumber(r.min) + " and " + formatNumber(r.max) + unit;
   if (hasMin) return (r.minExclusive ? "greater than " : "at least ") + formatNumber(r.min) + unit;
   if (hasMax) return "at most " + formatNumber(r.max) + unit;

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Builds each shipped scene through the stages that exist, then checks make-style behaviour:
+# a second build does nothing and says so; editing only a comment reruns parse and nothing
+# past it; `status` reports every stage fresh. Run from the repository root.
+set -u
+bin=${1:?usage: build_scenes.sh path/to/shadowplay [scene...]}
+shift
+scenes=("$@")
+[ ${#scenes[@]} -gt 0 ] || scenes=(scenes/bridge.yaml scenes/boiler.yaml scenes/terrain.yaml)
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+pass=0 fail=0
+check() { if [ "$1" = ok ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $2"; fi; }
+
+for scene in "${scenes[@]}"; do
+  stem=$(basename "$scene" .yaml)
+  log=$("$bin" build "$scene" --out "$out" --explain 2>&1); code=$?
+  [ $code = 0 ] && check ok || { check no "$scene: first build exited $code: $log"; continue; }
+  [[ "$log" == *"$stem: parse ran: no record of an earlier run"* ]] && check ok || check no "$scene: first build: $log"
+
+  log=$("$bin" build "$scene" --out "$out" --explain 2>&1)
+  [[ "$log" == *"$stem: nothing to do;"* ]] && ! [[ "$log" == *" ran: "* ]] && check ok ||
+    check no "$scene: second build did work: $log"
+
+  st=$("$bin" status "$scene" --out "$out" 2>&1)
+  ! grep -q 'stale' <<<"$st" && check ok || check no "$scene: status after a build: $st"
+
+  # Same scene with one more comment line, built into the same output folder under the same stem.
+  mkdir -p "$out/edited"
+  { echo "# a comment the puppeteer added"; sed 's|\.\./puppets|'"$PWD"'/puppets|; s|textures/wood.png|'"$PWD"'/scenes/textures/wood.png|' "$scene"; } \
+    > "$out/edited/$stem.yaml"
+  "$bin" build "$out/edited/$stem.yaml" --out "$out/e" >/dev/null 2>&1
+  echo "# and another" >> "$out/edited/$stem.yaml"
+  log=$("$bin" build "$out/edited/$stem.yaml" --out "$out/e" --explain 2>&1)
+  ran=$(grep -c ' ran: ' <<<"$log")
+  [[ "$log" == *"$stem: parse ran: scene file"*"changed"* ]] && [ "$ran" = 1 ] && check ok ||
+    check no "$scene: comment edit should rerun parse only: $log"
+  ls "$out/$stem"/*.tmp.* >/dev/null 2>&1 && check no "$scene: temp files left" || check ok
+done
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]

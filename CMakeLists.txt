@@ -52,6 +52,9 @@ add_library(sp_stages STATIC
 target_link_libraries(sp_stages PUBLIC sp_pipeline yaml-cpp assimp::assimp ${OpenCV_LIBS})
 target_include_directories(sp_stages PUBLIC ${OpenCV_INCLUDE_DIRS})
 
+enable_testing()
+include(GoogleTest)
+
 # Each later stage adds its sources, libraries and tests from its own folder.
 foreach(stage primary secondary legs render encode report)
   include(${CMAKE_SOURCE_DIR}/stages/${stage}/stage.cmake OPTIONAL)
@@ -65,5 +68,4 @@ target_compile_definitions(shadowplay PRIVATE SHADOWPLAY_VERSION="${PROJECT_VERS
 add_executable(make_puppet_assets tools/make_puppet_assets.cpp)
 target_link_libraries(make_puppet_assets PRIVATE sp_stages)
 
-enable_testing()
 add_subdirectory(tests)

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "pipeline/build_lock.h"
 #include "pipeline/diagnostic.h"
@@ -158,10 +159,18 @@ int main(int argc, char** argv) {
                "shadowplay"};
   app.set_version_flag("--version", std::string("shadowplay ") + SHADOWPLAY_VERSION);
   app.require_subcommand(1);
+  app.footer("Examples:\n"
+             "  shadowplay build scenes/bridge.yaml            build the film: out/bridge/bridge.mp4\n"
+             "  shadowplay build scenes/*.yaml -j 2 --explain  build several scenes, saying why each stage ran\n"
+             "  shadowplay build scenes/boiler.yaml --until primary\n"
+             "  shadowplay status scenes/bridge.yaml           which stages are fresh, which stale and why\n"
+             "Scene and puppet formats: docs/scene-format.md, docs/puppet-format.md.\n"
+             "Exit codes: 0 ok, 1 bad input or a failed stage, 2 usage, 130 interrupted.");
 
   std::vector<std::string> scenes;
   std::string out = "out", until, sceneArg;
   BuildOptions options;
+  options.jobs = std::max(1u, std::thread::hardware_concurrency());
   bool explain = false, noWait = false;
 
   auto* build = app.add_subcommand("build", "Build scenes up to a stage (default: all stages)");
@@ -175,6 +184,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"biased", "plain"}))->capture_default_str();
   build->add_option("--gl", options.gl, "GL backend for rendering")
       ->check(CLI::IsMember({"osmesa", "egl"}))->capture_default_str();
+  build->add_option("--format", options.format, "Output: mp4 (H.264 video) or png (the frame sequence only); "
+                                               "default: the scene's video.format")
+      ->check(CLI::IsMember({"mp4", "png"}));
   build->add_flag("--no-wait", noWait, "Fail instead of waiting when another build holds the output folder");
 
   auto* status = app.add_subcommand("status", "Say for each stage whether it is fresh or stale, and why");

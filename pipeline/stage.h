@@ -20,6 +20,7 @@ struct BuildOptions {
   int jobs = 1;                    // -j: worker threads for stages that parallelise
   std::string planner = "biased";  // --planner: biased | plain
   std::string gl = "osmesa";       // --gl: osmesa | egl
+  std::string format;              // --format: mp4 | png; empty = the scene's video.format
 };
 
 // What a stage may touch while it runs.

@@ -1,0 +1,88 @@
+#include "stages/encode/encode_stage.h"
+
+#include <nlohmann/json.hpp>
+
+#include "pipeline/stage_engine.h"
+#include "stages/encode/video_writer.h"
+#include "stages/parse/parse_stage.h"
+
+namespace sp {
+
+namespace {
+
+constexpr int kPreviewWidth = 480;
+
+class EncodeStage : public Stage {
+ public:
+  std::string name() const override { return "encode"; }
+  std::string codeVersion() const override { return "encode-1"; }
+  std::vector<std::string> dependsOn() const override { return {"render"}; }
+
+  StatusOr<KeyParts> keyParts(StageContext& ctx) override {
+    auto scene = loadParsedScene(ctx);
+    if (!scene.isOk()) return scene.status();
+    auto frames = renderedFrames(ctx);
+    if (!frames.isOk()) return frames.status();
+    nlohmann::json settings = {{"fps", scene->screen.fps}, {"quality", scene->video.quality},
+                               {"format", formatOf(ctx, *scene)}};
+    return KeyParts{{"frames", frames->dump()}, {"video settings", settings.dump()}};
+  }
+
+  std::vector<std::string> outputs(StageContext& ctx) override {
+    auto scene = loadParsedScene(ctx);
+    std::vector<std::string> out{"encode.json"};
+    if (scene.isOk() && formatOf(ctx, *scene) == "mp4") {
+      out.push_back(scene->name + ".mp4");
+      out.push_back("preview.webm");
+    }
+    return out;
+  }
+
+  Status run(StageContext& ctx) override {
+    auto scene = loadParsedScene(ctx);
+    if (!scene.isOk()) return scene.status();
+    auto frames = renderedFrames(ctx);
+    if (!frames.isOk()) return frames.status();
+    std::vector<std::string> paths;
+    for (auto& [name, hash] : frames->items()) paths.push_back(ctx.outPath(name));
+    nlohmann::json report = {{"format", formatOf(ctx, *scene)}, {"frames", paths.size()}};
+    if (formatOf(ctx, *scene) == "mp4") {
+      ctx.progress.start("encode", 2);
+      auto film = encodeVideo(paths, ctx.outPath(scene->name + ".mp4"), scene->screen.fps, scene->video.quality);
+      if (!film.isOk()) return film.status();
+      ctx.progress.update(1);
+      auto preview = encodeVideo(paths, ctx.outPath("preview.webm"), scene->screen.fps, 60, kPreviewWidth);
+      if (!preview.isOk()) return preview.status();
+      ctx.progress.finish();
+      report["codec"] = film->codec;
+      report["warning"] = film->warning;
+      if (!film->warning.empty()) ctx.notes.push_back("warning: " + film->warning);
+      ctx.notes.push_back("wrote " + std::to_string(film->frames) + " frames (" + film->codec + ")");
+    }
+    return ctx.fs.writeFileAtomic(ctx.outPath("encode.json"), report.dump(1) + "\n");
+  }
+
+ private:
+  static std::string formatOf(const StageContext& ctx, const Scene& scene) {
+    return ctx.options.format.empty() ? scene.video.format : ctx.options.format;
+  }
+
+  // The render stage's frames (name -> hash), in order, from its stamp.
+  static StatusOr<nlohmann::json> renderedFrames(StageContext& ctx) {
+    auto text = ctx.fs.readFile(StageEngine::stampPath(ctx.outDir, "render"));
+    if (!text.isOk()) return Status::failed("the render stage has no record; render first");
+    auto stamp = Stamp::fromJson(*text);
+    if (!stamp) return Status::failed("the render stage's record is unreadable");
+    nlohmann::json frames = nlohmann::json::object();
+    for (auto& [path, hash] : stamp->outputs)
+      if (path.rfind("frames/", 0) == 0) frames[path] = hash;
+    if (frames.empty()) return Status::failed("the render stage recorded no frames");
+    return frames;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Stage> makeEncodeStage() { return std::make_unique<EncodeStage>(); }
+
+}  // namespace sp

@@ -56,12 +56,20 @@ enable_testing()
 include(GoogleTest)
 
 # Each later stage adds its sources, libraries and tests from its own folder.
-foreach(stage primary secondary legs render encode report)
+set(SHADOWPLAY_STAGES "primary;secondary;legs;render;encode;report" CACHE STRING
+    "Stage folders whose stage.cmake is included (all by default)")
+foreach(stage ${SHADOWPLAY_STAGES})
   include(${CMAKE_SOURCE_DIR}/stages/${stage}/stage.cmake OPTIONAL)
 endforeach()
 
+# Command-line helpers (image comparison for `compare` and the golden tests).
+find_package(OpenCV REQUIRED COMPONENTS quality)
+add_library(sp_cli STATIC cli/image_compare.cpp)
+target_link_libraries(sp_cli PUBLIC sp_pipeline opencv_core opencv_imgproc opencv_imgcodecs opencv_quality)
+target_include_directories(sp_cli PUBLIC ${OpenCV_INCLUDE_DIRS})
+
 add_executable(shadowplay cli/main.cpp)
-target_link_libraries(shadowplay PRIVATE sp_stages CLI11::CLI11)
+target_link_libraries(shadowplay PRIVATE sp_stages sp_cli CLI11::CLI11)
 target_compile_definitions(shadowplay PRIVATE SHADOWPLAY_VERSION="${PROJECT_VERSION}")
 
 # Asset generator for the shipped puppet's meshes and textures (tools/).

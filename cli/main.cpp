@@ -5,6 +5,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli/image_compare.h"
 #include "pipeline/build_lock.h"
 #include "pipeline/diagnostic.h"
 #include "pipeline/interrupt.h"
@@ -197,6 +198,20 @@ int main(int argc, char** argv) {
   clean->add_option("SCENE", sceneArg, "Scene file")->required();
   clean->add_option("--out", out, "Output folder")->capture_default_str();
 
+  std::string compareA, compareB, diffOut;
+  CompareTolerance tolerance;
+  auto* compare = app.add_subcommand("compare", "Compare two images or two frame folders (golden tests): exit 0 "
+                                                "within tolerance, 1 outside, 2 on bad input");
+  compare->add_option("A", compareA, "Expected image or folder of PNG frames")->required();
+  compare->add_option("B", compareB, "Actual image or folder")->required();
+  compare->add_option("--diff", diffOut, "Write the amplified difference (of the worst frame) to this PNG");
+  compare->add_option("--min-psnr", tolerance.minPsnr, "Smallest PSNR accepted, dB")->capture_default_str();
+  compare->add_option("--min-ssim", tolerance.minSsim, "Smallest SSIM accepted")->capture_default_str();
+  compare->add_option("--threshold", tolerance.threshold, "A pixel differs when a channel differs by more")
+      ->capture_default_str();
+  compare->add_option("--max-share", tolerance.maxShareOver, "Largest share of differing pixels accepted")
+      ->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -215,6 +230,17 @@ int main(int argc, char** argv) {
     result = statusOne(sceneArg, out, options);
   } else if (*clean) {
     result = cleanOne(sceneArg, out);
+  } else if (*compare) {
+    std::string worst;
+    auto d = comparePaths(compareA, compareB, tolerance, diffOut, &worst);
+    if (!d.isOk()) {
+      std::fprintf(stderr, "%s\n", d.status().message().c_str());
+      return 2;
+    }
+    std::printf("PSNR %.2f dB, SSIM %.5f, largest channel difference %d, %.4f%% of pixels over %d%s%s\n", d->psnr,
+                d->ssim, d->maxChannelDiff, 100 * d->shareOver, tolerance.threshold,
+                worst == compareA ? "" : ("; worst frame " + worst).c_str(), d->within ? "" : ": OUTSIDE tolerance");
+    return d->within ? 0 : 1;
   }
   if (!result.isOk()) {
     std::fprintf(stderr, "%s\n", result.message().c_str());

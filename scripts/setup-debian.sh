@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libompl-dev libfcl-dev libosmesa6-dev libegl-dev libgles-dev
-  libopencv-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libssl-dev
+  libopencv-dev libopencv-contrib-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libssl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev googletest libbenchmark-dev ffmpeg
 )

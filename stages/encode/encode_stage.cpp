@@ -23,8 +23,7 @@ class EncodeStage : public Stage {
     if (!scene.isOk()) return scene.status();
     auto frames = renderedFrames(ctx);
     if (!frames.isOk()) return frames.status();
-    nlohmann::json settings = {{"fps", scene->screen.fps}, {"quality", scene->video.quality},
-                               {"format", formatOf(ctx, *scene)}};
+    nlohmann::json settings = {{"fps", scene->screen.fps}, {"format", formatOf(ctx, *scene)}};
     return KeyParts{{"frames", frames->dump()}, {"video settings", settings.dump()}};
   }
 
@@ -48,10 +47,10 @@ class EncodeStage : public Stage {
     nlohmann::json report = {{"format", formatOf(ctx, *scene)}, {"frames", paths.size()}};
     if (formatOf(ctx, *scene) == "mp4") {
       ctx.progress.start("encode", 2);
-      auto film = encodeVideo(paths, ctx.outPath(scene->name + ".mp4"), scene->screen.fps, scene->video.quality);
+      auto film = encodeVideo(paths, ctx.outPath(scene->name + ".mp4"), scene->screen.fps);
       if (!film.isOk()) return film.status();
       ctx.progress.update(1);
-      auto preview = encodeVideo(paths, ctx.outPath("preview.webm"), scene->screen.fps, 60, kPreviewWidth);
+      auto preview = encodeVideo(paths, ctx.outPath("preview.webm"), scene->screen.fps, kPreviewWidth);
       if (!preview.isOk()) return preview.status();
       ctx.progress.finish();
       report["codec"] = film->codec;

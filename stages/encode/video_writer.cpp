@@ -12,11 +12,6 @@
 
 namespace sp {
 
-int crfForQuality(int quality) {
-  quality = std::max(1, std::min(100, quality));
-  return 45 - (quality - 1) * 33 / 99;
-}
-
 namespace {
 
 // Frames the file really holds, counted by decoding it.
@@ -32,7 +27,7 @@ int countFrames(const std::string& path) {
 }  // namespace
 
 StatusOr<EncodeResult> encodeVideo(const std::vector<std::string>& framePaths, const std::string& path,
-                                   double fps, int quality, int maxWidth) {
+                                   double fps, int maxWidth) {
   if (framePaths.empty()) return Status::failed("no frames to encode into " + path);
   cv::Mat first = cv::imread(framePaths.front(), cv::IMREAD_COLOR);
   if (first.empty()) return Status::ioError("cannot read frame " + framePaths.front());
@@ -43,11 +38,6 @@ StatusOr<EncodeResult> encodeVideo(const std::vector<std::string>& framePaths, c
   bool webm = path.size() > 5 && path.substr(path.size() - 5) == ".webm";
   std::string extension = webm ? ".webm" : ".mp4";
   std::string temp = path + kTempMarker + std::to_string(::getpid()) + extension;
-  // The FFmpeg backend takes encoder options from the environment (key;value|key;value).
-  std::string options = webm ? "crf;" + std::to_string(crfForQuality(quality)) + "|b;0"
-                             : "crf;" + std::to_string(crfForQuality(quality)) + "|pix_fmt;yuv420p";
-  ::setenv("OPENCV_FFMPEG_WRITER_OPTIONS", options.c_str(), 1);
-
   struct Candidate {
     const char* fourcc;
     const char* codec;
@@ -63,7 +53,6 @@ StatusOr<EncodeResult> encodeVideo(const std::vector<std::string>& framePaths, c
       break;
     }
   }
-  ::unsetenv("OPENCV_FFMPEG_WRITER_OPTIONS");
   if (!writer.isOpened()) {
     std::remove(temp.c_str());
     return Status::failed("no video encoder could be opened for " + path);

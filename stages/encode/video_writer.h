@@ -9,8 +9,6 @@
 
 namespace sp {
 
-struct VideoSettings;
-
 // How an encode went.
 struct EncodeResult {
   std::string codec;    // "h264" or "mpeg4"
@@ -20,12 +18,10 @@ struct EncodeResult {
 
 // Encodes the PNG frames (all the same size) into `path` (.mp4 or .webm) at `fps`. Writes
 // to a temporary name and renames it into place; fails (never writes nothing silently) when
-// no encoder opens or the file holds fewer frames than given. `quality` 1..100 maps to the
-// encoder's constant rate factor. `maxWidth` > 0 downscales (for previews).
+// no encoder opens or the file holds fewer frames than given. `maxWidth` > 0 downscales (for
+// previews). The encoder runs at its default quality: OpenCV 4.6 reads encoder options
+// (OPENCV_FFMPEG_WRITER_OPTIONS) once per process, so a per-scene quality cannot be set here.
 StatusOr<EncodeResult> encodeVideo(const std::vector<std::string>& framePaths, const std::string& path,
-                                   double fps, int quality, int maxWidth = 0);
-
-// The x264 constant rate factor for a quality 1..100 (100 -> 12, 1 -> 45).
-int crfForQuality(int quality);
+                                   double fps, int maxWidth = 0);
 
 }  // namespace sp

@@ -49,7 +49,7 @@ class VideoWriterTest : public ::testing::Test {
 }  // namespace
 
 TEST_F(VideoWriterTest, WritesH264Yuv420pWithEveryFrame) {
-  auto result = encodeVideo(frames, dir + "/film.mp4", 25, 90);
+  auto result = encodeVideo(frames, dir + "/film.mp4", 25);
   ASSERT_TRUE(result.isOk()) << result.status().message();
   EXPECT_EQ(result->codec, "h264");
   EXPECT_EQ(result->frames, 30);
@@ -69,16 +69,8 @@ TEST_F(VideoWriterTest, WritesH264Yuv420pWithEveryFrame) {
   for (auto& name : fs.listDir(dir)) EXPECT_EQ(name.find(kTempMarker), std::string::npos) << name;
 }
 
-TEST_F(VideoWriterTest, QualityChangesTheSize) {
-  auto high = encodeVideo(frames, dir + "/high.mp4", 25, 100);
-  auto low = encodeVideo(frames, dir + "/low.mp4", 25, 1);
-  ASSERT_TRUE(high.isOk() && low.isOk());
-  RealFileSystem fs;
-  EXPECT_GT(fs.readFile(dir + "/high.mp4")->size(), fs.readFile(dir + "/low.mp4")->size());
-}
-
 TEST_F(VideoWriterTest, DownscaledPreview) {
-  auto result = encodeVideo(frames, dir + "/preview.webm", 25, 60, 160);
+  auto result = encodeVideo(frames, dir + "/preview.webm", 25, 160);
   ASSERT_TRUE(result.isOk()) << result.status().message();
   std::string probe = run("ffprobe -v error -show_entries stream=codec_name,width,height -of "
                           "default=noprint_wrappers=1 " + dir + "/preview.webm");
@@ -89,17 +81,11 @@ TEST_F(VideoWriterTest, DownscaledPreview) {
 
 TEST_F(VideoWriterTest, MissingFrameIsAnErrorAndWritesNothing) {
   frames.push_back(dir + "/99999.png");
-  auto result = encodeVideo(frames, dir + "/film.mp4", 25, 90);
+  auto result = encodeVideo(frames, dir + "/film.mp4", 25);
   EXPECT_FALSE(result.isOk());
   EXPECT_EQ(result.status().message(), "cannot read frame " + dir + "/99999.png");
   RealFileSystem fs;
   EXPECT_FALSE(fs.exists(dir + "/film.mp4"));
-}
-
-TEST(CrfForQuality, MonotoneAndBounded) {
-  EXPECT_EQ(crfForQuality(100), 12);
-  EXPECT_EQ(crfForQuality(1), 45);
-  EXPECT_LT(crfForQuality(90), crfForQuality(50));
 }
 
 }  // namespace sp

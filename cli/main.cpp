@@ -11,6 +11,7 @@
 #include "pipeline/interrupt.h"
 #include "pipeline/stage_engine.h"
 #include "stages/registry.h"
+#include "stages/primary/experiments.h"
 
 #ifndef SHADOWPLAY_VERSION
 #define SHADOWPLAY_VERSION "0.0.0"
@@ -212,6 +213,34 @@ int main(int argc, char** argv) {
   compare->add_option("--max-share", tolerance.maxShareOver, "Largest share of differing pixels accepted")
       ->capture_default_str();
 
+  // --- experiment (issue 3): the paper's Figure 8 and the boiler's swing yield ---
+  std::string experimentName, experimentScene, experimentOut = "out", experimentObject = "boiler";
+  int experimentSeeds = 20;
+  auto* experiment = app.add_subcommand("experiment", "Run one of the paper's experiments: fig8 (Figure 8) or yield (Figure 9b)");
+  experiment->add_option("NAME", experimentName, "fig8 | yield")->required()->check(CLI::IsMember({"fig8", "yield"}));
+  experiment->add_option("SCENE", experimentScene, "Scene file")->required()->check(CLI::ExistingFile);
+  experiment->add_option("--out", experimentOut, "Output folder; files go to <out>/<scene>/fig8/")->capture_default_str();
+  experiment->add_option("--seeds", experimentSeeds, "Seeds per experiment")->check(CLI::Range(1, 1000))->capture_default_str();
+  experiment->add_option("--object", experimentObject, "yield: the obstacle the actor starts in")->capture_default_str();
+  auto runExperiment = [&]() -> Status {
+    RealFileSystem fs;
+    std::string report;
+    if (experimentName == "fig8") {
+      Fig8Options o;
+      o.outDir = experimentOut;
+      o.seeds = experimentSeeds;
+      SP_RETURN_IF_ERROR(runFig8Experiment(fs, experimentScene, o, report));
+    } else {
+      YieldOptions o;
+      o.seeds = experimentSeeds;
+      o.object = experimentObject;
+      SP_RETURN_IF_ERROR(runYieldExperiment(fs, experimentScene, o, report));
+    }
+    std::fputs(report.c_str(), stdout);
+    return Status::ok();
+  };
+  // --- end experiment ---
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -230,6 +259,8 @@ int main(int argc, char** argv) {
     result = statusOne(sceneArg, out, options);
   } else if (*clean) {
     result = cleanOne(sceneArg, out);
+  } else if (*experiment) {
+    result = runExperiment();
   } else if (*compare) {
     std::string worst;
     auto d = comparePaths(compareA, compareB, tolerance, diffOut, &worst);

@@ -1,0 +1,74 @@
+// Our planner: RRT-Connect (Kuffner & LaValle, "RRT-Connect: An efficient approach to
+// single-query path planning", ICRA 2000) with the motion-pattern-biased EXTEND of Li & Hsu
+// (section 4.2): every node carries a swing state; after Q_new is computed toward Q_rand the
+// pattern dims are moved along the swing instead (Q_new'), which is kept when it and the motion
+// to it are valid, else Q_new is kept. Works on any RealVectorStateSpace whose dims 0 and 1 are
+// the body's position.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+
+#include "stages/primary/swing_pattern.h"
+
+namespace sp {
+
+// What one solve() did.
+struct BiasedStats {
+  long iterations = 0;      // EXTEND/CONNECT rounds
+  size_t startTree = 0;     // nodes in the tree rooted at the start
+  size_t goalTree = 0;      // nodes in the tree rooted at the goal
+  long biasTaken = 0;       // Q_new' kept
+  long biasRefused = 0;     // Q_new' invalid, Q_new kept instead
+};
+
+class BiasedRRTConnect : public ompl::base::Planner {
+ public:
+  // range: the EXTEND step; iterations: the budget of rounds for one solve().
+  BiasedRRTConnect(const ompl::base::SpaceInformationPtr& si, SwingPattern pattern, double range,
+                   long iterations);
+  ~BiasedRRTConnect() override;
+
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void clear() override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  const BiasedStats& stats() const { return stats_; }
+  // Swing state of each state of the last solution path, in path order (time forward).
+  const std::vector<SwingState>& solutionSwing() const { return solutionSwing_; }
+
+ private:
+  // A tree node.
+  struct Motion {
+    ompl::base::State* state = nullptr;
+    Motion* parent = nullptr;
+    SwingState swing = 0;
+  };
+  using Tree = std::shared_ptr<ompl::NearestNeighbors<Motion*>>;
+  enum class Grow { kTrapped, kAdvanced, kReached };
+
+  // One EXTEND step from `near` toward `target`; `added` is the new node when not trapped.
+  Grow extend(Tree& tree, Motion* near, const ompl::base::State* target, bool biased, Motion*& added);
+  Motion* addMotion(Tree& tree, const ompl::base::State* state, Motion* parent, SwingState swing);
+  // Distance between the body positions (dims 0, 1) of two states.
+  double bodyDistance(const ompl::base::State* a, const ompl::base::State* b) const;
+  void storeSolution(Motion* startSide, Motion* goalSide);
+  void freeTrees();
+
+  SwingPattern pattern_;
+  double range_;
+  long budget_;
+  ompl::base::StateSamplerPtr sampler_;
+  Tree startTree_, goalTree_;
+  std::vector<Motion*> motions_;  // owns every node
+  ompl::base::State* scratchNew_ = nullptr;
+  ompl::base::State* scratchBiased_ = nullptr;
+  BiasedStats stats_;
+  std::vector<SwingState> solutionSwing_;
+  std::pair<Motion*, Motion*> connection_{nullptr, nullptr};
+};
+
+}  // namespace sp

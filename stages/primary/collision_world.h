@@ -1,0 +1,79 @@
+// The collision world of one actor: the obstacles on its layer and its parts, as FCL convex
+// prisms (each outline is ear-clipped into triangles, each triangle extruded along z).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pipeline/kinematics.h"
+#include "pipeline/scene_model.h"
+#include "stages/primary/triangulate.h"
+
+namespace fcl {
+template <typename S>
+class CollisionGeometry;
+}
+
+namespace sp {
+
+// An axis-aligned box in the screen plane.
+struct Box2 {
+  Eigen::Vector2d min{0, 0}, max{0, 0};
+  bool overlaps(const Box2& o) const {
+    return min.x() <= o.max.x() && o.min.x() <= max.x() && min.y() <= o.max.y() && o.min.y() <= max.y();
+  }
+};
+
+// Bounding box of points.
+Box2 boundsOf(const std::vector<Eigen::Vector2d>& points);
+
+// One convex piece: a triangle and its FCL prism.
+struct ConvexPiece {
+  Triangle2 triangle;
+  Box2 box;
+  std::shared_ptr<fcl::CollisionGeometry<double>> geometry;
+};
+
+// A static obstacle: the triangles of all its outlines, in world space.
+struct Obstacle {
+  std::string name;
+  Box2 box;
+  std::vector<ConvexPiece> pieces;
+};
+
+// Which part touched which obstacle.
+struct Contact {
+  int jointId = 0;
+  std::string partName;
+  std::string obstacleName;
+};
+
+// Obstacles of one layer plus the actor's parts; answers "does this pose touch anything".
+class CollisionWorld {
+ public:
+  // Takes the objects whose layer is `layer`; the others never collide.
+  CollisionWorld(const Scene& scene, const std::string& layer, const Puppet& puppet);
+  // For tests and the 3-DOF robot: explicit obstacles (world polygons) and a puppet.
+  CollisionWorld(const std::vector<std::pair<std::string, Polygon>>& obstacles, const Puppet& puppet);
+
+  // The first contact of any part at q with any obstacle, or nothing when q is free.
+  std::optional<Contact> firstContact(const Configuration& q) const;
+  // True when a world-space polygon touches an obstacle (used for tests and probes).
+  std::optional<std::string> polygonContact(const Polygon& worldPolygon) const;
+
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  const Kinematics& kinematics() const { return kinematics_; }
+
+ private:
+  void addObstacle(const std::string& name, const std::vector<Polygon>& outlines);
+
+  Kinematics kinematics_;
+  std::vector<Obstacle> obstacles_;
+  std::vector<std::vector<ConvexPiece>> parts_;  // per joint id - 1, in the joint's frame
+};
+
+// FCL prism (z in [-1, 1]) over a triangle.
+std::shared_ptr<fcl::CollisionGeometry<double>> makePrism(const Triangle2& triangle);
+
+}  // namespace sp

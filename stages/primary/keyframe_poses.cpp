@@ -1,0 +1,35 @@
+#include "stages/primary/keyframe_poses.h"
+
+#include <sstream>
+
+namespace sp {
+
+std::vector<Configuration> resolveKeyFrames(const Actor& actor) {
+  std::vector<Configuration> poses;
+  Configuration previous = restConfiguration(actor.puppet, 0, 0);
+  for (auto& k : actor.keyframes) {
+    Configuration q = previous;
+    for (size_t i = 0; i < q.size(); ++i)
+      if (k.q[i]) q[i] = *k.q[i];
+    poses.push_back(q);
+    previous = q;
+  }
+  return poses;
+}
+
+Status checkKeyFrames(const Actor& actor, const std::vector<Configuration>& poses,
+                      const ConfigurationValidator& validator, const std::string& sceneFile) {
+  for (size_t i = 0; i < poses.size(); ++i) {
+    std::string why = validator.explain(poses[i]);
+    if (why.empty()) continue;
+    const KeyFrame& k = actor.keyframes[i];
+    std::ostringstream m;
+    m << (k.where.empty() ? sceneFile : k.where) << ": error: key frame " << i + 1 << " of actor '" << actor.name
+      << "' (t = " << k.time << " s, x = " << poses[i][0] << ", y = " << poses[i][1] << ") is not a valid pose: "
+      << why << "; move it (for example raise y) or turn the joints clear";
+    return Status::badInput(m.str());
+  }
+  return Status::ok();
+}
+
+}  // namespace sp

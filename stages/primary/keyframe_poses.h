@@ -1,0 +1,20 @@
+// Turns an actor's (possibly partial) key frames into full configurations for planning, and
+// checks that each is a valid pose.
+#pragma once
+
+#include <vector>
+
+#include "stages/primary/configuration_validator.h"
+
+namespace sp {
+
+// Full configuration per key frame: the first is full already (rest angles fill any gap); a
+// later frame's missing entries keep the previous frame's values.
+std::vector<Configuration> resolveKeyFrames(const Actor& actor);
+
+// Error (bad input) naming the first key frame whose pose is invalid, its time, what it
+// touches and where it was written; ok when all are valid.
+Status checkKeyFrames(const Actor& actor, const std::vector<Configuration>& poses,
+                      const ConfigurationValidator& validator, const std::string& sceneFile);
+
+}  // namespace sp

@@ -1,0 +1,220 @@
+#include "stages/primary/phase_planner.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include "stages/primary/biased_rrt_connect.h"
+#include "stages/primary/seeded_sampler.h"
+
+namespace sp {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+std::optional<PlannerKind> plannerKindFromName(const std::string& name) {
+  if (name == "biased") return PlannerKind::kBiased;
+  if (name == "plain") return PlannerKind::kPlain;
+  return std::nullopt;
+}
+
+std::string plannerKindName(PlannerKind kind) { return kind == PlannerKind::kBiased ? "biased" : "plain"; }
+
+long PhasePlan::iterations() const {
+  long n = 0;
+  for (auto& a : attempts) n += a.iterations;
+  return n;
+}
+
+long PhasePlan::collisionChecks() const {
+  long n = 0;
+  for (auto& a : attempts) n += a.collisionChecks;
+  return n;
+}
+
+double PhasePlan::seconds() const {
+  double s = 0;
+  for (auto& a : attempts) s += a.seconds;
+  return s;
+}
+
+namespace {
+
+Configuration toConfiguration(const ob::State* s) {
+  Configuration q{};
+  const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+  for (int i = 0; i < kDof; ++i) q[static_cast<size_t>(i)] = v[i];
+  return q;
+}
+
+void fromConfiguration(const Configuration& q, ob::State* s) {
+  double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+  for (int i = 0; i < kDof; ++i) v[i] = q[static_cast<size_t>(i)];
+}
+
+// OMPL's validity checker over our validator; counts the checks.
+class PuppetValidityChecker : public ob::StateValidityChecker {
+ public:
+  PuppetValidityChecker(const ob::SpaceInformationPtr& si, const ConfigurationValidator& validator)
+      : ob::StateValidityChecker(si), validator_(validator) {}
+  bool isValid(const ob::State* state) const override {
+    ++checks;
+    return validator_.valid(toConfiguration(state));
+  }
+  mutable long checks = 0;
+
+ private:
+  const ConfigurationValidator& validator_;
+};
+
+// The state space: pelvis on the screen, every angle inside its joint's limits (no wrapping).
+std::shared_ptr<ob::RealVectorStateSpace> makeSpace(const ConfigurationValidator& validator, double step) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(kDof);
+  ob::RealVectorBounds bounds(kDof);
+  bounds.setLow(0, 0);
+  bounds.setHigh(0, validator.screen().x());
+  bounds.setLow(1, 0);
+  bounds.setHigh(1, validator.screen().y());
+  for (auto& joint : validator.world().kinematics().puppet().joints) {
+    auto i = static_cast<unsigned>(configIndexOfJoint(joint.id));
+    bounds.setLow(i, joint.minAngle);
+    bounds.setHigh(i, joint.maxAngle);
+  }
+  space->setBounds(bounds);
+  space->setup();
+  // Motions are checked every step / 5 of configuration-space distance.
+  space->setLongestValidSegmentFraction(step / 5.0 / space->getMaximumExtent());
+  return space;
+}
+
+// Path of a plain RRTConnect solution, with swing states read off the shoulders' direction.
+std::vector<Waypoint> plainWaypoints(const og::PathGeometric& path, const SwingPattern& pattern) {
+  std::vector<Waypoint> out;
+  for (size_t i = 0; i < path.getStateCount(); ++i) out.push_back({toConfiguration(path.getState(i)), {}});
+  for (size_t i = 0; i < out.size(); ++i)
+    for (auto& g : pattern.groups()) {
+      auto lead = static_cast<size_t>(g.dims[0]);
+      size_t j = i + 1 < out.size() ? i + 1 : i;
+      size_t k = i + 1 < out.size() ? i : (i > 0 ? i - 1 : i);
+      out[i].swingForward.push_back(out[j].q[lead] >= out[k].q[lead]);
+    }
+  return out;
+}
+
+}  // namespace
+
+PhasePlan planPhase(const PhaseRequest& request) {
+  prepareOmpl();
+  PhasePlan plan;
+  const ConfigurationValidator& validator = *request.validator;
+  if (!validator.valid(request.start)) {
+    plan.outcome = PhaseOutcome::kInvalidStart;
+    return plan;
+  }
+  if (!validator.valid(request.goal)) {
+    plan.outcome = PhaseOutcome::kInvalidGoal;
+    return plan;
+  }
+  const int restarts = std::max(1, request.settings.restarts);
+  const long total = std::max<long>(1, request.settings.iterations);
+  for (int attempt = 0; attempt < restarts; ++attempt) {
+    AttemptRecord record;
+    record.attempt = attempt;
+    record.seed = deriveSeed(request.settings.seed, request.phase, attempt);
+    record.budget = total / restarts + (attempt < total % restarts ? 1 : 0);
+    auto begin = std::chrono::steady_clock::now();
+
+    auto space = makeSpace(validator, request.settings.step);
+    useSeededSampler(space, record.seed);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    auto checker = std::make_shared<PuppetValidityChecker>(si, validator);
+    si->setStateValidityChecker(checker);
+    si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+    si->setup();
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(space), goal(space);
+    fromConfiguration(request.start, start.get());
+    fromConfiguration(request.goal, goal.get());
+    pdef->setStartAndGoalStates(start, goal);
+
+    ob::PlannerStatus status;
+    std::vector<Waypoint> waypoints;
+    if (request.kind == PlannerKind::kBiased) {
+      auto planner = std::make_shared<BiasedRRTConnect>(si, request.pattern, request.settings.step, record.budget);
+      planner->setProblemDefinition(pdef);
+      planner->setup();
+      status = planner->solve(ob::PlannerTerminationCondition([] { return false; }));
+      const BiasedStats& s = planner->stats();
+      record.iterations = s.iterations;
+      record.startTree = s.startTree;
+      record.goalTree = s.goalTree;
+      record.biasTaken = s.biasTaken;
+      record.biasRefused = s.biasRefused;
+      if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+        auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
+        const auto& swing = planner->solutionSwing();
+        for (size_t i = 0; i < path->getStateCount(); ++i) {
+          Waypoint w{toConfiguration(path->getState(i)), {}};
+          for (size_t g = 0; g < request.pattern.groups().size(); ++g) w.swingForward.push_back(swing[i] & (1u << g));
+          waypoints.push_back(std::move(w));
+        }
+      }
+    } else {
+      auto planner = std::make_shared<og::RRTConnect>(si);
+      planner->setRange(request.settings.step);
+      planner->setProblemDefinition(pdef);
+      planner->setup();
+      long checksOfTermination = 0;
+      const long budget = record.budget;
+      // RRTConnect asks the condition once per iteration of its loop: count those.
+      status = planner->solve(ob::PlannerTerminationCondition([&] { return ++checksOfTermination > budget; }));
+      record.iterations = std::min(checksOfTermination, budget);
+      ob::PlannerData data(si);
+      planner->getPlannerData(data);
+      for (unsigned i = 0; i < data.numVertices(); ++i)
+        (data.getVertex(i).getTag() == 1 ? record.startTree : record.goalTree) += 1;
+      if (status == ob::PlannerStatus::EXACT_SOLUTION)
+        waypoints = plainWaypoints(*pdef->getSolutionPath()->as<og::PathGeometric>(), request.pattern);
+    }
+    record.collisionChecks = checker->checks;
+    record.solved = status == ob::PlannerStatus::EXACT_SOLUTION;  // an approximate path does not count
+    record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    plan.attempts.push_back(record);
+    if (record.solved) {
+      plan.outcome = PhaseOutcome::kSolved;
+      plan.waypoints = std::move(waypoints);
+      return plan;
+    }
+  }
+  plan.outcome = PhaseOutcome::kUnsolved;
+  return plan;
+}
+
+double configurationPathLength(const std::vector<Waypoint>& path) {
+  double length = 0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    double s = 0;
+    for (int k = 0; k < kDof; ++k) {
+      double d = path[i].q[static_cast<size_t>(k)] - path[i - 1].q[static_cast<size_t>(k)];
+      s += d * d;
+    }
+    length += std::sqrt(s);
+  }
+  return length;
+}
+
+double pelvisPathLength(const std::vector<Waypoint>& path) {
+  double length = 0;
+  for (size_t i = 1; i < path.size(); ++i)
+    length += std::hypot(path[i].q[0] - path[i - 1].q[0], path[i].q[1] - path[i - 1].q[1]);
+  return length;
+}
+
+}  // namespace sp

@@ -1,0 +1,169 @@
+#include "stages/primary/primary_stage.h"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "pipeline/hash.h"
+#include "pipeline/unit_cache.h"
+#include "stages/parse/parse_stage.h"
+#include "stages/primary/keyframe_poses.h"
+#include "stages/primary/phase_file.h"
+
+namespace sp {
+
+using json = nlohmann::json;
+
+std::string phaseFilePath(int actorIndex, const std::string& actorName, int phase) {
+  char name[32];
+  std::snprintf(name, sizeof name, "phase-%02d.json", phase);
+  return std::string("primary/") + (actorIndex == 0 ? "" : actorName + "-") + name;
+}
+
+namespace {
+
+constexpr const char* kPlanIndex = "primary/plan.json";
+
+// Hash of everything one phase's plan depends on.
+std::string phaseKey(const json& scene, const std::string& layer, size_t actor, size_t phase,
+                     const std::string& planner, const Configuration& start, const Configuration& goal) {
+  json obstacles = json::array();
+  for (auto& o : scene["objects"])
+    if (o["layer"] == layer) obstacles.push_back(o);
+  const json& a = scene["actors"][actor];
+  KeyHasher h;
+  h.add("code", kPrimaryCodeVersion)
+      .add("planner", planner)
+      .add("settings", scene["planner"].dump())
+      .add("pattern", scene["pattern"].dump())
+      .add("from", a["keyframes"][phase].dump())
+      .add("to", a["keyframes"][phase + 1].dump())
+      .add("start", json(start).dump())
+      .add("goal", json(goal).dump())
+      .add("puppet", a["puppet"].dump())
+      .add("obstacles", obstacles.dump())
+      .add("screen", scene["screen"]["size"].dump())
+      .add("phase", std::to_string(phase));
+  return h.hex();
+}
+
+std::string unsolvedMessage(const Scene& scene, const Actor& actor, size_t phase, const PhasePlan& plan) {
+  const AttemptRecord& last = plan.attempts.back();
+  std::ostringstream m;
+  const KeyFrame& to = actor.keyframes[phase + 1];
+  m << (to.where.empty() ? scene.file : to.where) << ": error: phase " << phase + 1 << " of actor '" << actor.name
+    << "' (key frame " << phase + 1 << " at t = " << actor.keyframes[phase].time << " s to key frame " << phase + 2
+    << " at t = " << to.time << " s) was not solved within " << scene.planner.iterations << " iterations over "
+    << plan.attempts.size() << " attempt" << (plan.attempts.size() == 1 ? "" : "s") << " (last attempt: start tree "
+    << last.startTree << " nodes, goal tree " << last.goalTree << " nodes); hint: raise planner.iterations in the "
+    << "scene, or add a key frame between these two";
+  return m.str();
+}
+
+class PrimaryStage : public Stage {
+ public:
+  std::string name() const override { return "primary"; }
+  std::string codeVersion() const override { return kPrimaryCodeVersion; }
+  std::vector<std::string> dependsOn() const override { return {"parse"}; }
+
+  StatusOr<KeyParts> keyParts(StageContext& ctx) override {
+    auto text = ctx.fs.readFile(ctx.outPath(kSceneJson));
+    if (!text.isOk()) return text.status();
+    return KeyParts{{"scene.json", sha256Hex(*text)}, {"--planner", ctx.options.planner}};
+  }
+
+  std::vector<std::string> outputs(StageContext& ctx) override {
+    std::vector<std::string> files{kPlanIndex};
+    auto scene = loadParsedScene(ctx);
+    if (!scene.isOk()) return files;
+    for (size_t a = 0; a < scene->actors.size(); ++a)
+      for (size_t k = 0; k + 1 < scene->actors[a].keyframes.size(); ++k)
+        files.push_back(phaseFilePath(static_cast<int>(a), scene->actors[a].name, static_cast<int>(k)));
+    return files;
+  }
+
+  Status run(StageContext& ctx) override {
+    auto scene = loadParsedScene(ctx);
+    if (!scene.isOk()) return scene.status();
+    auto kind = plannerKindFromName(ctx.options.planner);
+    if (!kind) return Status::usage("unknown planner '" + ctx.options.planner + "' (biased or plain)");
+    const json sceneJson = sceneJsonValue(*scene);
+    const SwingPattern pattern = SwingPattern::fromScene(scene->pattern);
+    std::vector<std::string> groupNames;
+    for (auto& g : scene->pattern.groups) groupNames.push_back(g.name);
+    SP_RETURN_IF_ERROR(ctx.fs.makeDirs(ctx.outPath("primary")));
+    UnitCache cache(ctx.fs, ctx.outDir, "primary");
+    json index = {{"format", "shadowplay-primary/1"}, {"planner", ctx.options.planner}, {"actors", json::array()}};
+    json timings = json::object();
+    std::set<std::string> keep{"plan.json", "timings.json"};
+
+    for (size_t a = 0; a < scene->actors.size(); ++a) {
+      const Actor& actor = scene->actors[a];
+      CollisionWorld world(*scene, actor.layer, actor.puppet);
+      ConfigurationValidator validator(world, scene->screen.size);
+      auto poses = resolveKeyFrames(actor);
+      SP_RETURN_IF_ERROR(checkKeyFrames(actor, poses, validator, scene->file));
+      json phases = json::array();
+      const size_t count = poses.size() - 1;
+      ctx.progress.start("primary " + actor.name, static_cast<long>(count));
+      for (size_t k = 0; k < count; ++k) {
+        ctx.progress.update(static_cast<long>(k));
+        const std::string file = phaseFilePath(static_cast<int>(a), actor.name, static_cast<int>(k));
+        const std::string unit = file.substr(std::string("primary/").size());
+        keep.insert(unit);
+        phases.push_back({{"file", file}, {"t0", actor.keyframes[k].time}, {"t1", actor.keyframes[k + 1].time}});
+        const std::string key = phaseKey(sceneJson, actor.layer, a, k, ctx.options.planner, poses[k], poses[k + 1]);
+        const std::string label = "phase " + std::to_string(k + 1) + " of " + std::to_string(count);
+        if (cache.fresh(unit, key, file)) {
+          ctx.notes.push_back(actor.name + " " + label + " reused");
+          continue;
+        }
+        PhaseRequest request;
+        request.validator = &validator;
+        request.pattern = pattern;
+        request.settings = scene->planner;
+        request.kind = *kind;
+        request.start = poses[k];
+        request.goal = poses[k + 1];
+        request.phase = static_cast<int>(k);
+        PhasePlan plan = planPhase(request);
+        if (plan.outcome != PhaseOutcome::kSolved) {
+          if (plan.outcome == PhaseOutcome::kUnsolved)
+            return Status::failed(unsolvedMessage(*scene, actor, k, plan));
+          return Status::internal("primary: key frame pose became invalid after checking");
+        }
+        PhaseInfo info{actor.name, static_cast<int>(k), static_cast<int>(k), static_cast<int>(k + 1),
+                       actor.keyframes[k].time, actor.keyframes[k + 1].time, ctx.options.planner, groupNames};
+        SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(file), phaseFileJson(info, plan)));
+        SP_RETURN_IF_ERROR(cache.record(unit, key, file));
+        long taken = 0, refused = 0;
+        for (auto& at : plan.attempts) taken += at.biasTaken, refused += at.biasRefused;
+        std::ostringstream note;
+        note << actor.name << " " << label << " planned (" << ctx.options.planner << "): " << plan.waypoints.size()
+             << " waypoints, " << plan.iterations() << " iterations, " << plan.attempts.size() << " attempt(s), "
+             << plan.collisionChecks() << " collision checks, Q_new' taken " << taken << " / refused " << refused
+             << ", " << plan.seconds() << " s";
+        ctx.notes.push_back(note.str());
+        timings[file] = plan.seconds();
+      }
+      ctx.progress.update(static_cast<long>(count));
+      ctx.progress.finish();
+      index["actors"].push_back({{"name", actor.name}, {"phases", phases}});
+    }
+    // Phase files of key frames that no longer exist would mislead later stages.
+    for (auto& name : ctx.fs.listDir(ctx.outPath("primary")))
+      if (!keep.count(name)) SP_RETURN_IF_ERROR(ctx.fs.removeFile(ctx.outPath("primary/" + name)));
+    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kPlanIndex), index.dump(1) + "\n"));
+    // Timings are not an output (they differ run to run) and never feed a key.
+    if (!timings.empty())
+      SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath("primary/timings.json"), timings.dump(1) + "\n"));
+    return Status::ok();
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Stage> makePrimaryStage() { return std::make_unique<PrimaryStage>(); }
+
+}  // namespace sp

@@ -1,0 +1,18 @@
+// The primary stage: plans each actor's motion phase by phase (key frame to key frame) and
+// writes primary/phase-NN.json per phase; phases are cached one by one.
+#pragma once
+
+#include <memory>
+
+#include "pipeline/stage.h"
+
+namespace sp {
+
+inline constexpr const char* kPrimaryCodeVersion = "primary-1";
+
+std::unique_ptr<Stage> makePrimaryStage();
+
+// Relative path of a phase file ("primary/phase-00.json"; later actors get a name prefix).
+std::string phaseFilePath(int actorIndex, const std::string& actorName, int phase);
+
+}  // namespace sp

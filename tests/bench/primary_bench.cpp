@@ -1,0 +1,89 @@
+// Benchmark: the biased planner vs OMPL's RRTConnect on the bridge and boiler scenes, 20 seeds
+// each (or --seeds N). Prints success rate, median and max planning time, collision checks and
+// path length. Run: ./build-primary/primary_bench [--seeds N]   (from the repository root)
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "stages/parse/scene_parser.h"
+#include "stages/primary/keyframe_poses.h"
+#include "stages/primary/phase_planner.h"
+
+using namespace sp;
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double maxOf(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int seeds = 20;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], "--seeds") == 0) seeds = std::atoi(argv[i + 1]);
+  std::printf("%-7s %-7s %8s %10s %10s %12s %12s %12s\n", "scene", "planner", "success", "median ms", "max ms",
+              "med checks", "med cs-len", "med pelvis m");
+  for (const char* name : {"bridge", "boiler"}) {
+    RealFileSystem fs;
+    ParseDeps deps;
+    std::string file = std::string("scenes/") + name + ".yaml";
+    auto scene = parseSceneFile(fs, file, deps);
+    if (!scene.isOk()) {
+      std::fprintf(stderr, "%s\n", scene.status().message().c_str());
+      return 1;
+    }
+    const Actor& actor = scene->actors[0];
+    CollisionWorld world(*scene, actor.layer, actor.puppet);
+    ConfigurationValidator validator(world, scene->screen.size);
+    auto poses = resolveKeyFrames(actor);
+    for (PlannerKind kind : {PlannerKind::kBiased, PlannerKind::kPlain}) {
+      std::vector<double> ms, checks, length, pelvis;
+      int solved = 0;
+      for (int seed = 0; seed < seeds; ++seed) {
+        auto t0 = std::chrono::steady_clock::now();
+        bool ok = true;
+        double c = 0, len = 0, pel = 0;
+        for (size_t k = 0; k + 1 < poses.size() && ok; ++k) {
+          PhaseRequest r;
+          r.validator = &validator;
+          r.pattern = SwingPattern::fromScene(scene->pattern);
+          r.settings = scene->planner;
+          r.settings.seed = scene->planner.seed + static_cast<unsigned>(seed);
+          r.kind = kind;
+          r.start = poses[k];
+          r.goal = poses[k + 1];
+          r.phase = static_cast<int>(k);
+          PhasePlan plan = planPhase(r);
+          ok = plan.outcome == PhaseOutcome::kSolved;
+          c += static_cast<double>(plan.collisionChecks());
+          len += configurationPathLength(plan.waypoints);
+          pel += pelvisPathLength(plan.waypoints);
+        }
+        double elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        ms.push_back(elapsed);
+        checks.push_back(c);
+        if (ok) {
+          ++solved;
+          length.push_back(len);
+          pelvis.push_back(pel);
+        }
+      }
+      std::printf("%-7s %-7s %5d/%-3d %10.1f %10.1f %12.0f %12.2f %12.2f\n", name, plannerKindName(kind).c_str(),
+                  solved, seeds, median(ms), maxOf(ms), median(checks), median(length), median(pelvis));
+    }
+  }
+  std::printf("(time: wall clock per scene plan incl. restarts; checks: validity checks; cs-len: configuration-space\n"
+              " path length; pelvis m: pelvis track length; medians over seeds, lengths over solved seeds)\n");
+  return 0;
+}

@@ -1,0 +1,110 @@
+// The paper's Figure 5: a free-flying 3-DOF robot (x, y, theta) whose theta should swing back and
+// forth. The biased EXTEND makes theta follow the swing where it is free and give way where a
+// low passage blocks it.
+#include <gtest/gtest.h>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "stages/primary/biased_rrt_connect.h"
+#include "stages/primary/periodicity.h"
+#include "stages/primary/seeded_sampler.h"
+
+namespace sp {
+namespace {
+
+namespace ob = ompl::base;
+
+constexpr double kSwing = 0.5;      // theta swings in [-0.5, 0.5]
+constexpr double kBlocked = 0.12;   // inside the passage |theta| must stay below this
+
+// Valid everywhere, except that theta is limited inside x in [1.5, 2.5] when `blocked`.
+bool robotValid(const ob::State* s, bool blocked) {
+  const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+  return !(blocked && v[0] >= 1.5 && v[0] <= 2.5 && std::fabs(v[2]) > kBlocked);
+}
+
+struct RobotRun {
+  std::vector<std::array<double, 3>> path;
+  BiasedStats stats;
+  bool solved = false;
+};
+
+RobotRun planRobot(bool blocked, std::uint32_t seed) {
+  prepareOmpl();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  ob::RealVectorBounds bounds(3);
+  bounds.setLow(0, 0); bounds.setHigh(0, 4);
+  bounds.setLow(1, 0); bounds.setHigh(1, 1);
+  bounds.setLow(2, -1); bounds.setHigh(2, 1);
+  space->setBounds(bounds);
+  useSeededSampler(space, seed);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([blocked](const ob::State* s) { return robotValid(s, blocked); });
+  si->setStateValidityCheckingResolution(0.002);
+  si->setup();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(space), goal(space);
+  start[0] = 0.2; start[1] = 0.5; start[2] = 0;
+  goal[0] = 3.8; goal[1] = 0.5; goal[2] = 0;
+  pdef->setStartAndGoalStates(start, goal);
+  SwingPattern pattern({{{2}, {{-kSwing, kSwing}}, true}}, 0.8);
+  auto planner = std::make_shared<BiasedRRTConnect>(si, pattern, 0.05, 20000);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  RobotRun run;
+  run.solved = planner->solve(ob::PlannerTerminationCondition([] { return false; })) ==
+               ob::PlannerStatus::EXACT_SOLUTION;
+  run.stats = planner->stats();
+  if (!run.solved) return run;
+  auto* path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+  for (size_t i = 0; i < path->getStateCount(); ++i) {
+    const double* v = path->getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
+    run.path.push_back({v[0], v[1], v[2]});
+  }
+  return run;
+}
+
+JointTrack thetaTrack(const RobotRun& run, double xFrom, double xTo) {
+  JointTrack t;
+  for (size_t i = 0; i < run.path.size(); ++i) {
+    const auto& p = run.path[i];
+    if (p[0] < xFrom || p[0] > xTo) continue;
+    double step = t.s.empty() ? 0 : std::hypot(p[0] - run.path[i - 1][0], p[1] - run.path[i - 1][1]);
+    t.s.push_back(t.s.empty() ? 0 : t.s.back() + step);
+    t.value.push_back(p[2]);
+  }
+  return t;
+}
+
+TEST(Figure5Robot, ThetaFollowsTheSwingWhenFree) {
+  for (std::uint32_t seed : {1u, 2u, 3u}) {
+    RobotRun run = planRobot(false, seed);
+    ASSERT_TRUE(run.solved) << "seed " << seed;
+    EXPECT_GT(run.stats.biasTaken, 0);
+    EXPECT_EQ(run.stats.biasRefused, 0) << "nothing blocks the swing";
+    Periodicity p = measurePeriodicity(thetaTrack(run, 0, 4));
+    EXPECT_TRUE(p.periodic()) << "seed " << seed << ": share " << p.powerShare << " cycles " << p.dominantCycles;
+    EXPECT_GT(p.amplitude, 0.8 * kSwing);
+    EXPECT_GE(p.cyclesPerMetre * 3.6, 3.0) << "at least three full swings over the walk";
+  }
+}
+
+TEST(Figure5Robot, ThetaGivesWayWhenBlockedAndResumesAfter) {
+  for (std::uint32_t seed : {1u, 2u, 3u}) {
+    RobotRun run = planRobot(true, seed);
+    ASSERT_TRUE(run.solved) << "seed " << seed;
+    EXPECT_GT(run.stats.biasRefused, 0) << "the swing must be refused in the passage";
+    double inside = 0;
+    for (auto& p : run.path)
+      if (p[0] > 1.6 && p[0] < 2.4) inside = std::max(inside, std::fabs(p[2]));
+    EXPECT_LE(inside, kBlocked + 1e-9);
+    Periodicity after = measurePeriodicity(thetaTrack(run, 2.6, 4));
+    EXPECT_GT(after.amplitude, 0.6 * kSwing) << "seed " << seed << ": the swing resumes after the passage";
+  }
+}
+
+}  // namespace
+}  // namespace sp

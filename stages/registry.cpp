@@ -7,13 +7,13 @@ namespace sp {
 
 const std::vector<std::string>& pipelineStageNames() {
   static const std::vector<std::string> names{"parse", "primary", "secondary", "legs",
+                                              "render", "encode", "report"};
   return names;
 }
 
 Status registerStages(StageEngine& engine) {
   SP_RETURN_IF_ERROR(engine.add(makeParseStage()));
   SP_RETURN_IF_ERROR(engine.add(makePrimaryStage()));
-  SP_RETURN_IF_ERROR(engine.add(makeRenderStage()));
   return Status::ok();
 }
 

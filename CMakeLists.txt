@@ -14,6 +14,12 @@ if(SHADOWPLAY_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+option(SHADOWPLAY_FUZZ "Build the libFuzzer target parse_fuzzer (needs clang)" OFF)
+if(SHADOWPLAY_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -77,3 +83,9 @@ add_executable(make_puppet_assets tools/make_puppet_assets.cpp)
 target_link_libraries(make_puppet_assets PRIVATE sp_stages)
 
 add_subdirectory(tests)
+
+if(SHADOWPLAY_FUZZ)
+  add_executable(parse_fuzzer tests/fuzz/parse_fuzzer.cpp)
+  target_link_libraries(parse_fuzzer PRIVATE sp_stages)
+  target_link_options(parse_fuzzer PRIVATE -fsanitize=fuzzer)
+endif()

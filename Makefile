@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 SCENE ?= scenes/bridge.yaml
 CMAKE_FLAGS ?=
 
-.PHONY: all setup configure compile test clean
+.PHONY: all setup configure compile test test-sanitize fuzz clean
 all: compile
 	./$(BUILD)/shadowplay build $(SCENE)
 
@@ -21,5 +21,22 @@ compile: configure
 test: compile
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer.
+test-sanitize: setup
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADOWPLAY_SANITIZE=ON $(CMAKE_FLAGS) > /dev/null
+	@cmake --build build-asan -j $(JOBS)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
+
+# Fuzz the scene and puppet parsers with libFuzzer for FUZZ_SECONDS (clang, ASan, UBSan).
+FUZZ_SECONDS ?= 60
+fuzz: setup
+	@cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DSHADOWPLAY_FUZZ=ON \
+	  -DSHADOWPLAY_STAGES="" > /dev/null
+	@cmake --build build-fuzz -j $(JOBS) --target parse_fuzzer
+	mkdir -p build-fuzz/corpus && cp -n tests/fuzz/corpus/* build-fuzz/corpus/
+	SHADOWPLAY_SOURCE_DIR=$(CURDIR) build-fuzz/parse_fuzzer -max_total_time=$(FUZZ_SECONDS) -max_len=16384 \
+	  -print_final_stats=1 build-fuzz/corpus
+
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) build-asan build-fuzz out

@@ -1,5 +1,6 @@
 // shadowplay: the command line. Only this file prints and picks exit codes.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -249,6 +250,9 @@ int main(int argc, char** argv) {
   }
 
   installInterruptHandlers();
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, reported like a full disk,
+  // instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   Status result;
   if (*build) {
     for (auto& scene : scenes) {

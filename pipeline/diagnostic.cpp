@@ -10,6 +10,21 @@ std::string SourceLocation::str() const {
   return file + ":" + std::to_string(line) + ":" + std::to_string(column > 0 ? column : 1);
 }
 
+SourceLocation parseLocation(const std::string& where) {
+  SourceLocation loc{where, 0, 0};
+  auto last = where.find_last_of(':');
+  if (last == std::string::npos) return loc;
+  auto middle = where.find_last_of(':', last - 1);
+  if (middle == std::string::npos) return loc;
+  try {
+    int line = std::stoi(where.substr(middle + 1, last - middle - 1));
+    int column = std::stoi(where.substr(last + 1));
+    return {where.substr(0, middle), line, column};
+  } catch (const std::exception&) {
+    return loc;
+  }
+}
+
 std::string formatDiagnostic(const SourceLocation& where, const std::string& message,
                              std::string_view sourceText) {
   std::string out = where.str() + ": error: " + message;

@@ -17,6 +17,9 @@ struct SourceLocation {
   std::string str() const;
 };
 
+// Reads "file:line:col" (as SourceLocation::str writes it); a bare "file" gives line 0.
+SourceLocation parseLocation(const std::string& where);
+
 // The full message: location, "error: ", text, then the source line and a caret under the column.
 std::string formatDiagnostic(const SourceLocation& where, const std::string& message,
                              std::string_view sourceText);

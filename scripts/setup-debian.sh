@@ -4,10 +4,10 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libompl-dev libfcl-dev libosmesa6-dev libegl-dev libgles-dev
+  libeigen3-dev libompl-dev libfcl-dev libosmesa6-dev libegl-dev libgles-dev libgl-dev
   libopencv-dev libopencv-contrib-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libssl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libgtest-dev googletest libbenchmark-dev ffmpeg
+  libgtest-dev googletest libbenchmark-dev ffmpeg clang libclang-rt-14-dev python3
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "pipeline/hash.h"
 #include "stages/parse/asset_check.h"
@@ -14,6 +15,12 @@ namespace sp {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
+
+std::string formatDegrees(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 const char* const kPaperJointNames[] = {"",          "pelvis",       "torso",
                                         "upper arm", "forearm",      "upper arm",
@@ -65,7 +72,7 @@ Status parseJoint(const YAML::Node& node, const YamlSource& src, const std::stri
   SP_RETURN_IF_ERROR(map.vec2("limits", limits, Range{-180, 180, "deg"}));
   if (limits[0] >= limits[1])
     return src.error(map.node("limits"), map.pathOf("limits") + " must be [min, max] with min < max; got [" +
-                                             std::to_string(limits[0]) + ", " + std::to_string(limits[1]) + "]");
+                                             formatDegrees(limits[0]) + ", " + formatDegrees(limits[1]) + "]");
   joint.minAngle = limits[0] * kDegToRad;
   joint.maxAngle = limits[1] * kDegToRad;
   double rest = 0;

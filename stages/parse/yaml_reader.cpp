@@ -44,7 +44,69 @@ Status YamlSource::error(const YAML::Node& node, const std::string& message) con
   return Status::badInput(formatDiagnostic(locate(node), message, text));
 }
 
+namespace {
+
+// yaml-cpp recurses once per nesting level and has no limit, so very deep input would
+// overflow the stack: refuse it first. Also refuse tabs in indentation, which YAML forbids
+// and yaml-cpp reports only as an unclosed map.
+Status precheck(const YamlSource& source) {
+  constexpr int kMaxDepth = 64;
+  int line = 1, column = 0, depth = 0;
+  bool atLineStart = true, inComment = false;
+  char quote = 0;
+  for (char c : source.text) {
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      atLineStart = true;
+      inComment = false;
+      continue;
+    }
+    if (atLineStart && c == '\t') {
+      SourceLocation where{source.file, line, column};
+      return Status::badInput(formatDiagnostic(where, "a tab in the indentation; YAML indents with spaces only",
+                                               source.text));
+    }
+    if (c != ' ') atLineStart = false;
+    if (inComment) continue;
+    if (quote) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '#') inComment = true;
+    else if (c == '"' || c == '\'') quote = c;
+    else if (c == '[' || c == '{') ++depth;
+    else if ((c == ']' || c == '}') && depth > 0) --depth;
+    if (depth > kMaxDepth) {
+      SourceLocation where{source.file, line, column};
+      return Status::badInput(formatDiagnostic(where, "nesting deeper than 64 levels", source.text));
+    }
+  }
+  // Block nesting: each level needs at least one more column of indentation or one more
+  // "- " at the start of a line.
+  line = 1;
+  size_t start = 0;
+  while (start <= source.text.size()) {
+    size_t end = source.text.find('\n', start);
+    if (end == std::string::npos) end = source.text.size();
+    size_t i = start;
+    while (i < end && (source.text[i] == ' ' || (source.text[i] == '-' && i + 1 < end && source.text[i + 1] == ' ')))
+      ++i;
+    if (i - start > static_cast<size_t>(2 * kMaxDepth)) {
+      SourceLocation where{source.file, line, static_cast<int>(i - start + 1)};
+      return Status::badInput(formatDiagnostic(where, "nesting deeper than 64 levels", source.text));
+    }
+    start = end + 1;
+    ++line;
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
 StatusOr<YAML::Node> YamlSource::load() const {
+  SP_RETURN_IF_ERROR(precheck(*this));
   try {
     YAML::Node root = YAML::Load(text);
     return root;

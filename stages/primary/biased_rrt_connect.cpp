@@ -82,14 +82,20 @@ BiasedRRTConnect::Grow BiasedRRTConnect::extend(Tree& tree, Motion* near, const 
     SwingState swing = near->swing;
     pattern_.follow(valuesOf(near->state), valuesOf(scratchBiased_), swing);
     si_->enforceBounds(scratchBiased_);
-    if (si_->checkMotion(near->state, scratchBiased_)) {
+    const long before = checks();
+    const bool ok = si_->checkMotion(near->state, scratchBiased_);
+    (ok ? stats_.checksBiasTaken : stats_.checksBiasRefused) += checks() - before;
+    if (ok) {
       ++stats_.biasTaken;
       added = addMotion(tree, scratchBiased_, near, swing);
       return reached && si_->distance(scratchBiased_, target) < 1e-12 ? Grow::kReached : Grow::kAdvanced;
     }
     ++stats_.biasRefused;
   }
-  if (!si_->checkMotion(near->state, scratchNew_)) return Grow::kTrapped;
+  const long before = checks();
+  const bool ok = si_->checkMotion(near->state, scratchNew_);
+  if (!inConnect_) stats_.checksExtendNew += checks() - before;
+  if (!ok) return Grow::kTrapped;
   added = addMotion(tree, scratchNew_, near, pattern_.empty() ? near->swing : pattern_.turned(valuesOf(scratchNew_), near->swing));
   return reached ? Grow::kReached : Grow::kAdvanced;
 }
@@ -156,7 +162,11 @@ ob::PlannerStatus BiasedRRTConnect::solve(const ob::PlannerTerminationCondition&
       Motion* near = b->nearest(probe);
       probe->state = random;
       Motion* reachedBy = nullptr;
+      const long connectBefore = checks();
+      const BiasedStats saved = stats_;
+      inConnect_ = true;
       for (;;) {
+        ++stats_.connectSteps;
         bool biasNow = bodyDistance(near->state, added->state) > range_;
         Motion* step = nullptr;
         Grow g = extend(b, near, added->state, biasNow, step);
@@ -167,6 +177,10 @@ ob::PlannerStatus BiasedRRTConnect::solve(const ob::PlannerTerminationCondition&
           break;
         }
       }
+      inConnect_ = false;
+      stats_.checksConnect += checks() - connectBefore;
+      stats_.checksBiasTaken = saved.checksBiasTaken;
+      stats_.checksBiasRefused = saved.checksBiasRefused;
       if (reachedBy) {
         Motion* startSide = startTurn ? added : reachedBy;
         Motion* goalSide = startTurn ? reachedBy : added;

@@ -6,6 +6,7 @@
 // the body's position.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -23,6 +24,12 @@ struct BiasedStats {
   size_t goalTree = 0;      // nodes in the tree rooted at the goal
   long biasTaken = 0;       // Q_new' kept
   long biasRefused = 0;     // Q_new' invalid, Q_new kept instead
+  // Where the validity checks went (only counted when a check counter is set).
+  long checksBiasTaken = 0;    // checking Q_new' and the motion to it, kept
+  long checksBiasRefused = 0;  // checking Q_new' and the motion to it, refused
+  long checksExtendNew = 0;    // checking Q_new (EXTEND, no bias or after a refusal)
+  long checksConnect = 0;      // every check made by CONNECT steps
+  long connectSteps = 0;       // CONNECT steps
 };
 
 class BiasedRRTConnect : public ompl::base::Planner {
@@ -37,6 +44,8 @@ class BiasedRRTConnect : public ompl::base::Planner {
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
   const BiasedStats& stats() const { return stats_; }
+  // Reads the validity checker's running count (for the check breakdown in the stats).
+  void setCheckCounter(std::function<long()> counter) { checkCounter_ = std::move(counter); }
   // Swing state of each state of the last solution path, in path order (time forward).
   const std::vector<SwingState>& solutionSwing() const { return solutionSwing_; }
 
@@ -67,6 +76,9 @@ class BiasedRRTConnect : public ompl::base::Planner {
   ompl::base::State* scratchNew_ = nullptr;
   ompl::base::State* scratchBiased_ = nullptr;
   BiasedStats stats_;
+  std::function<long()> checkCounter_;
+  bool inConnect_ = false;
+  long checks() const { return checkCounter_ ? checkCounter_() : 0; }
   std::vector<SwingState> solutionSwing_;
   std::pair<Motion*, Motion*> connection_{nullptr, nullptr};
 };

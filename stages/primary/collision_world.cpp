@@ -89,31 +89,45 @@ void CollisionWorld::addObstacle(const std::string& name, const std::vector<Poly
   obstacles_.push_back(std::move(obstacle));
 }
 
-std::optional<Contact> CollisionWorld::firstContact(const Configuration& q) const {
+std::pair<int, int> CollisionWorld::firstTouch(const Configuration& q) const {
   auto frames = kinematics_.jointFrames(q);
   const auto& joints = kinematics_.puppet().joints;
   for (size_t j = 0; j < joints.size(); ++j) {
+    const auto& outline = joints[j].part.outline;
+    if (outline.empty()) continue;
     const Frame2& frame = frames[static_cast<size_t>(joints[j].id - 1)];
-    std::vector<Eigen::Vector2d> world;
-    for (auto& p : joints[j].part.outline) world.push_back(frame * p);
-    if (world.empty()) continue;
-    Box2 partBox = boundsOf(world);
+    Box2 partBox;
+    partBox.min = partBox.max = frame * outline[0];
+    for (auto& p : outline) {
+      Eigen::Vector2d w = frame * p;
+      partBox.min = partBox.min.cwiseMin(w);
+      partBox.max = partBox.max.cwiseMax(w);
+    }
     fcl::Transform3d tf = planarTransform(frame);
-    for (auto& obstacle : obstacles_) {
+    for (size_t o = 0; o < obstacles_.size(); ++o) {
+      const Obstacle& obstacle = obstacles_[o];
       if (!partBox.overlaps(obstacle.box)) continue;
       for (auto& piece : parts_[j]) {
         Box2 pieceBox = boundsOf({frame * piece.triangle[0], frame * piece.triangle[1], frame * piece.triangle[2]});
         if (!pieceBox.overlaps(obstacle.box)) continue;
         for (auto& other : obstacle.pieces) {
           if (!pieceBox.overlaps(other.box)) continue;
-          if (piecesTouch(piece, tf, other))
-            return Contact{joints[j].id, joints[j].part.name.empty() ? joints[j].name : joints[j].part.name,
-                           obstacle.name};
+          if (piecesTouch(piece, tf, other)) return {static_cast<int>(j), static_cast<int>(o)};
         }
       }
     }
   }
-  return std::nullopt;
+  return {-1, -1};
+}
+
+bool CollisionWorld::touches(const Configuration& q) const { return firstTouch(q).first >= 0; }
+
+std::optional<Contact> CollisionWorld::firstContact(const Configuration& q) const {
+  auto [j, o] = firstTouch(q);
+  if (j < 0) return std::nullopt;
+  const Joint& joint = kinematics_.puppet().joints[static_cast<size_t>(j)];
+  return Contact{joint.id, joint.part.name.empty() ? joint.name : joint.part.name,
+                 obstacles_[static_cast<size_t>(o)].name};
 }
 
 std::optional<std::string> CollisionWorld::polygonContact(const Polygon& worldPolygon) const {

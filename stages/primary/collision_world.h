@@ -59,6 +59,8 @@ class CollisionWorld {
 
   // The first contact of any part at q with any obstacle, or nothing when q is free.
   std::optional<Contact> firstContact(const Configuration& q) const;
+  // True when any part at q touches an obstacle (firstContact without building its names).
+  bool touches(const Configuration& q) const;
   // True when a world-space polygon touches an obstacle (used for tests and probes).
   std::optional<std::string> polygonContact(const Polygon& worldPolygon) const;
 
@@ -67,6 +69,8 @@ class CollisionWorld {
 
  private:
   void addObstacle(const std::string& name, const std::vector<Polygon>& outlines);
+  // Index of the first part (in joint order) touching an obstacle and that obstacle, or -1.
+  std::pair<int, int> firstTouch(const Configuration& q) const;
 
   Kinematics kinematics_;
   std::vector<Obstacle> obstacles_;

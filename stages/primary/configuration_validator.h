@@ -14,7 +14,7 @@ class ConfigurationValidator {
       : world_(world), screen_(std::move(screenSize)) {}
 
   // True when q is valid.
-  bool valid(const Configuration& q) const { return explain(q).empty(); }
+  bool valid(const Configuration& q) const;
   // Empty when q is valid, else why not ("part 'skirt' touches 'boiler'", ...).
   std::string explain(const Configuration& q) const;
 

@@ -37,7 +37,9 @@ StatusOr<std::shared_ptr<Setup>> loadSetup(FileSystem& fs, const std::string& sc
   setup->world = std::make_unique<CollisionWorld>(setup->scene, actor.layer, actor.puppet);
   setup->validator = std::make_unique<ConfigurationValidator>(*setup->world, setup->scene.screen.size);
   setup->poses = resolveKeyFrames(actor);
-  SP_RETURN_IF_ERROR(checkKeyFrames(actor, setup->poses, *setup->validator, sceneFile));
+  auto sceneText = fs.readFile(sceneFile);
+  SP_RETURN_IF_ERROR(
+      checkKeyFrames(actor, setup->poses, *setup->validator, sceneFile, sceneText.isOk() ? *sceneText : ""));
   return setup;
 }
 

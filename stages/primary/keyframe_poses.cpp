@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "pipeline/diagnostic.h"
+
 namespace sp {
 
 std::vector<Configuration> resolveKeyFrames(const Actor& actor) {
@@ -18,16 +20,18 @@ std::vector<Configuration> resolveKeyFrames(const Actor& actor) {
 }
 
 Status checkKeyFrames(const Actor& actor, const std::vector<Configuration>& poses,
-                      const ConfigurationValidator& validator, const std::string& sceneFile) {
+                      const ConfigurationValidator& validator, const std::string& sceneFile,
+                      const std::string& sceneText) {
   for (size_t i = 0; i < poses.size(); ++i) {
     std::string why = validator.explain(poses[i]);
     if (why.empty()) continue;
     const KeyFrame& k = actor.keyframes[i];
     std::ostringstream m;
-    m << (k.where.empty() ? sceneFile : k.where) << ": error: key frame " << i + 1 << " of actor '" << actor.name
-      << "' (t = " << k.time << " s, x = " << poses[i][0] << ", y = " << poses[i][1] << ") is not a valid pose: "
-      << why << "; move it (for example raise y) or turn the joints clear";
-    return Status::badInput(m.str());
+    m << "key frame " << i + 1 << " of actor '" << actor.name << "' (t = " << k.time << " s, x = " << poses[i][0]
+      << ", y = " << poses[i][1] << ") is not a valid pose: " << why
+      << "; move it (for example raise y) or turn the joints clear";
+    SourceLocation where = k.where.empty() ? SourceLocation{sceneFile, 0, 0} : parseLocation(k.where);
+    return Status::badInput(formatDiagnostic(where, m.str(), sceneText));
   }
   return Status::ok();
 }

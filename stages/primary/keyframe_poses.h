@@ -13,8 +13,10 @@ namespace sp {
 std::vector<Configuration> resolveKeyFrames(const Actor& actor);
 
 // Error (bad input) naming the first key frame whose pose is invalid, its time, what it
-// touches and where it was written; ok when all are valid.
+// touches and where it was written (with the line and a caret from `sceneText`); ok when all
+// are valid.
 Status checkKeyFrames(const Actor& actor, const std::vector<Configuration>& poses,
-                      const ConfigurationValidator& validator, const std::string& sceneFile);
+                      const ConfigurationValidator& validator, const std::string& sceneFile,
+                      const std::string& sceneText);
 
 }  // namespace sp

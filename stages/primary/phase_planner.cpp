@@ -1,6 +1,7 @@
 #include "stages/primary/phase_planner.h"
 
 #include <chrono>
+#include <array>
 #include <cmath>
 
 #include <ompl/base/PlannerData.h>
@@ -74,9 +75,99 @@ class PuppetValidityChecker : public ob::StateValidityChecker {
   const ConfigurationValidator& validator_;
 };
 
+// How far any point of the puppet can move along a straight motion in configuration space: the
+// pelvis's travel plus, per joint on a part's chain, the joint's turn times the longest reach
+// from that joint to any point of the part (pivot offsets down the chain plus the part's own
+// radius); the maximum over the parts. A bound, not an estimate: linear interpolation of the
+// angles moves no point of the part faster than this.
+class WorkspaceReach {
+ public:
+  explicit WorkspaceReach(const Puppet& puppet) {
+    for (auto& joint : puppet.joints) {
+      double radius = 0;
+      for (auto& p : joint.part.outline) radius = std::max(radius, p.norm());
+      Chain chain;
+      double offset = 0;  // from the current ancestor's pivot down to this part's pivot
+      for (const Joint* k = &joint;;) {
+        chain.push_back({configIndexOfJoint(k->id), offset + radius});
+        if (k->parent == 0) break;
+        offset += k->pivot.norm();
+        k = &puppet.joint(k->parent);
+      }
+      chains_.push_back(std::move(chain));
+    }
+  }
+  double bound(const double* a, const double* b) const {
+    const double body = std::hypot(a[0] - b[0], a[1] - b[1]);
+    double worst = 0;
+    for (auto& chain : chains_) {
+      double sweep = 0;
+      for (auto& [dim, reach] : chain) sweep += reach * std::abs(a[dim] - b[dim]);
+      worst = std::max(worst, sweep);
+    }
+    return body + worst;
+  }
+  // Per configuration dim: 1 for the pelvis's x and y, else the joint's longest reach, m.
+  std::array<double, kDof> weights() const {
+    std::array<double, kDof> w{};
+    w[0] = w[1] = 1;
+    for (auto& chain : chains_)
+      for (auto& [dim, reach] : chain) w[static_cast<size_t>(dim)] = std::max(w[static_cast<size_t>(dim)], reach);
+    return w;
+  }
+
+ private:
+  using Chain = std::vector<std::pair<int, double>>;  // (configuration dim, reach in m)
+  std::vector<Chain> chains_;
+};
+
+// The puppet's configuration space, with motions validated at a workspace resolution: a motion
+// is checked at enough states that no point of the puppet moves more than `resolution` metres
+// between two checked states (the same rule whichever joints move, so a swing of the long arms
+// is not checked more finely than a walk, nor a turn of the pelvis more coarsely).
+class PuppetSpace : public ob::RealVectorStateSpace {
+ public:
+  PuppetSpace(const Puppet& puppet, double resolution)
+      : ob::RealVectorStateSpace(kDof), reach_(puppet), resolution_(resolution), weights_(reach_.weights()) {}
+  // Weighted Euclidean distance: an angle counts by the reach it swings (its joint's longest
+  // lever), the pelvis's x, y in metres, so the 12 dims are in one unit and the arms' and legs'
+  // wide angle ranges do not dominate nearest neighbours and the EXTEND step. Used by both
+  // planners (nearest neighbours, step, goal test).
+  double distance(const ob::State* s1, const ob::State* s2) const override {
+    const double* a = s1->as<StateType>()->values;
+    const double* b = s2->as<StateType>()->values;
+    double sum = 0;
+    for (size_t i = 0; i < kDof; ++i) {
+      double d = weights_[i] * (a[i] - b[i]);
+      sum += d * d;
+    }
+    return std::sqrt(sum);
+  }
+  double getMaximumExtent() const override {
+    double sum = 0;
+    for (size_t i = 0; i < kDof; ++i) {
+      double d = weights_[i] * (bounds_.high[i] - bounds_.low[i]);
+      sum += d * d;
+    }
+    return std::sqrt(sum);
+  }
+  unsigned int validSegmentCount(const ob::State* s1, const ob::State* s2) const override {
+    const double* a = s1->as<StateType>()->values;
+    const double* b = s2->as<StateType>()->values;
+    const double n = std::ceil(reach_.bound(a, b) / resolution_);
+    return longestValidSegmentCountFactor_ * static_cast<unsigned>(std::max(1.0, n));
+  }
+
+ private:
+  WorkspaceReach reach_;
+  double resolution_;
+  std::array<double, kDof> weights_;
+};
+
 // The state space: pelvis on the screen, every angle inside its joint's limits (no wrapping).
 std::shared_ptr<ob::RealVectorStateSpace> makeSpace(const ConfigurationValidator& validator, double step) {
-  auto space = std::make_shared<ob::RealVectorStateSpace>(kDof);
+  // Motions are checked every step / 5 of workspace travel (step is the pelvis's EXTEND step).
+  auto space = std::make_shared<PuppetSpace>(validator.world().kinematics().puppet(), step / 5.0);
   ob::RealVectorBounds bounds(kDof);
   bounds.setLow(0, 0);
   bounds.setHigh(0, validator.screen().x());
@@ -89,8 +180,6 @@ std::shared_ptr<ob::RealVectorStateSpace> makeSpace(const ConfigurationValidator
   }
   space->setBounds(bounds);
   space->setup();
-  // Motions are checked every step / 5 of configuration-space distance.
-  space->setLongestValidSegmentFraction(step / 5.0 / space->getMaximumExtent());
   return space;
 }
 
@@ -148,6 +237,7 @@ PhasePlan planPhase(const PhaseRequest& request) {
     std::vector<Waypoint> waypoints;
     if (request.kind == PlannerKind::kBiased) {
       auto planner = std::make_shared<BiasedRRTConnect>(si, request.pattern, request.settings.step, record.budget);
+      planner->setCheckCounter([c = checker.get()] { return c->checks; });
       planner->setProblemDefinition(pdef);
       planner->setup();
       status = planner->solve(ob::PlannerTerminationCondition([] { return false; }));
@@ -157,6 +247,10 @@ PhasePlan planPhase(const PhaseRequest& request) {
       record.goalTree = s.goalTree;
       record.biasTaken = s.biasTaken;
       record.biasRefused = s.biasRefused;
+      record.checksBiasTaken = s.checksBiasTaken;
+      record.checksBiasRefused = s.checksBiasRefused;
+      record.checksExtendNew = s.checksExtendNew;
+      record.checksConnect = s.checksConnect;
       if (status == ob::PlannerStatus::EXACT_SOLUTION) {
         auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
         const auto& swing = planner->solutionSwing();

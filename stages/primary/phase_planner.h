@@ -37,6 +37,8 @@ struct AttemptRecord {
   size_t startTree = 0, goalTree = 0;
   long collisionChecks = 0;
   long biasTaken = 0, biasRefused = 0;
+  // Biased planner: where the checks went (Q_new' kept / refused, Q_new in EXTEND, CONNECT).
+  long checksBiasTaken = 0, checksBiasRefused = 0, checksExtendNew = 0, checksConnect = 0;
   bool solved = false;
   double seconds = 0;  // wall time; never written to a hashed output
 };

@@ -103,7 +103,8 @@ class PrimaryStage : public Stage {
       CollisionWorld world(*scene, actor.layer, actor.puppet);
       ConfigurationValidator validator(world, scene->screen.size);
       auto poses = resolveKeyFrames(actor);
-      SP_RETURN_IF_ERROR(checkKeyFrames(actor, poses, validator, scene->file));
+      auto sceneText = ctx.fs.readFile(scene->file);
+      SP_RETURN_IF_ERROR(checkKeyFrames(actor, poses, validator, scene->file, sceneText.isOk() ? *sceneText : ""));
       json phases = json::array();
       const size_t count = poses.size() - 1;
       ctx.progress.start("primary " + actor.name, static_cast<long>(count));

@@ -8,7 +8,7 @@
 
 namespace sp {
 
-inline constexpr const char* kPrimaryCodeVersion = "primary-1";
+inline constexpr const char* kPrimaryCodeVersion = "primary-2";
 
 std::unique_ptr<Stage> makePrimaryStage();
 

@@ -25,10 +25,14 @@ for scene in tests/bad-input/*.yaml; do
 expected
   '$want'"
   fi
-  # The offending line and a caret follow the message.
-  printf '%s\n' "$stderr" | sed -n 3p | grep -q '^ *\^$' && check ok || check no "$scene: no caret line under the message"
+  # A located message is followed by the offending line and a caret.
+  if [[ "$first" =~ \.yaml:[0-9]+:[0-9]+: ]]; then
+    printf '%s\n' "$stderr" | sed -n 3p | grep -q '^ *\^$' && check ok || check no "$scene: no caret line under the message"
+  fi
   stem=$(basename "$scene" .yaml)
-  [ ! -e "$out/$stem/scene.json" ] && check ok || check no "$scene: a failed parse left $out/$stem/scene.json"
+  if ! grep -q '^# parses: yes' "$scene"; then
+    [ ! -e "$out/$stem/scene.json" ] && check ok || check no "$scene: a failed parse left $out/$stem/scene.json"
+  fi
 done
 
 # Usage errors exit 2.
@@ -46,6 +50,20 @@ sed -i 's/  fps: 25/  fps: -3/' "$out/good.yaml"
 "$bin" build "$out/good.yaml" --out "$out" --until parse >/dev/null 2>&1; code=$?
 after=$(sha256sum "$out/good/scene.json" "$out/good/.stamps/parse.json")
 [ $code = 1 ] && [ "$before" = "$after" ] && check ok || check no "bad edit: exit $code, outputs changed: $before vs $after"
+
+# An output folder that cannot be made.
+msg=$("$bin" build scenes/bridge.yaml --out /etc/hostname/out 2>&1); code=$?
+[ $code = 1 ] && [[ "$msg" == "cannot create folder '/etc/hostname/out/bridge': Not a directory" ]] && check ok ||
+  check no "unwritable --out: exit $code, '$msg'"
+
+# A full disk (a file-size limit): the write fails cleanly and the earlier outputs stay.
+before=$(sha256sum "$out/good/scene.json")
+echo "# one more comment" >> "$out/good.yaml"
+sed -i 's/  fps: -3/  fps: 25/' "$out/good.yaml"
+msg=$(ulimit -f 1; "$bin" build "$out/good.yaml" --out "$out" --until parse 2>&1); code=$?
+after=$(sha256sum "$out/good/scene.json")
+[ $code = 1 ] && [[ "$msg" == *"cannot write '$out/good/scene.json': File too large"* ]] && [ "$before" = "$after" ] &&
+  ! ls "$out/good/"*.tmp.* >/dev/null 2>&1 && check ok || check no "full disk: exit $code, '$msg'"
 
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

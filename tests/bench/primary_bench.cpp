@@ -30,8 +30,11 @@ double maxOf(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_el
 
 int main(int argc, char** argv) {
   int seeds = 20;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], "--seeds") == 0) seeds = std::atoi(argv[i + 1]);
+  bool breakdown = false;
+  for (int i = 1; i < argc; ++i) {
+    if (i + 1 < argc && std::strcmp(argv[i], "--seeds") == 0) seeds = std::atoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--breakdown") == 0) breakdown = true;
+  }
   std::printf("%-7s %-7s %8s %10s %10s %12s %12s %12s\n", "scene", "planner", "success", "median ms", "max ms",
               "med checks", "med cs-len", "med pelvis m");
   for (const char* name : {"bridge", "boiler"}) {
@@ -50,6 +53,8 @@ int main(int argc, char** argv) {
     for (PlannerKind kind : {PlannerKind::kBiased, PlannerKind::kPlain}) {
       std::vector<double> ms, checks, length, pelvis;
       int solved = 0;
+      double sumTaken = 0, sumRefused = 0, sumNew = 0, sumConnect = 0, sumAll = 0, sumAttempts = 0, sumRuns = 0;
+      double sumIter = 0, sumBiasTaken = 0, sumBiasRefused = 0;
       for (int seed = 0; seed < seeds; ++seed) {
         auto t0 = std::chrono::steady_clock::now();
         bool ok = true;
@@ -66,6 +71,20 @@ int main(int argc, char** argv) {
           r.phase = static_cast<int>(k);
           PhasePlan plan = planPhase(r);
           ok = plan.outcome == PhaseOutcome::kSolved;
+          for (auto& a : plan.attempts) {
+            sumTaken += a.checksBiasTaken, sumRefused += a.checksBiasRefused, sumNew += a.checksExtendNew;
+            sumConnect += a.checksConnect, sumAll += a.collisionChecks, sumIter += a.iterations;
+            sumBiasTaken += a.biasTaken, sumBiasRefused += a.biasRefused;
+          }
+          sumAttempts += plan.attempts.size();
+          if (breakdown) {
+            std::fprintf(stderr, "    %s %s seed %d phase %zu:", name, plannerKindName(kind).c_str(), seed, k);
+            for (auto& a : plan.attempts)
+              std::fprintf(stderr, " [%s it %ld checks %ld trees %zu/%zu]", a.solved ? "ok" : "FAIL", a.iterations,
+                           a.collisionChecks, a.startTree, a.goalTree);
+            std::fprintf(stderr, "\n");
+          }
+          sumRuns += 1;
           c += static_cast<double>(plan.collisionChecks());
           len += configurationPathLength(plan.waypoints);
           pel += pelvisPathLength(plan.waypoints);
@@ -81,6 +100,12 @@ int main(int argc, char** argv) {
       }
       std::printf("%-7s %-7s %5d/%-3d %10.1f %10.1f %12.0f %12.2f %12.2f\n", name, plannerKindName(kind).c_str(),
                   solved, seeds, median(ms), maxOf(ms), median(checks), median(length), median(pelvis));
+      if (breakdown)
+        std::fprintf(stderr,
+                     "  %s %s: checks total %.0f = Q_new' kept %.0f + Q_new' refused %.0f + Q_new %.0f + CONNECT %.0f;"
+                     " iterations %.0f, attempts/phase %.2f, Q_new' kept %.0f refused %.0f\n",
+                     name, plannerKindName(kind).c_str(), sumAll, sumTaken, sumRefused, sumNew, sumConnect, sumIter,
+                     sumAttempts / sumRuns, sumBiasTaken, sumBiasRefused);
     }
   }
   std::printf("(time: wall clock per scene plan incl. restarts; checks: validity checks; cs-len: configuration-space\n"

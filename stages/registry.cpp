@@ -1,6 +1,7 @@
 #include "stages/registry.h"
 
 #include "stages/parse/parse_stage.h"
+#include "stages/render/render_stage.h"
 #include "stages/primary/primary_stage.h"
 
 namespace sp {
@@ -14,6 +15,7 @@ const std::vector<std::string>& pipelineStageNames() {
 Status registerStages(StageEngine& engine) {
   SP_RETURN_IF_ERROR(engine.add(makeParseStage()));
   SP_RETURN_IF_ERROR(engine.add(makePrimaryStage()));
+  SP_RETURN_IF_ERROR(engine.add(makeRenderStage()));
   return Status::ok();
 }
 

@@ -1,0 +1,61 @@
+#include "stages/render/pose_source.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pipeline/kinematics.h"
+
+namespace sp {
+
+namespace {
+
+// Key frames with every entry filled: free entries carry the previous key frame's value.
+std::vector<Configuration> completedKeyFrames(const Actor& actor) {
+  std::vector<Configuration> filled;
+  Configuration previous = restConfiguration(actor.puppet, 0, 0);
+  for (const KeyFrame& key : actor.keyframes) {
+    Configuration q = previous;
+    for (int i = 0; i < kDof; ++i)
+      if (key.q[i]) q[i] = *key.q[i];
+    filled.push_back(q);
+    previous = q;
+  }
+  return filled;
+}
+
+// The actor's configuration at time t: linear between the surrounding key frames.
+Configuration poseAt(const Actor& actor, const std::vector<Configuration>& keys, double t) {
+  if (keys.empty()) return restConfiguration(actor.puppet, 0, 0);
+  if (t <= actor.keyframes.front().time) return keys.front();
+  for (size_t k = 1; k < keys.size(); ++k) {
+    double t0 = actor.keyframes[k - 1].time, t1 = actor.keyframes[k].time;
+    if (t > t1) continue;
+    double s = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
+    Configuration q;
+    for (int i = 0; i < kDof; ++i) q[i] = keys[k - 1][i] + s * (keys[k][i] - keys[k - 1][i]);
+    return q;
+  }
+  return keys.back();
+}
+
+}  // namespace
+
+std::vector<FramePoses> poseSource(const Scene& scene) {
+  double duration = 0;
+  for (const Actor& actor : scene.actors)
+    if (!actor.keyframes.empty()) duration = std::max(duration, actor.keyframes.back().time);
+  double fps = scene.screen.fps > 0 ? scene.screen.fps : 25;
+  long count = static_cast<long>(std::floor(duration * fps + 1e-9)) + 1;
+
+  std::vector<std::vector<Configuration>> keys;
+  for (const Actor& actor : scene.actors) keys.push_back(completedKeyFrames(actor));
+  std::vector<FramePoses> frames(static_cast<size_t>(count));
+  for (long i = 0; i < count; ++i) {
+    FramePoses& frame = frames[static_cast<size_t>(i)];
+    frame.time = static_cast<double>(i) / fps;
+    for (size_t a = 0; a < scene.actors.size(); ++a) frame.actors.push_back(poseAt(scene.actors[a], keys[a], frame.time));
+  }
+  return frames;
+}
+
+}  // namespace sp

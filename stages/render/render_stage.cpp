@@ -1,0 +1,156 @@
+#include "stages/render/render_stage.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "pipeline/hash.h"
+#include "pipeline/unit_cache.h"
+#include "stages/parse/parse_stage.h"
+#include "stages/render/frame_pool.h"
+
+namespace sp {
+
+namespace {
+
+constexpr const char* kCodeVersion = "render-1";
+
+class RenderStage : public Stage {
+ public:
+  std::string name() const override { return "render"; }
+  std::string codeVersion() const override { return kCodeVersion; }
+  std::vector<std::string> dependsOn() const override { return {"parse"}; }
+
+  StatusOr<KeyParts> keyParts(StageContext& ctx) override {
+    auto sceneText = ctx.fs.readFile(ctx.outPath(kSceneJson));
+    if (!sceneText.isOk()) return sceneText.status();
+    std::string dir = shaderDirectory(ctx.fs);
+    auto shaders = loadShaderSources(ctx.fs, dir);
+    if (!shaders.isOk()) return shaders.status();
+    KeyParts parts{{"scene.json", *sceneText}};
+    for (auto& [file, text] : *shaders) parts["shader " + file] = text;
+    return parts;
+  }
+
+  std::vector<std::string> outputs(StageContext& ctx) override {
+    std::vector<std::string> files{kFramesIndexJson};
+    auto index = ctx.fs.readFile(ctx.outPath(kFramesIndexJson));
+    if (!index.isOk()) return files;
+    auto j = nlohmann::json::parse(*index, nullptr, false);
+    if (j.is_discarded() || !j.contains("files")) return files;
+    for (auto& f : j["files"]) files.push_back(f.get<std::string>());
+    return files;
+  }
+
+  Status run(StageContext& ctx) override {
+    auto scene = loadParsedScene(ctx);
+    if (!scene.isOk()) return scene.status();
+    std::string dir = shaderDirectory(ctx.fs);
+    auto assets = loadRenderAssets(ctx.fs, *scene, dir);
+    if (!assets.isOk()) return assets.status();
+    std::vector<FramePoses> frames = poseSource(*scene);
+    std::string look = renderLookKey(*scene, *assets);
+
+    SP_RETURN_IF_ERROR(ctx.fs.makeDirs(ctx.outPath("frames")));
+    UnitCache cache(ctx.fs, ctx.outDir, "render");
+    std::vector<long> todo;
+    std::vector<std::string> keys(frames.size());
+    for (size_t i = 0; i < frames.size(); ++i) {
+      long index = static_cast<long>(i);
+      keys[i] = frameKey(look, index, frames[i]);
+      if (!cache.fresh(framePath(index), keys[i], framePath(index))) todo.push_back(index);
+    }
+    // Frames past the end of a film that got shorter.
+    for (const std::string& name : ctx.fs.listDir(ctx.outPath("frames"))) {
+      long number = std::atol(name.c_str());
+      if (number > static_cast<long>(frames.size()) || number <= 0)
+        SP_RETURN_IF_ERROR(ctx.fs.removeFile(ctx.outPath("frames/" + name)));
+    }
+
+    // Called from several writer threads: each frame has its own file and its own record.
+    FrameSink sink = [&](long index, const std::string& png) -> Status {
+      std::string path = framePath(index);
+      SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(path), png));
+      return cache.record(path, keys[static_cast<size_t>(index)], path);
+    };
+    FramePoolOptions options;
+    options.jobs = ctx.options.jobs;
+    options.backend = ctx.options.gl;
+    options.pngCompression = scene->render.pngCompression;
+    FramePoolTimings timings;
+    ctx.progress.start("render", static_cast<long>(todo.size()));
+    Status rendered = renderFramePool(*scene, *assets, frames, todo, options, sink, &ctx.progress, &timings);
+    ctx.progress.finish();
+    SP_RETURN_IF_ERROR(rendered);
+
+    nlohmann::json index;
+    index["fps"] = scene->screen.fps;
+    index["width"] = scene->screen.width;
+    index["height"] = scene->screen.height;
+    index["count"] = frames.size();
+    nlohmann::json files = nlohmann::json::array();
+    for (size_t i = 0; i < frames.size(); ++i) files.push_back(framePath(static_cast<long>(i)));
+    index["files"] = files;
+    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kFramesIndexJson), index.dump(1) + "\n"));
+
+    char note[300];
+    double n = std::max<double>(1, static_cast<double>(timings.frames));
+    std::snprintf(note, sizeof note,
+                  "rendered %zu of %zu frames (%zu reused) with %s, -j %d; per frame, thread-summed: GL %.1f ms, "
+                  "read-back %.1f ms, PNG %.1f ms, write %.1f ms",
+                  todo.size(), frames.size(), frames.size() - todo.size(), options.backend.c_str(),
+                  std::max(1, options.jobs), 1e3 * timings.gl / n, 1e3 * timings.readBack / n, 1e3 * timings.encode / n,
+                  1e3 * timings.write / n);
+    ctx.notes.push_back(note);
+    for (const std::string& file : shaderFileNames()) ctx.discoveredInputs.push_back(joinPath(dir, file));
+    return Status::ok();
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Stage> makeRenderStage() { return std::make_unique<RenderStage>(); }
+
+std::string framePath(long index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frames/%05ld.png", index + 1);
+  return name;
+}
+
+std::string renderLookKey(const Scene& scene, const RenderAssets& assets) {
+  nlohmann::json j = sceneJsonValue(scene);
+  // Only what changes the picture: key frames enter through each frame's poses, planning
+  // settings through the motion; file locations do not matter, their contents' hashes do.
+  j.erase("file");
+  j.erase("pattern");
+  j.erase("timing");
+  j.erase("video");
+  j.erase("name");
+  unsigned long long seed = scene.planner.seed;
+  j.erase("planner");
+  j["flicker_seed"] = seed;
+  if (j.contains("actors"))
+    for (auto& actor : j["actors"]) {
+      actor.erase("keyframes");
+      if (actor.contains("puppet")) actor["puppet"].erase("file");
+    }
+  KeyHasher h;
+  h.add("code", kCodeVersion).add("scene", j.dump());
+  for (auto& [file, text] : assets.shaders) h.add(file, text);
+  return h.hex();
+}
+
+std::string frameKey(const std::string& lookKey, long index, const FramePoses& poses) {
+  KeyHasher h;
+  h.add("look", lookKey).add("frame", std::to_string(index));
+  char value[40];
+  for (const Configuration& q : poses.actors)
+    for (double v : q) {
+      std::snprintf(value, sizeof value, "%.17g", v);
+      h.add(value);
+    }
+  return h.hex();
+}
+
+}  // namespace sp

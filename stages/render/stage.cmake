@@ -1,0 +1,41 @@
+# The render stage (issue 6): OpenGL through OSMesa or EGL, shaders from shaders/.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SP_OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(SP_EGL REQUIRED IMPORTED_TARGET egl)
+
+target_sources(sp_stages PRIVATE
+  ${CMAKE_SOURCE_DIR}/stages/render/egl_context.cpp
+  ${CMAKE_SOURCE_DIR}/stages/render/frame_pool.cpp
+  ${CMAKE_SOURCE_DIR}/stages/render/gl_api.cpp
+  ${CMAKE_SOURCE_DIR}/stages/render/gl_context.cpp
+  ${CMAKE_SOURCE_DIR}/stages/render/gl_program.cpp
+  ${CMAKE_SOURCE_DIR}/stages/render/osmesa_context.cpp
+  ${CMAKE_SOURCE_DIR}/stages/render/pose_source.cpp
+  ${CMAKE_SOURCE_DIR}/stages/render/render_assets.cpp
+  ${CMAKE_SOURCE_DIR}/stages/render/render_stage.cpp
+  ${CMAKE_SOURCE_DIR}/stages/render/shadow_optics.cpp
+  ${CMAKE_SOURCE_DIR}/stages/render/shadow_renderer.cpp)
+# GL entry points are loaded through OSMesaGetProcAddress / eglGetProcAddress, so libGL is
+# not linked; the headers come from libgl-dev (GL/glcorearb.h).
+target_link_libraries(sp_stages PUBLIC PkgConfig::SP_OSMESA PkgConfig::SP_EGL assimp::assimp ${OpenCV_LIBS})
+set_source_files_properties(${CMAKE_SOURCE_DIR}/stages/render/render_assets.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SP_RENDER_SHADER_DIR=\"${CMAKE_SOURCE_DIR}/shaders\"")
+
+include(GoogleTest)
+add_executable(render_tests
+  ${CMAKE_SOURCE_DIR}/tests/render/render_test_support.cpp
+  ${CMAKE_SOURCE_DIR}/tests/render/optics_test.cpp
+  ${CMAKE_SOURCE_DIR}/tests/render/shadow_render_test.cpp
+  ${CMAKE_SOURCE_DIR}/tests/render/render_stage_test.cpp)
+target_link_libraries(render_tests PRIVATE sp_stages GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(render_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 120)
+
+add_executable(render_bench ${CMAKE_SOURCE_DIR}/tests/bench/render_bench.cpp)
+target_link_libraries(render_bench PRIVATE sp_stages)
+target_compile_definitions(render_bench PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Writes the sample frames in docs/images/ (run by hand, see docs/rendering.md).
+add_executable(make_docs_images ${CMAKE_SOURCE_DIR}/tests/render/make_docs_images.cpp)
+target_link_libraries(make_docs_images PRIVATE sp_stages)

@@ -1,0 +1,178 @@
+// render_bench: frames per second of the render stage on the bridge scene at 1280x720 and
+// 1920x1080, with the breakdown (GL drawing, read-back, PNG encoding, writing) and the floor
+// (clear + read-back + PNG + write only). Prints figures; asserts nothing.
+//
+//   render_bench [--frames N] [--backend osmesa|egl] [--scene scenes/bridge.yaml]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <thread>
+#include <unistd.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "pipeline/file_system.h"
+#include "stages/parse/scene_parser.h"
+#include "stages/render/frame_pool.h"
+#include "stages/render/gl_context.h"
+#include "stages/render/pose_source.h"
+#include "stages/render/render_assets.h"
+#include "stages/render/shadow_renderer.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+int fail(const sp::Status& s) {
+  std::fprintf(stderr, "render_bench: %s\n", s.message().c_str());
+  return 1;
+}
+
+// Frames spread evenly over the film, so the puppet crosses the whole screen.
+std::vector<long> spreadFrames(size_t total, int count) {
+  std::vector<long> picks;
+  for (int i = 0; i < count; ++i) picks.push_back(static_cast<long>((total - 1) * i / std::max(1, count - 1)));
+  return picks;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frameCount = 60;
+  std::string backend = "osmesa", sceneFile = "scenes/bridge.yaml";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--frames")) frameCount = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--backend")) backend = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--scene")) sceneFile = argv[i + 1];
+  }
+  sp::RealFileSystem fs;
+  sp::ParseDeps deps;
+  auto parsed = sp::parseSceneFile(fs, sceneFile, deps);
+  if (!parsed.isOk()) return fail(parsed.status());
+  std::string tempDir = (std::filesystem::temp_directory_path() / ("render_bench_" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(tempDir);
+
+  auto loadAverage = [] {
+    std::string text = "?";
+    if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+      char buffer[64] = {0};
+      if (std::fgets(buffer, sizeof buffer, f)) text = std::string(buffer, strcspn(buffer, "\n"));
+      std::fclose(f);
+    }
+    return text;
+  };
+  std::printf("render_bench: %s, %d frames per figure (whole stage: %d), backend %s, %u cores, load average %s\n",
+              sceneFile.c_str(), frameCount, 3 * frameCount, backend.c_str(), std::thread::hardware_concurrency(),
+              loadAverage().c_str());
+  const int sizes[][2] = {{1280, 720}, {1920, 1080}};
+  for (auto& size : sizes) {
+    sp::Scene scene = *parsed;
+    scene.screen.width = size[0];
+    scene.screen.height = size[1];
+    auto assets = sp::loadRenderAssets(fs, scene, sp::shaderDirectory(fs));
+    if (!assets.isOk()) return fail(assets.status());
+    std::vector<sp::FramePoses> frames = sp::poseSource(scene);
+    std::vector<long> picks = spreadFrames(frames.size(), frameCount);
+
+    double gl = 0, read = 0, floorSeconds = 0;
+    std::map<int, double> encodeSeconds;
+    std::map<int, size_t> encodeBytes;
+    std::string description;
+    cv::Mat lastImage;
+    {
+      auto context = sp::makeGlContext(backend);
+      if (!context.isOk()) return fail(context.status());
+      description = (*context)->describe();
+      auto renderer = sp::ShadowRenderer::create((*context)->gl(), scene, *assets);
+      if (!renderer.isOk()) return fail(renderer.status());
+      cv::Mat image;
+      for (int w = 0; w < 3; ++w) {  // warm-up: shader compilation, first allocations
+        if (auto s = (*renderer)->draw(picks[0], frames[static_cast<size_t>(picks[0])].actors); !s.isOk()) return fail(s);
+        if (auto s = (*renderer)->readBack(image); !s.isOk()) return fail(s);
+      }
+      std::vector<cv::Mat> samples;
+      for (long f : picks) {
+        auto t0 = Clock::now();
+        if (auto s = (*renderer)->draw(f, frames[static_cast<size_t>(f)].actors); !s.isOk()) return fail(s);
+        auto t1 = Clock::now();
+        if (auto s = (*renderer)->readBack(image); !s.isOk()) return fail(s);
+        gl += std::chrono::duration<double>(t1 - t0).count();
+        read += since(t1);
+        if (samples.size() < 8) samples.push_back(image.clone());
+      }
+      for (int level : {0, 1, 2, 3, 6}) {
+        auto t0 = Clock::now();
+        for (const cv::Mat& m : samples) {
+          auto png = sp::encodeFramePng(m, level);
+          if (!png.isOk()) return fail(png.status());
+          encodeBytes[level] += png->size();
+        }
+        encodeSeconds[level] = since(t0) / samples.size();
+        encodeBytes[level] /= samples.size();
+      }
+      lastImage = samples.back();
+      // The floor: clear, read back, encode at the scene's level, write.
+      auto t0 = Clock::now();
+      for (size_t i = 0; i < picks.size(); ++i) {
+        if (auto s = (*renderer)->drawNothing(); !s.isOk()) return fail(s);
+        if (auto s = (*renderer)->readBack(image); !s.isOk()) return fail(s);
+        auto png = sp::encodeFramePng(image, scene.render.pngCompression);
+        if (!png.isOk()) return fail(png.status());
+        if (auto s = fs.writeFileAtomic(tempDir + "/floor.png", *png); !s.isOk()) return fail(s);
+      }
+      floorSeconds = since(t0) / picks.size();
+    }
+    double n = static_cast<double>(picks.size());
+    std::printf("\n%dx%d  (%s)\n", size[0], size[1], description.c_str());
+    std::printf("  GL draw (all layers, blur, composite) %7.2f ms  -> %6.1f frames/s\n", 1e3 * gl / n, n / gl);
+    std::printf("  read-back                             %7.2f ms\n", 1e3 * read / n);
+    std::printf("  GL + read-back                        %7.2f ms  -> %6.1f frames/s\n", 1e3 * (gl + read) / n, n / (gl + read));
+    if (std::getenv("SP_BENCH_STRATEGIES")) {
+      const char* names[] = {"default", "filtered", "huffman", "rle"};
+      for (int strategy = 0; strategy < 4; ++strategy)
+        for (int level : {1, 3}) {
+          auto t0 = Clock::now();
+          size_t bytes = 0;
+          for (int k = 0; k < 4; ++k) {
+            std::vector<uchar> out;
+            cv::imencode(".png", lastImage, out, {cv::IMWRITE_PNG_COMPRESSION, level, cv::IMWRITE_PNG_STRATEGY, strategy});
+            bytes += out.size();
+          }
+          std::printf("  PNG level %d strategy %-8s %7.2f ms %8zu KB\n", level, names[strategy], 1e3 * since(t0) / 4, bytes / 4 / 1024);
+        }
+    }
+    for (auto& [level, seconds] : encodeSeconds)
+      std::printf("  PNG encode level %d                    %7.2f ms  %8zu KB\n", level, 1e3 * seconds, encodeBytes[level] / 1024);
+    std::printf("  floor (clear+read+PNG %d+write)        %7.2f ms  -> %6.1f frames/s\n", scene.render.pngCompression,
+                1e3 * floorSeconds, 1 / floorSeconds);
+
+    std::vector<long> stagePicks = spreadFrames(frames.size(), 3 * frameCount);
+    for (int jobs : {1, 2, 3}) {
+      sp::FramePoolOptions options;
+      options.jobs = jobs;
+      options.backend = backend;
+      options.pngCompression = scene.render.pngCompression;
+      sp::FrameSink sink = [&](long index, const std::string& png) {
+        return fs.writeFileAtomic(tempDir + "/" + std::to_string(index) + ".png", png);
+      };
+      sp::FramePoolTimings t;
+      auto t0 = Clock::now();
+      if (auto s = sp::renderFramePool(scene, *assets, frames, stagePicks, options, sink, nullptr, &t); !s.isOk()) return fail(s);
+      double wall = since(t0);
+      double m = static_cast<double>(stagePicks.size());
+      std::printf("  whole stage -j %d (render+read+PNG %d+write, overlapped) %6.1f frames/s  "
+                  "[per frame, thread-summed: GL %.1f, read %.1f, PNG %.1f, write %.1f ms; incl. context start]\n",
+                  jobs, options.pngCompression, m / wall, 1e3 * t.gl / m, 1e3 * t.readBack / m, 1e3 * t.encode / m,
+                  1e3 * t.write / m);
+    }
+  }
+  std::printf("\nload average at the end: %s (figures above are only comparable on an idle machine)\n",
+              loadAverage().c_str());
+  std::filesystem::remove_all(tempDir);
+  return 0;
+}

@@ -1,0 +1,195 @@
+// The look, measured on small hand-made scenes: sharpness and dye on the screen, magnification
+// and penumbra behind it, light through carved holes, determinism, and both GL backends.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <unistd.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "stages/render/frame_pool.h"
+#include "stages/render/pose_source.h"
+#include "stages/render/render_assets.h"
+#include "stages/render/shadow_optics.h"
+#include "pipeline/file_system.h"
+#include "tests/render/render_test_support.h"
+
+namespace sp {
+namespace {
+
+using test::linearAt;
+
+// Where a falling edge of a row profile crosses fractions of the way from its light level to
+// its dark level, in px (sub-pixel, by linear interpolation).
+struct EdgeCrossings {
+  double at10 = 0, at50 = 0, at90 = 0;
+};
+
+// Scans row y from x0 towards x1 (light outside, dark inside) in channel c (linear light).
+EdgeCrossings fallingEdge(const cv::Mat& image, int y, int x0, int x1, int c, double light, double dark) {
+  EdgeCrossings e;
+  int step = x1 > x0 ? 1 : -1;
+  auto level = [&](int x) { return (light - linearAt(image, x, y)[c]) / (light - dark); };
+  auto cross = [&](double f) {
+    for (int x = x0; x != x1; x += step) {
+      double a = level(x), b = level(x + step);
+      if (a < f && b >= f) return x + step * (f - a) / (b - a) + 0.5;  // pixel centres at +0.5
+    }
+    return -1.0;
+  };
+  e.at10 = cross(0.1);
+  e.at50 = cross(0.5);
+  e.at90 = cross(0.9);
+  return e;
+}
+
+TEST(ShadowRender, PartOnTheScreenIsSharpAndShowsItsDye) {
+  Scene scene = test::plainScene(400, 200, 0.1);
+  Eigen::Vector3d dye(0.7, 0.25, 0.1);
+  scene.objects.push_back(test::squareObject("front", {0.6, 0.5}, 0.4, dye));
+  std::string error;
+  cv::Mat image = test::renderFrame(scene, "osmesa", &error);
+  ASSERT_FALSE(image.empty()) << error;
+
+  cv::Vec3d background = linearAt(image, 300, 100), inside = linearAt(image, 120, 100);
+  for (int c = 0; c < 3; ++c) {  // BGR against the dye's RGB
+    double expected = dye[2 - c];
+    EXPECT_NEAR(inside[c] / background[c], expected, 0.02 + 0.04 * expected) << "channel " << c;
+  }
+  // The square spans x 0.4..0.8 m = 80..160 px; its right edge rises within about a pixel.
+  EdgeCrossings e = fallingEdge(image, 100, 190, 120, 1, background[1], inside[1]);
+  EXPECT_NEAR(e.at50, 160.0, 1.0);
+  EXPECT_LT(std::abs(e.at90 - e.at10), 1.5) << "10-90 % rise at depth 0 should be sharp";
+}
+
+TEST(ShadowRender, DeeperPartIsMagnifiedAndBlurredByItsPenumbra) {
+  const double depth = 0.3, lanternSize = 0.2333;  // penumbra 0.1 m = 20 px at 200 px/m
+  Scene scene = test::plainScene(400, 200, lanternSize);
+  scene.layers.push_back({"deep", depth});
+  Eigen::Vector2d centre(0.8, 0.5);
+  const double side = 0.3;
+  scene.objects.push_back(test::squareObject("deep", centre, side, {0.1, 0.1, 0.1}));
+  std::string error;
+  cv::Mat image = test::renderFrame(scene, "osmesa", &error);
+  ASSERT_FALSE(image.empty()) << error;
+
+  const double ppm = 200, m = shadowMagnification(scene.lantern, depth);
+  ASSERT_NEAR(m, 1 / 0.7, 1e-9);
+  Eigen::Vector2d shadowCentre = screenFromLayer(scene.lantern, depth, centre);
+  double left = (shadowCentre.x() - side * m / 2) * ppm, right = (shadowCentre.x() + side * m / 2) * ppm;
+  int inner = static_cast<int>(shadowCentre.x() * ppm), y = 100;
+  double light = linearAt(image, 5, y)[1], dark = linearAt(image, inner, y)[1];
+  EdgeCrossings l = fallingEdge(image, y, 2, inner, 1, light, dark);
+  EdgeCrossings r = fallingEdge(image, y, 395, inner, 1, light, dark);
+  EXPECT_NEAR(l.at50, left, 1.5) << "left edge of the magnified shadow";
+  EXPECT_NEAR(r.at50, right, 1.5) << "right edge of the magnified shadow";
+  EXPECT_NEAR(r.at50 - l.at50, side * m * ppm, 1.5) << "width = side * D / (D - d)";
+
+  // The penumbra: width w = size * d / (D - d); modelled as a Gaussian of sigma w / 4, whose
+  // 10-90 % rise is 2.563 sigma and whose 2-98 % rise is about w.
+  double widthPx = penumbraWidth(scene.lantern, depth) * ppm;
+  ASSERT_NEAR(widthPx, 20.0, 0.1);
+  double expectedRise = 2.563 * widthPx / 4;
+  EXPECT_NEAR(l.at90 - l.at10, expectedRise, 1.5);
+  EXPECT_NEAR(r.at10 - r.at90, expectedRise, 1.5);
+  std::printf("penumbra %.1f px: measured 10-90 %% rise %.2f / %.2f px, expected %.2f px\n", widthPx,
+              l.at90 - l.at10, r.at10 - r.at90, expectedRise);
+}
+
+TEST(ShadowRender, DeeperLayersAreDimmerAndLessSaturated) {
+  Scene scene = test::plainScene(400, 200, 0.05);
+  scene.layers.push_back({"deep", 0.4});
+  Eigen::Vector3d dye(0.8, 0.2, 0.1);
+  scene.objects.push_back(test::squareObject("front", {0.4, 0.5}, 0.3, dye));
+  scene.objects.push_back(test::squareObject("deep", {1.45, 0.5}, 0.2, dye));
+  cv::Mat image = test::renderFrame(scene, "osmesa");
+  ASSERT_FALSE(image.empty());
+  cv::Vec3d front = linearAt(image, 80, 100);
+  Eigen::Vector2d deepCentre = screenFromLayer(scene.lantern, 0.4, {1.45, 0.5});
+  cv::Vec3d deep = linearAt(image, static_cast<int>(deepCentre.x() * 200), 100);
+  auto saturation = [](cv::Vec3d c) { return (c[2] - c[0]) / (c[2] + 1e-9); };  // red vs blue
+  EXPECT_LT(saturation(deep), saturation(front) - 0.1);
+  EXPECT_LT(deep[2], front[2]) << "the red light through the deep piece is dimmer";
+}
+
+TEST(ShadowRender, LightPassesThroughACarvedHole) {
+  // A hide texture (dyed, alpha 0.8) with a square carved hole in the middle.
+  std::string dir = (std::filesystem::temp_directory_path() / ("render_hole_" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(dir);
+  cv::Mat hide(64, 64, CV_8UC4, cv::Scalar(60, 40, 170, 205));
+  hide(cv::Rect(20, 20, 24, 24)).setTo(cv::Scalar(0, 0, 0, 0));
+  std::string path = dir + "/hide.png";
+  ASSERT_TRUE(cv::imwrite(path, hide));
+
+  Scene scene = test::plainScene(400, 200, 0.1);
+  SceneObject piece = test::squareObject("front", {0.625, 0.625}, 0.25, {1, 1, 1});  // one texture tile
+  piece.texture = path;
+  scene.objects.push_back(piece);
+  cv::Mat image = test::renderFrame(scene, "osmesa");
+  std::filesystem::remove_all(dir);
+  ASSERT_FALSE(image.empty());
+
+  cv::Vec3d background = linearAt(image, 300, 40);
+  cv::Vec3d hole = linearAt(image, 125, 200 - 125);   // world (0.625, 0.625)
+  cv::Vec3d leather = linearAt(image, 105, 200 - 105);  // world (0.525, 0.525): dyed hide
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(hole[c] / background[c], 1.0, 0.03) << "channel " << c;
+  EXPECT_LT(leather[0] / background[0], 0.2) << "blue is held back by the red dye";
+  EXPECT_GT(leather[2], 3 * leather[0]) << "the hide glows red";
+}
+
+TEST(ShadowRender, SameFrameTwiceGivesTheSameBytes) {
+  Scene scene = test::smallBridge(320, 180, 1.0);
+  ASSERT_FALSE(scene.actors.empty());
+  cv::Mat a = test::renderFrame(scene, "osmesa", nullptr, 12), b = test::renderFrame(scene, "osmesa", nullptr, 12);
+  ASSERT_FALSE(a.empty());
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+}
+
+TEST(ShadowRender, PoolGivesTheSameBytesWithOneOrEightJobs) {
+  Scene scene = test::smallBridge(320, 180, 0.5);
+  RealFileSystem fs;
+  auto assets = loadRenderAssets(fs, scene, shaderDirectory(fs));
+  ASSERT_TRUE(assets.isOk()) << assets.status().message();
+  auto frames = poseSource(scene);
+  std::vector<long> todo;
+  for (size_t i = 0; i < frames.size(); ++i) todo.push_back(static_cast<long>(i));
+  auto run = [&](int jobs) {
+    std::map<long, std::string> out;
+    std::mutex mutex;
+    FramePoolOptions options;
+    options.jobs = jobs;
+    FrameSink sink = [&](long index, const std::string& png) {
+      std::lock_guard<std::mutex> lock(mutex);
+      out[index] = png;
+      return Status::ok();
+    };
+    Status s = renderFramePool(scene, *assets, frames, todo, options, sink, nullptr, nullptr);
+    EXPECT_TRUE(s.isOk()) << s.message();
+    return out;
+  };
+  auto one = run(1), eight = run(8);  // 8 jobs: two GL contexts, eight writers
+  ASSERT_EQ(one.size(), frames.size());
+  EXPECT_EQ(one, eight);
+}
+
+TEST(ShadowRender, OsMesaAndEglAgree) {
+  Scene scene = test::smallBridge(320, 180, 1.0);
+  std::string error;
+  cv::Mat viaEgl = test::renderFrame(scene, "egl", &error, 10);
+  if (viaEgl.empty()) GTEST_SKIP() << "EGL cannot start here: " << error;
+  cv::Mat viaOsMesa = test::renderFrame(scene, "osmesa", &error, 10);
+  ASSERT_FALSE(viaOsMesa.empty()) << error;
+  cv::Mat diff;
+  cv::absdiff(viaEgl, viaOsMesa, diff);
+  double worst = cv::norm(diff, cv::NORM_INF), mean = cv::mean(diff)[0];
+  std::printf("osmesa vs egl: largest difference %.0f, mean %.4f (8-bit levels)\n", worst, mean);
+  EXPECT_LE(worst, 2.0);
+  EXPECT_LE(mean, 0.1);
+}
+
+}  // namespace
+}  // namespace sp

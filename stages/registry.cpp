@@ -1,8 +1,11 @@
 #include "stages/registry.h"
 
+#include "stages/encode/encode_stage.h"
+#include "stages/legs/legs_stage.h"
 #include "stages/parse/parse_stage.h"
 #include "stages/render/render_stage.h"
 #include "stages/primary/primary_stage.h"
+#include "stages/secondary/secondary_stage.h"
 
 namespace sp {
 
@@ -15,7 +18,10 @@ const std::vector<std::string>& pipelineStageNames() {
 Status registerStages(StageEngine& engine) {
   SP_RETURN_IF_ERROR(engine.add(makeParseStage()));
   SP_RETURN_IF_ERROR(engine.add(makePrimaryStage()));
+  SP_RETURN_IF_ERROR(engine.add(makeSecondaryStage()));
+  SP_RETURN_IF_ERROR(engine.add(makeLegsStage()));
   SP_RETURN_IF_ERROR(engine.add(makeRenderStage()));
+  SP_RETURN_IF_ERROR(engine.add(makeEncodeStage()));
   return Status::ok();
 }
 

@@ -1,5 +1,7 @@
 #include "stages/primary/phase_planner.h"
 
+#include "pipeline/interrupt.h"
+
 #include <chrono>
 #include <array>
 #include <cmath>
@@ -240,7 +242,7 @@ PhasePlan planPhase(const PhaseRequest& request) {
       planner->setCheckCounter([c = checker.get()] { return c->checks; });
       planner->setProblemDefinition(pdef);
       planner->setup();
-      status = planner->solve(ob::PlannerTerminationCondition([] { return false; }));
+      status = planner->solve(ob::PlannerTerminationCondition([] { return interruptRequested(); }));
       const BiasedStats& s = planner->stats();
       record.iterations = s.iterations;
       record.startTree = s.startTree;
@@ -268,7 +270,8 @@ PhasePlan planPhase(const PhaseRequest& request) {
       long checksOfTermination = 0;
       const long budget = record.budget;
       // RRTConnect asks the condition once per iteration of its loop: count those.
-      status = planner->solve(ob::PlannerTerminationCondition([&] { return ++checksOfTermination > budget; }));
+      status = planner->solve(
+          ob::PlannerTerminationCondition([&] { return interruptRequested() || ++checksOfTermination > budget; }));
       record.iterations = std::min(checksOfTermination, budget);
       ob::PlannerData data(si);
       planner->getPlannerData(data);
@@ -281,6 +284,10 @@ PhasePlan planPhase(const PhaseRequest& request) {
     record.solved = status == ob::PlannerStatus::EXACT_SOLUTION;  // an approximate path does not count
     record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     plan.attempts.push_back(record);
+    if (interruptRequested()) {
+      plan.outcome = PhaseOutcome::kInterrupted;
+      return plan;
+    }
     if (record.solved) {
       plan.outcome = PhaseOutcome::kSolved;
       plan.waypoints = std::move(waypoints);

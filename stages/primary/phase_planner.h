@@ -44,7 +44,7 @@ struct AttemptRecord {
 };
 
 // How a phase ended.
-enum class PhaseOutcome { kSolved, kUnsolved, kInvalidStart, kInvalidGoal };
+enum class PhaseOutcome { kSolved, kUnsolved, kInvalidStart, kInvalidGoal, kInterrupted };
 
 // A waypoint: the configuration and the swing state per pattern group.
 struct Waypoint {

@@ -132,6 +132,8 @@ class PrimaryStage : public Stage {
         if (plan.outcome != PhaseOutcome::kSolved) {
           if (plan.outcome == PhaseOutcome::kUnsolved)
             return Status::failed(unsolvedMessage(*scene, actor, k, plan));
+          if (plan.outcome == PhaseOutcome::kInterrupted)
+            return Status::interrupted("interrupted while planning " + label + " of " + actor.name);
           return Status::internal("primary: key frame pose became invalid after checking");
         }
         PhaseInfo info{actor.name, static_cast<int>(k), static_cast<int>(k), static_cast<int>(k + 1),

@@ -58,4 +58,20 @@ std::vector<FramePoses> poseSource(const Scene& scene) {
   return frames;
 }
 
+std::vector<FramePoses> posesFromMotion(const Scene& scene, const std::string& actor,
+                                        const std::vector<TimedConfiguration>& motion) {
+  std::vector<std::vector<Configuration>> keys;
+  for (const Actor& a : scene.actors) keys.push_back(completedKeyFrames(a));
+  std::vector<FramePoses> frames;
+  frames.reserve(motion.size());
+  for (const TimedConfiguration& m : motion) {
+    FramePoses frame;
+    frame.time = m.t;
+    for (size_t a = 0; a < scene.actors.size(); ++a)
+      frame.actors.push_back(scene.actors[a].name == actor ? m.q : poseAt(scene.actors[a], keys[a], m.t));
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
 }  // namespace sp

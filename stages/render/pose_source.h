@@ -1,10 +1,11 @@
-// Where the renderer's poses come from. For now: the key frames, interpolated linearly in time
-// at the scene's frame rate. Later this reads the legs stage's motion.json instead.
+// Where the renderer's poses come from: the legs stage's final motion, or (for previews and
+// tests) the key frames interpolated linearly in time at the scene's frame rate.
 #pragma once
 
 #include <vector>
 
 #include "pipeline/scene_model.h"
+#include "stages/legs/timed_path.h"
 
 namespace sp {
 
@@ -17,5 +18,10 @@ struct FramePoses {
 // Every frame of the film, t = i / fps for i = 0 .. floor(lastKeyTime * fps). Entries a key
 // frame leaves free take the previous key frame's value (the rest angle before the first).
 std::vector<FramePoses> poseSource(const Scene& scene);
+
+// The frames of a final motion (one per motion frame) for the actor named `actor`; any other
+// actor follows its key frames.
+std::vector<FramePoses> posesFromMotion(const Scene& scene, const std::string& actor,
+                                        const std::vector<TimedConfiguration>& motion);
 
 }  // namespace sp

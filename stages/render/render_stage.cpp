@@ -7,6 +7,7 @@
 
 #include "pipeline/hash.h"
 #include "pipeline/unit_cache.h"
+#include "stages/legs/motion_file.h"
 #include "stages/parse/parse_stage.h"
 #include "stages/render/frame_pool.h"
 
@@ -14,13 +15,17 @@ namespace sp {
 
 namespace {
 
-constexpr const char* kCodeVersion = "render-1";
+constexpr const char* kCodeVersion = "render-2";
 
 class RenderStage : public Stage {
  public:
+  explicit RenderStage(RenderPoseSource source) : source_(source) {}
+
   std::string name() const override { return "render"; }
   std::string codeVersion() const override { return kCodeVersion; }
-  std::vector<std::string> dependsOn() const override { return {"parse"}; }
+  std::vector<std::string> dependsOn() const override {
+    return {source_ == RenderPoseSource::kMotionFile ? "legs" : "parse"};
+  }
 
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {
     auto sceneText = ctx.fs.readFile(ctx.outPath(kSceneJson));
@@ -30,6 +35,11 @@ class RenderStage : public Stage {
     if (!shaders.isOk()) return shaders.status();
     KeyParts parts{{"scene.json", *sceneText}};
     for (auto& [file, text] : *shaders) parts["shader " + file] = text;
+    if (source_ == RenderPoseSource::kMotionFile) {
+      auto motion = ctx.fs.readFile(ctx.outPath(kMotionJson));
+      if (!motion.isOk()) return motion.status();
+      parts["motion.json"] = *motion;
+    }
     return parts;
   }
 
@@ -49,8 +59,26 @@ class RenderStage : public Stage {
     std::string dir = shaderDirectory(ctx.fs);
     auto assets = loadRenderAssets(ctx.fs, *scene, dir);
     if (!assets.isOk()) return assets.status();
-    std::vector<FramePoses> frames = poseSource(*scene);
-    std::string look = renderLookKey(*scene, *assets);
+    auto frames = framePoses(ctx, *scene);
+    if (!frames.isOk()) return frames.status();
+    return renderFrames(ctx, *scene, *assets, dir, *frames);
+  }
+
+ private:
+  // The film's frames: from motion.json, or from the key frames.
+  StatusOr<std::vector<FramePoses>> framePoses(StageContext& ctx, const Scene& scene) const {
+    if (source_ == RenderPoseSource::kKeyFrames) return poseSource(scene);
+    auto text = ctx.fs.readFile(ctx.outPath(kMotionJson));
+    if (!text.isOk()) return text.status();
+    auto motion = motionFileFromJson(*text);
+    if (!motion.isOk()) return motion.status();
+    return posesFromMotion(scene, motion->actor, motion->frames);
+  }
+
+  // Renders the frames whose key changed, writes frames.json.
+  Status renderFrames(StageContext& ctx, const Scene& scene, const RenderAssets& assets, const std::string& dir,
+                      const std::vector<FramePoses>& frames) {
+    std::string look = renderLookKey(scene, assets);
 
     SP_RETURN_IF_ERROR(ctx.fs.makeDirs(ctx.outPath("frames")));
     UnitCache cache(ctx.fs, ctx.outDir, "render");
@@ -77,17 +105,17 @@ class RenderStage : public Stage {
     FramePoolOptions options;
     options.jobs = ctx.options.jobs;
     options.backend = ctx.options.gl;
-    options.pngCompression = scene->render.pngCompression;
+    options.pngCompression = scene.render.pngCompression;
     FramePoolTimings timings;
     ctx.progress.start("render", static_cast<long>(todo.size()));
-    Status rendered = renderFramePool(*scene, *assets, frames, todo, options, sink, &ctx.progress, &timings);
+    Status rendered = renderFramePool(scene, assets, frames, todo, options, sink, &ctx.progress, &timings);
     ctx.progress.finish();
     SP_RETURN_IF_ERROR(rendered);
 
     nlohmann::json index;
-    index["fps"] = scene->screen.fps;
-    index["width"] = scene->screen.width;
-    index["height"] = scene->screen.height;
+    index["fps"] = scene.screen.fps;
+    index["width"] = scene.screen.width;
+    index["height"] = scene.screen.height;
     index["count"] = frames.size();
     nlohmann::json files = nlohmann::json::array();
     for (size_t i = 0; i < frames.size(); ++i) files.push_back(framePath(static_cast<long>(i)));
@@ -106,11 +134,13 @@ class RenderStage : public Stage {
     for (const std::string& file : shaderFileNames()) ctx.discoveredInputs.push_back(joinPath(dir, file));
     return Status::ok();
   }
+
+  RenderPoseSource source_;
 };
 
 }  // namespace
 
-std::unique_ptr<Stage> makeRenderStage() { return std::make_unique<RenderStage>(); }
+std::unique_ptr<Stage> makeRenderStage(RenderPoseSource source) { return std::make_unique<RenderStage>(source); }
 
 std::string framePath(long index) {
   char name[32];

@@ -15,7 +15,13 @@ namespace sp {
 
 inline constexpr const char* kFramesIndexJson = "frames.json";
 
-std::unique_ptr<Stage> makeRenderStage();
+// Where the render stage takes its poses from.
+enum class RenderPoseSource {
+  kMotionFile,  // the legs stage's motion.json (the film)
+  kKeyFrames,   // the key frames interpolated linearly (previews and renderer tests)
+};
+
+std::unique_ptr<Stage> makeRenderStage(RenderPoseSource source = RenderPoseSource::kMotionFile);
 
 // "frames/00001.png" for index 0.
 std::string framePath(long index);

@@ -46,7 +46,7 @@ class RenderStageTest : public ::testing::Test {
     SilentProgress progress;
     StageEngine engine(fs, progress);
     EXPECT_TRUE(engine.add(makeParseStage()).isOk());
-    EXPECT_TRUE(engine.add(makeRenderStage()).isOk());
+    EXPECT_TRUE(engine.add(makeRenderStage(RenderPoseSource::kKeyFrames)).isOk());
     BuildOptions options;
     options.jobs = jobs;
     std::vector<StageOutcome> outcomes;

@@ -1,0 +1,108 @@
+#include "stages/legs/legs_stage.h"
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "pipeline/hash.h"
+#include "stages/legs/motion_file.h"
+#include "stages/parse/parse_stage.h"
+#include "stages/secondary/trajectory_file.h"
+
+namespace sp {
+
+using json = nlohmann::json;
+
+LegMotionSettings legsStageSettings() { return LegMotionSettings{}; }
+
+namespace {
+
+// Canonical text of the settings, for the key.
+std::string settingsText(const LegMotionSettings& s) {
+  return json{{"internal_step", s.internalStep},
+              {"contact_every", s.contactEvery},
+              {"grid_step", s.search.gridStep},
+              {"max_depth", s.search.maxDepth},
+              {"gravity", {s.gravity.x(), s.gravity.y()}}}
+      .dump();
+}
+
+// The actor the trajectory is about.
+StatusOr<size_t> actorIndex(const Scene& scene, const std::string& name) {
+  for (size_t a = 0; a < scene.actors.size(); ++a)
+    if (scene.actors[a].name == name) return a;
+  return Status::badInput("trajectory.json: actor '" + name + "' is not in the scene");
+}
+
+std::string statsNote(const std::string& actor, const LegMotionStats& s) {
+  std::ostringstream note;
+  note << actor << " legs: " << s.frames << " frames, " << s.framesCorrected << " corrected, mean BFS depth "
+       << s.meanBfsDepth << " (max " << s.maxBfsDepth << ", " << s.searches << " searches, " << s.collisionChecks
+       << " checks), no free pose in " << s.framesWithoutFreePose.size() << " frame(s)";
+  if (!s.framesWithoutFreePose.empty()) {
+    note << ":";
+    for (size_t i = 0; i < s.framesWithoutFreePose.size() && i < 10; ++i) note << " " << s.framesWithoutFreePose[i];
+    if (s.framesWithoutFreePose.size() > 10) note << " ...";
+  }
+  if (s.framesWithLegContact > 0) note << "; legs still touch an obstacle in " << s.framesWithLegContact << " frame(s)";
+  return note.str();
+}
+
+class LegsStage : public Stage {
+ public:
+  std::string name() const override { return "legs"; }
+  std::string codeVersion() const override { return kLegsCodeVersion; }
+  std::vector<std::string> dependsOn() const override { return {"secondary"}; }
+
+  StatusOr<KeyParts> keyParts(StageContext& ctx) override {
+    auto text = ctx.fs.readFile(ctx.outPath(kTrajectoryFile));
+    if (!text.isOk()) return text.status();
+    auto trajectory = trajectoryFromJson(*text);
+    if (!trajectory.isOk()) return trajectory.status();
+    auto scene = loadParsedScene(ctx);
+    if (!scene.isOk()) return scene.status();
+    auto a = actorIndex(*scene, trajectory->actor);
+    if (!a.isOk()) return a.status();
+    const json sceneJson = sceneJsonValue(*scene);
+    const std::string layer = scene->actors[*a].layer;
+    json obstacles = json::array();
+    for (const json& o : sceneJson["objects"])
+      if (o["layer"] == layer) obstacles.push_back(o);
+    return KeyParts{{kTrajectoryFile, sha256Hex(*text)},
+                    {"puppet", sha256Hex(sceneJson["actors"][*a]["puppet"].dump())},
+                    {"layer", layer},
+                    {"obstacles", sha256Hex(obstacles.dump())},
+                    {"settings", settingsText(legsStageSettings())}};
+  }
+
+  std::vector<std::string> outputs(StageContext&) override { return {kMotionJson}; }
+
+  Status run(StageContext& ctx) override {
+    auto text = ctx.fs.readFile(ctx.outPath(kTrajectoryFile));
+    if (!text.isOk()) return text.status();
+    auto trajectory = trajectoryFromJson(*text);
+    if (!trajectory.isOk()) return trajectory.status();
+    auto scene = loadParsedScene(ctx);
+    if (!scene.isOk()) return scene.status();
+    auto a = actorIndex(*scene, trajectory->actor);
+    if (!a.isOk()) return a.status();
+    const Actor& actor = scene->actors[*a];
+    ctx.progress.start("legs " + actor.name, 1);
+    std::vector<TimedConfiguration> frames;
+    for (const TrajectoryFrame& frame : trajectory->frames) frames.push_back({frame.t, frame.q});
+    auto motion =
+        computeLegMotion(actor.puppet, sameLayerObstacles(*scene, actor.layer), frames, legsStageSettings());
+    if (!motion.isOk()) return motion.status();
+    ctx.progress.update(1);
+    ctx.progress.finish();
+    SP_RETURN_IF_ERROR(
+        ctx.fs.writeFileAtomic(ctx.outPath(kMotionJson), motionFileJson(*scene, actor, trajectory->fps, *motion)));
+    ctx.notes.push_back(statsNote(actor.name, motion->stats));
+    return Status::ok();
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Stage> makeLegsStage() { return std::make_unique<LegsStage>(); }
+
+}  // namespace sp

@@ -1,0 +1,19 @@
+// The legs stage (issue 5): trajectory.json -> motion.json, the final per-frame motion with
+// pendulum legs corrected against the actor's same-layer obstacles.
+#pragma once
+
+#include <memory>
+
+#include "pipeline/stage.h"
+#include "stages/legs/leg_motion.h"
+
+namespace sp {
+
+inline constexpr const char* kLegsCodeVersion = "legs-1";
+
+std::unique_ptr<Stage> makeLegsStage();
+
+// The settings the stage runs with (part of its key).
+LegMotionSettings legsStageSettings();
+
+}  // namespace sp

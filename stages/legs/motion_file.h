@@ -1,0 +1,31 @@
+// motion.json: the final per-frame motion of one actor (see docs/motion-format.md), with the
+// world outlines of its parts and of its same-layer obstacles, so that any tool can check
+// contact without our code. Deterministic: the same motion gives the same bytes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pipeline/scene_model.h"
+#include "stages/legs/leg_motion.h"
+
+namespace sp {
+
+inline constexpr const char* kMotionJson = "motion.json";
+inline constexpr const char* kMotionFormat = "shadowplay-motion/1";
+
+// Canonical JSON text of an actor's motion at `fps`, its obstacles being the scene's objects
+// on the actor's layer.
+std::string motionFileJson(const Scene& scene, const Actor& actor, double fps, const LegMotion& motion);
+
+// What a reader of motion.json gets back (the outlines are left to the file).
+struct MotionFile {
+  std::string actor;
+  double fps = 0;
+  std::vector<TimedConfiguration> frames;
+};
+
+// Reads the frames back from motion.json text.
+StatusOr<MotionFile> motionFileFromJson(const std::string& text);
+
+}  // namespace sp

@@ -1,0 +1,42 @@
+#include "stages/secondary/motion_check.h"
+
+#include <cmath>
+
+namespace sp {
+
+namespace {
+
+int stepsBetween(const PoseInterpolator& interpolator, const Configuration& a, const Configuration& b,
+                 double resolution) {
+  return std::max(1, static_cast<int>(std::ceil(interpolator.distance(a, b) / resolution)));
+}
+
+}  // namespace
+
+bool motionInteriorValid(const ConfigurationValidator& validator, const PoseInterpolator& interpolator,
+                         const Configuration& a, const Configuration& b, double resolution) {
+  const int steps = stepsBetween(interpolator, a, b, resolution);
+  for (int k = 1; k < steps; ++k)
+    if (!validator.valid(interpolator.interpolate(a, b, static_cast<double>(k) / steps))) return false;
+  return true;
+}
+
+std::optional<MotionFault> firstMotionFault(const ConfigurationValidator& validator,
+                                            const PoseInterpolator& interpolator,
+                                            const std::vector<Configuration>& poses, double resolution) {
+  for (size_t i = 0; i < poses.size(); ++i) {
+    if (i > 0) {
+      const int steps = stepsBetween(interpolator, poses[i - 1], poses[i], resolution);
+      for (int k = 1; k < steps; ++k) {
+        const double s = static_cast<double>(k) / steps;
+        std::string why = validator.explain(interpolator.interpolate(poses[i - 1], poses[i], s));
+        if (!why.empty()) return MotionFault{i, s, why};
+      }
+    }
+    std::string why = validator.explain(poses[i]);
+    if (!why.empty()) return MotionFault{i, 1.0, why};
+  }
+  return std::nullopt;
+}
+
+}  // namespace sp

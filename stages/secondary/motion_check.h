@@ -1,0 +1,35 @@
+// Checks of timed poses: every pose valid, and the motion between consecutive poses valid at
+// sub-frame steps (not only at the frames).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stages/primary/configuration_validator.h"
+#include "stages/secondary/pose_interpolation.h"
+
+namespace sp {
+
+// Finest configuration-space distance between two checked poses of a motion.
+inline constexpr double kMotionResolution = 0.004;
+
+// A pose or motion that is not allowed.
+struct MotionFault {
+  size_t frame = 0;    // the pose, or the end of the motion, that fails
+  double fraction = 0; // where on the motion from frame - 1 (1 = at the frame itself)
+  std::string why;
+};
+
+// True when every pose strictly between a and b, at most `resolution` apart, is valid (the end
+// poses are not checked).
+bool motionInteriorValid(const ConfigurationValidator& validator, const PoseInterpolator& interpolator,
+                         const Configuration& a, const Configuration& b, double resolution = kMotionResolution);
+
+// The first invalid pose or inter-frame motion of a sequence; nothing when all are valid.
+std::optional<MotionFault> firstMotionFault(const ConfigurationValidator& validator,
+                                            const PoseInterpolator& interpolator,
+                                            const std::vector<Configuration>& poses,
+                                            double resolution = kMotionResolution);
+
+}  // namespace sp

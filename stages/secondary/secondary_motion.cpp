@@ -1,0 +1,181 @@
+#include "stages/secondary/secondary_motion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "stages/primary/seeded_sampler.h"
+#include "stages/secondary/corner_snapping.h"
+#include "stages/secondary/motion_check.h"
+#include "stages/secondary/path_smoothing.h"
+#include "stages/secondary/path_timing.h"
+#include "stages/secondary/swing_along_path.h"
+
+namespace sp {
+
+double pelvisJerkRms(const std::vector<Configuration>& frames, double fps) {
+  if (frames.size() < 4) return 0;
+  double sum = 0;
+  size_t count = 0;
+  for (size_t i = 0; i + 3 < frames.size(); ++i) {
+    double jx = frames[i + 3][0] - 3 * frames[i + 2][0] + 3 * frames[i + 1][0] - frames[i][0];
+    double jy = frames[i + 3][1] - 3 * frames[i + 2][1] + 3 * frames[i + 1][1] - frames[i][1];
+    sum += (jx * jx + jy * jy) * std::pow(fps, 6);
+    ++count;
+  }
+  return std::sqrt(sum / static_cast<double>(count));
+}
+
+double pelvisTrackLength(const std::vector<Configuration>& frames) {
+  double length = 0;
+  for (size_t i = 1; i < frames.size(); ++i)
+    length += std::hypot(frames[i][0] - frames[i - 1][0], frames[i][1] - frames[i - 1][1]);
+  return length;
+}
+
+namespace {
+
+// Frame times inside phase k: [t0, t1), the last phase's [t0, t1].
+std::vector<double> phaseTimes(const std::vector<double>& times, double t0, double t1, bool last) {
+  std::vector<double> out;
+  for (double t : times)
+    if (t >= t0 && (t < t1 || (last && t == t1))) out.push_back(t);
+  return out;
+}
+
+std::vector<Configuration> configurationsOf(const std::vector<Waypoint>& waypoints) {
+  std::vector<Configuration> out;
+  for (auto& w : waypoints) out.push_back(w.q);
+  return out;
+}
+
+std::string faultMessage(const Actor& actor, size_t phase, double t, const MotionFault& fault) {
+  std::ostringstream m;
+  m << "secondary: phase " << phase + 1 << " of actor '" << actor.name << "': even the planner's own path, "
+    << "sampled at the frames, is invalid between frames near t = " << t << " s (" << fault.why
+    << "); hint: lower planner.step or add a key frame";
+  return m.str();
+}
+
+// Frames evenly spaced at 1/fps (the appended last key frame left out when it is off the grid).
+std::vector<Configuration> evenFrames(const std::vector<Configuration>& frames, const std::vector<double>& times,
+                                      double fps) {
+  std::vector<Configuration> out = frames;
+  if (times.size() >= 2 && std::abs((times.back() - times[times.size() - 2]) * fps - 1) > 1e-6) out.pop_back();
+  return out;
+}
+
+}  // namespace
+
+StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
+  const Scene& scene = *request.scene;
+  if (request.actor >= scene.actors.size()) return Status::badInput("secondary: the scene has no actor to move");
+  const Actor& actor = scene.actors[request.actor];
+  if (request.phases.size() + 1 != actor.keyframes.size())
+    return Status::ioError("secondary: the primary plan's phases do not match the scene's key frames");
+  auto easing = easingFromName(scene.timing.easing);
+  if (!easing.isOk()) return easing.status();
+  const double fps = scene.screen.fps;
+  if (!(fps > 0)) return Status::badInput("secondary: screen fps must be positive");
+
+  CollisionWorld world(scene, actor.layer, actor.puppet);
+  ConfigurationValidator validator(world, scene.screen.size);
+  PoseInterpolator interpolator(actor.puppet);
+  std::vector<double> keyTimes;
+  for (auto& k : actor.keyframes) keyTimes.push_back(k.time);
+  const std::vector<double> times = frameTimes(keyTimes, fps);
+
+  Trajectory out;
+  out.actor = actor.name;
+  out.fps = fps;
+  if (scene.pattern.enabled)
+    for (auto& g : scene.pattern.groups) out.groups.push_back(g.name);
+
+  std::vector<Configuration> before, base;
+  for (size_t k = 0; k < request.phases.size(); ++k) {
+    const PhaseWaypoints& phase = request.phases[k];
+    if (phase.waypoints.empty()) return Status::ioError("secondary: a primary phase has no waypoints");
+    const bool last = k + 1 == request.phases.size();
+    const std::vector<double> ts = phaseTimes(times, phase.t0, phase.t1, last);
+    const std::vector<Configuration> raw = configurationsOf(phase.waypoints);
+    std::vector<Configuration> rawFrames = samplePhase(ArcLengthPath(raw, interpolator), phase.t0, phase.t1, ts, *easing);
+    before.insert(before.end(), rawFrames.begin(), rawFrames.end());
+
+    // The frame at the next key frame's time (if on the grid) takes part in the corner fixes.
+    std::vector<double> extended = ts;
+    if (!last && std::find(times.begin(), times.end(), phase.t1) != times.end()) extended.push_back(phase.t1);
+
+    // The most smoothing whose frames, and the motions between them, are all valid.
+    bool accepted = false;
+    std::optional<MotionFault> lastFault;
+    for (SmoothingLevel level : {SmoothingLevel::kShortcutAndSpline, SmoothingLevel::kShortcut, SmoothingLevel::kNone}) {
+      std::vector<Configuration> path =
+          smoothPath(raw, validator, level, deriveSeed(request.seed, static_cast<int>(k), 101), kMotionResolution);
+      ArcLengthPath timed(path, interpolator);
+      std::vector<double> measures = phaseMeasures(timed, phase.t0, phase.t1, extended, *easing);
+      snapFramesToCorners(timed, validator, interpolator, measures);
+      std::vector<Configuration> frames;
+      for (size_t i = 0; i < ts.size(); ++i) frames.push_back(timed.at(measures[i]));
+      std::vector<Configuration> checked = frames;
+      if (!base.empty()) checked.insert(checked.begin(), base.back());  // the motion across the key frame
+      if (extended.size() > ts.size()) checked.push_back(path.back());
+      lastFault = firstMotionFault(validator, interpolator, checked);
+      if (lastFault) continue;
+      base.insert(base.end(), frames.begin(), frames.end());
+      out.stats.smoothing.push_back(smoothingLevelName(level));
+      accepted = true;
+      break;
+    }
+    if (!accepted) {
+      size_t at = lastFault->frame - (base.empty() ? 0 : 1);
+      return Status::failed(faultMessage(actor, k, ts.empty() ? phase.t0 : ts[std::min(at, ts.size() - 1)], *lastFault));
+    }
+  }
+  if (base.size() != times.size()) return Status::internal("secondary: frames and frame times disagree");
+
+  SwingRequest swing;
+  swing.validator = &validator;
+  swing.interpolator = &interpolator;
+  swing.pattern = SwingPattern::fromScene(scene.pattern);
+  swing.initial = swing.pattern.initialState();
+  const std::vector<bool>& first = request.phases.front().waypoints.front().swingForward;
+  if (first.size() == swing.pattern.groups().size()) {
+    swing.initial = 0;
+    for (size_t g = 0; g < first.size(); ++g)
+      if (first[g]) swing.initial |= 1u << g;
+  }
+  swing.times = times;
+  swing.base = base;
+  for (auto& k : actor.keyframes) swing.keys.push_back({k.time, k.q});
+  SwingResult swung = swingAlongPath(swing);
+
+  if (auto fault = firstMotionFault(validator, interpolator, swung.frames))
+    return Status::internal("secondary: frame " + std::to_string(fault->frame) + " is invalid after the swing: " +
+                            fault->why);
+  for (auto& key : actor.keyframes)  // every entry a key frame specifies, exactly at its time
+    for (size_t i = 0; i < times.size(); ++i)
+      if (times[i] == key.time)
+        for (size_t d = 0; d < static_cast<size_t>(kDof); ++d)
+          if (key.q[d] && swung.frames[i][d] != *key.q[d])
+            return Status::internal("secondary: the key frame at t = " + std::to_string(key.time) + " s is missed in " +
+                                    configEntryName(static_cast<int>(d)));
+  size_t followed = 0;
+  for (size_t i = 0; i < times.size(); ++i) {
+    TrajectoryFrame f;
+    f.t = times[i];
+    f.q = swung.frames[i];
+    for (size_t g = 0; g < out.groups.size(); ++g)
+      f.swing.push_back(g < swing.pattern.groups().size() && (swung.states[i] & (1u << g)) ? "forward" : "back");
+    f.followed = swung.followed[i];
+    followed += f.followed ? 1 : 0;
+    out.frames.push_back(std::move(f));
+  }
+  out.stats.pathLengthBefore = pelvisTrackLength(before);
+  out.stats.pathLengthAfter = pelvisTrackLength(swung.frames);
+  out.stats.pelvisJerkBefore = pelvisJerkRms(evenFrames(before, times, fps), fps);
+  out.stats.pelvisJerkAfter = pelvisJerkRms(evenFrames(swung.frames, times, fps), fps);
+  out.stats.swingFollowedShare = times.empty() ? 1.0 : static_cast<double>(followed) / static_cast<double>(times.size());
+  return out;
+}
+
+}  // namespace sp

@@ -1,0 +1,64 @@
+#include "stages/secondary/trajectory_file.h"
+
+#include <nlohmann/json.hpp>
+
+namespace sp {
+
+using json = nlohmann::json;
+
+namespace {
+
+json statsJson(const TrajectoryStats& s) {
+  return {{"path_length_before", s.pathLengthBefore}, {"path_length_after", s.pathLengthAfter},
+          {"pelvis_jerk_before", s.pelvisJerkBefore}, {"pelvis_jerk_after", s.pelvisJerkAfter},
+          {"swing_followed_share", s.swingFollowedShare}, {"smoothing", s.smoothing}};
+}
+
+json frameJson(const TrajectoryFrame& f) {
+  return {{"t", f.t}, {"q", f.q}, {"swing", f.swing}, {"followed", f.followed}};
+}
+
+}  // namespace
+
+std::string trajectoryToJson(const Trajectory& t) {
+  std::string out = "{\"format\": " + json(kTrajectoryFormat).dump() + ", \"actor\": " + json(t.actor).dump() +
+                    ", \"fps\": " + json(t.fps).dump() + ",\n \"groups\": " + json(t.groups).dump() +
+                    ",\n \"frames\": [";
+  for (size_t i = 0; i < t.frames.size(); ++i) out += (i ? ",\n  " : "\n  ") + frameJson(t.frames[i]).dump();
+  out += "\n ],\n \"stats\": " + statsJson(t.stats).dump() + "}\n";
+  return out;
+}
+
+StatusOr<Trajectory> trajectoryFromJson(const std::string& text) {
+  json j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return Status::ioError("trajectory: not JSON");
+  if (j.value("format", "") != kTrajectoryFormat)
+    return Status::ioError(std::string("trajectory: format is not ") + kTrajectoryFormat);
+  try {
+    Trajectory t;
+    t.actor = j.at("actor").get<std::string>();
+    t.fps = j.at("fps").get<double>();
+    t.groups = j.at("groups").get<std::vector<std::string>>();
+    for (auto& f : j.at("frames")) {
+      TrajectoryFrame frame;
+      frame.t = f.at("t").get<double>();
+      frame.q = f.at("q").get<Configuration>();
+      frame.swing = f.at("swing").get<std::vector<std::string>>();
+      frame.followed = f.at("followed").get<bool>();
+      if (frame.swing.size() != t.groups.size()) return Status::ioError("trajectory: a frame's swing has the wrong size");
+      t.frames.push_back(std::move(frame));
+    }
+    const json& s = j.at("stats");
+    t.stats.pathLengthBefore = s.at("path_length_before").get<double>();
+    t.stats.pathLengthAfter = s.at("path_length_after").get<double>();
+    t.stats.pelvisJerkBefore = s.at("pelvis_jerk_before").get<double>();
+    t.stats.pelvisJerkAfter = s.at("pelvis_jerk_after").get<double>();
+    t.stats.swingFollowedShare = s.at("swing_followed_share").get<double>();
+    t.stats.smoothing = s.value("smoothing", std::vector<std::string>{});
+    return t;
+  } catch (const json::exception& e) {
+    return Status::ioError(std::string("trajectory: ") + e.what());
+  }
+}
+
+}  // namespace sp

@@ -1,0 +1,111 @@
+// The legs stage end to end, through the engine on the shipped scenes: no leg ever overlaps a
+// same-layer obstacle in motion.json (checked with plain geometry on the file's own outlines),
+// the stage is cached, and its output is byte-identical run to run.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "pipeline/progress.h"
+#include "pipeline/stage_engine.h"
+#include "stages/legs/legs_stage.h"
+#include "stages/legs/motion_file.h"
+#include "legs_test_support.h"
+#include "stages/parse/parse_stage.h"
+#include "stages/primary/primary_stage.h"
+#include "stages/secondary/secondary_stage.h"
+
+namespace sp {
+namespace {
+
+using json = nlohmann::json;
+using legs_testing::polygonsOverlap;
+
+std::string makeTempDir() {
+  char pattern[] = "/tmp/sp-legs-test-XXXXXX";
+  return mkdtemp(pattern);
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+Status buildLegs(const std::string& sceneName, const std::string& outDir, std::vector<StageOutcome>& outcomes) {
+  RealFileSystem fs;
+  SilentProgress progress;
+  StageEngine engine(fs, progress);
+  EXPECT_TRUE(engine.add(makeParseStage()).isOk());
+  EXPECT_TRUE(engine.add(makePrimaryStage()).isOk());
+  EXPECT_TRUE(engine.add(makeSecondaryStage()).isOk());
+  EXPECT_TRUE(engine.add(makeLegsStage()).isOk());
+  outcomes.clear();
+  return engine.build(legs_testing::sourceDir() + "/scenes/" + sceneName + ".yaml", outDir, BuildOptions{}, "",
+                      outcomes);
+}
+
+Polygon polygonOf(const json& points) {
+  Polygon p;
+  for (auto& xy : points) p.emplace_back(xy[0].get<double>(), xy[1].get<double>());
+  return p;
+}
+
+class ShippedSceneLegs : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShippedSceneLegs, NoLegEverOverlapsASameLayerObstacle) {
+  const std::string dir = makeTempDir();
+  std::vector<StageOutcome> outcomes;
+  Status status = buildLegs(GetParam(), dir, outcomes);
+  ASSERT_TRUE(status.isOk()) << status.message();
+  json motion = json::parse(readAll(dir + "/motion.json"));
+  ASSERT_EQ(motion["format"], kMotionFormat);
+  ASSERT_FALSE(motion["obstacles"].empty());
+  const std::vector<std::string> legParts{"near_thigh", "near_shin", "far_thigh", "far_shin"};
+  long overlaps = 0;
+  for (auto& frame : motion["frames"])
+    for (auto& part : legParts) {
+      ASSERT_TRUE(frame["parts"].contains(part)) << part;
+      const Polygon outline = polygonOf(frame["parts"][part]);
+      for (auto& obstacle : motion["obstacles"])
+        for (auto& o : obstacle["outlines"])
+          if (polygonsOverlap(outline, polygonOf(o))) {
+            ++overlaps;
+            ADD_FAILURE() << GetParam() << ": " << part << " overlaps " << obstacle["name"] << " at t = " << frame["t"];
+          }
+    }
+  EXPECT_EQ(overlaps, 0);
+  const json& stats = motion["stats"];
+  EXPECT_EQ(stats["frames_with_leg_contact"], 0);
+  std::cout << GetParam() << ": " << stats.dump() << "\n";
+  for (auto& o : outcomes)
+    if (o.stage == "legs") {
+      ASSERT_EQ(o.notes.size(), 1u);
+      EXPECT_NE(o.notes[0].find("mean BFS depth"), std::string::npos) << o.notes[0];
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ShippedSceneLegs, ::testing::Values("bridge", "boiler", "terrain"));
+
+TEST(LegsStage, IsCachedAndGivesTheSameBytesInAFreshFolder) {
+  const std::string dir = makeTempDir();
+  std::vector<StageOutcome> outcomes;
+  ASSERT_TRUE(buildLegs("terrain", dir + "/a", outcomes).isOk());
+  const std::string first = readAll(dir + "/a/motion.json");
+  ASSERT_FALSE(first.empty());
+  ASSERT_TRUE(buildLegs("terrain", dir + "/a", outcomes).isOk());
+  for (auto& o : outcomes)
+    if (o.stage == "legs") {
+      EXPECT_FALSE(o.ran) << o.reason;
+    }
+  ASSERT_TRUE(buildLegs("terrain", dir + "/b", outcomes).isOk());
+  EXPECT_EQ(readAll(dir + "/b/motion.json"), first);
+  // A damaged output is rebuilt.
+  { std::ofstream f(dir + "/a/motion.json"); f << "{}"; }
+  ASSERT_TRUE(buildLegs("terrain", dir + "/a", outcomes).isOk());
+  EXPECT_EQ(readAll(dir + "/a/motion.json"), first);
+}
+
+}  // namespace
+}  // namespace sp

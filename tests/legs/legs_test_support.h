@@ -1,0 +1,74 @@
+// Helpers for the legs tests: the shipped scenes, synthetic trajectories, and an independent
+// polygon-overlap check (plain geometry, no FCL) for motion.json outlines.
+#pragma once
+
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pipeline/file_system.h"
+#include "stages/legs/timed_path.h"
+#include "stages/parse/scene_parser.h"
+
+namespace sp::legs_testing {
+
+inline std::string sourceDir() { return SHADOWPLAY_SOURCE_DIR; }
+
+// The shipped scene, parsed.
+inline Scene shippedScene(const std::string& name) {
+  RealFileSystem fs;
+  ParseDeps deps;
+  auto scene = parseSceneFile(fs, sourceDir() + "/scenes/" + name + ".yaml", deps);
+  if (!scene.isOk()) std::abort();
+  return *scene;
+}
+
+// A trajectory sampled at `fps` from a function of time over [0, duration].
+inline std::vector<TimedConfiguration> sampleTrajectory(double fps, double duration,
+                                                        const std::function<Configuration(double)>& q) {
+  std::vector<TimedConfiguration> frames;
+  const long count = static_cast<long>(std::floor(duration * fps + 1e-9)) + 1;
+  for (long i = 0; i < count; ++i) {
+    const double t = static_cast<double>(i) / fps;
+    frames.push_back({t, q(t)});
+  }
+  return frames;
+}
+
+// Smooth 0 -> 1 over [0, 1] (zero velocity at both ends).
+inline double smoothStep(double s) {
+  s = std::fmin(1.0, std::fmax(0.0, s));
+  return s * s * (3 - 2 * s);
+}
+
+inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// True when segments ab and cd cross at a point inside both (touching ends do not count).
+inline bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                          const Eigen::Vector2d& d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a), d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+// Even-odd point-in-polygon test.
+inline bool pointInside(const Eigen::Vector2d& p, const Polygon& polygon) {
+  bool inside = false;
+  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Eigen::Vector2d &a = polygon[i], &b = polygon[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      inside = !inside;
+  }
+  return inside;
+}
+
+// True when two simple polygons (concave allowed) overlap: an edge crossing or one inside the other.
+inline bool polygonsOverlap(const Polygon& p, const Polygon& q) {
+  for (size_t i = 0; i < p.size(); ++i)
+    for (size_t j = 0; j < q.size(); ++j)
+      if (segmentsCross(p[i], p[(i + 1) % p.size()], q[j], q[(j + 1) % q.size()])) return true;
+  return pointInside(p.front(), q) || pointInside(q.front(), p);
+}
+
+}  // namespace sp::legs_testing

@@ -41,6 +41,7 @@ add_library(sp_pipeline STATIC
   pipeline/interrupt.cpp
   pipeline/kinematics.cpp
   pipeline/progress.cpp
+  pipeline/quiet_stderr.cpp
   pipeline/scene_model.cpp
   pipeline/stage_engine.cpp
   pipeline/unit_cache.cpp)

@@ -111,8 +111,9 @@ Status buildOne(const std::string& scene, const std::string& out, const BuildOpt
     if (!missing.empty()) {
       std::string list;
       for (auto& n : missing) list += (list.empty() ? "" : ", ") + n;
-      std::printf("%s: stopped after '%s': the stages %s are not implemented yet, so no video was made\n",
-                  stem.c_str(), built.back().c_str(), list.c_str());
+      bool encoded = std::find(built.begin(), built.end(), "encode") != built.end();
+      std::printf("%s: stopped after '%s': %s not implemented yet%s\n", stem.c_str(), built.back().c_str(),
+                  list.c_str(), encoded ? "" : ", so no video was made");
     }
   }
   return Status::ok();

@@ -37,9 +37,9 @@ actors:
   - name: scholar
     puppet: ../puppets/scholar/puppet.yaml
     layer: stage
-    keyframes:
-      - {t: 0, x: 0.4, y: 0.56}
-      - {t: 9, x: 2.7, y: 0.72}
+    keyframes:  # knees bent, so the pelvis is low enough that straight legs would hit the ground
+      - {t: 0, x: 0.4, y: 0.53, j7: 40, j8: -80, j9: 40, j10: -80}
+      - {t: 9, x: 2.7, y: 0.7, j7: 40, j8: -80, j9: 40, j10: -80}
 pattern:
   stride: 0.7
   groups:

@@ -5,6 +5,7 @@
 #include "stages/parse/parse_stage.h"
 #include "stages/render/render_stage.h"
 #include "stages/primary/primary_stage.h"
+#include "stages/report/report_stage.h"
 #include "stages/secondary/secondary_stage.h"
 
 namespace sp {
@@ -22,6 +23,7 @@ Status registerStages(StageEngine& engine) {
   SP_RETURN_IF_ERROR(engine.add(makeLegsStage()));
   SP_RETURN_IF_ERROR(engine.add(makeRenderStage()));
   SP_RETURN_IF_ERROR(engine.add(makeEncodeStage()));
+  SP_RETURN_IF_ERROR(engine.add(makeReportStage()));
   return Status::ok();
 }
 

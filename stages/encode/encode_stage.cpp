@@ -32,7 +32,7 @@ class EncodeStage : public Stage {
     std::vector<std::string> out{"encode.json"};
     if (scene.isOk() && formatOf(ctx, *scene) == "mp4") {
       out.push_back(scene->name + ".mp4");
-      out.push_back("preview.webm");
+      out.push_back("preview.mp4");
     }
     return out;
   }
@@ -50,7 +50,7 @@ class EncodeStage : public Stage {
       auto film = encodeVideo(paths, ctx.outPath(scene->name + ".mp4"), scene->screen.fps);
       if (!film.isOk()) return film.status();
       ctx.progress.update(1);
-      auto preview = encodeVideo(paths, ctx.outPath("preview.webm"), scene->screen.fps, kPreviewWidth);
+      auto preview = encodeVideo(paths, ctx.outPath("preview.mp4"), scene->screen.fps, kPreviewWidth);
       if (!preview.isOk()) return preview.status();
       ctx.progress.finish();
       report["codec"] = film->codec;

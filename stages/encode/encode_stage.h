@@ -1,4 +1,4 @@
-// The encode stage: the rendered frames -> <scene>.mp4 (H.264) and a small preview.webm.
+// The encode stage: the rendered frames -> <scene>.mp4 (H.264) and a small preview.mp4 (480 px wide).
 #pragma once
 
 #include <memory>

@@ -4,15 +4,27 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "pipeline/file_system.h"
+#include "pipeline/quiet_stderr.h"
 
 namespace sp {
 
 namespace {
+
+// Sets OpenCV's thread count (which its FFmpeg writer hands to the encoder) for a scope.
+class ScopedOpenCvThreads {
+ public:
+  explicit ScopedOpenCvThreads(int threads) : saved_(cv::getNumThreads()) { cv::setNumThreads(threads); }
+  ~ScopedOpenCvThreads() { cv::setNumThreads(saved_); }
+
+ private:
+  int saved_;
+};
 
 // Frames the file really holds, counted by decoding it.
 int countFrames(const std::string& path) {
@@ -35,17 +47,18 @@ StatusOr<EncodeResult> encodeVideo(const std::vector<std::string>& framePaths, c
   if (maxWidth > 0 && size.width > maxWidth)
     size = cv::Size(maxWidth, (size.height * maxWidth / size.width) & ~1);
 
-  bool webm = path.size() > 5 && path.substr(path.size() - 5) == ".webm";
-  std::string extension = webm ? ".webm" : ".mp4";
-  std::string temp = path + kTempMarker + std::to_string(::getpid()) + extension;
+  std::string temp = path + kTempMarker + std::to_string(::getpid()) + ".mp4";
   struct Candidate {
     const char* fourcc;
     const char* codec;
   };
-  std::vector<Candidate> candidates = webm ? std::vector<Candidate>{{"VP80", "vp8"}}
-                                           : std::vector<Candidate>{{"avc1", "h264"}, {"mp4v", "mpeg4"}};
+  const std::vector<Candidate> candidates{{"avc1", "h264"}, {"mp4v", "mpeg4"}};
   EncodeResult result;
   cv::VideoWriter writer;
+  QuietStderr quiet;  // FFmpeg and OpenCV print notes about tags and codecs while opening
+  // One encoder thread: with several, x264's output was seen to vary from run to run under
+  // load, and a film must be byte-identical for the same frames.
+  ScopedOpenCvThreads oneThread(1);
   for (auto& c : candidates) {
     const char* f = c.fourcc;
     if (writer.open(temp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]), fps, size, true)) {
@@ -57,7 +70,7 @@ StatusOr<EncodeResult> encodeVideo(const std::vector<std::string>& framePaths, c
     std::remove(temp.c_str());
     return Status::failed("no video encoder could be opened for " + path);
   }
-  if (!webm && result.codec != "h264")
+  if (result.codec != "h264")
     result.warning = "H.264 (avc1) could not be opened; wrote MPEG-4 Part 2 instead, which some players and "
                      "browsers do not play";
   for (auto& framePath : framePaths) {

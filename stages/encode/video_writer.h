@@ -16,7 +16,7 @@ struct EncodeResult {
   std::string warning;  // set when the encoder fell back
 };
 
-// Encodes the PNG frames (all the same size) into `path` (.mp4 or .webm) at `fps`. Writes
+// Encodes the PNG frames (all the same size) into the MP4 file `path` at `fps`. Writes
 // to a temporary name and renames it into place; fails (never writes nothing silently) when
 // no encoder opens or the file holds fewer frames than given. `maxWidth` > 0 downscales (for
 // previews). The encoder runs at its default quality: OpenCV 4.6 reads encoder options

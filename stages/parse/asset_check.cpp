@@ -1,15 +1,12 @@
 #include "stages/parse/asset_check.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cstdio>
-
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
 #include <opencv2/imgcodecs.hpp>
+
+#include "pipeline/quiet_stderr.h"
 
 namespace sp {
 
@@ -44,40 +41,12 @@ StatusOr<std::vector<std::vector<Eigen::Vector2d>>> loadMeshTriangles(const std:
   return triangles;
 }
 
-namespace {
-
-// Silences stderr for its lifetime: libpng prints its own warnings for a damaged file, and
-// only main may print. The parse stage is single-threaded.
-class StderrSilencer {
- public:
-  StderrSilencer() {
-    std::fflush(stderr);
-    saved_ = ::dup(STDERR_FILENO);
-    int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-    if (null >= 0) {
-      ::dup2(null, STDERR_FILENO);
-      ::close(null);
-    }
-  }
-  ~StderrSilencer() {
-    std::fflush(stderr);
-    if (saved_ >= 0) {
-      ::dup2(saved_, STDERR_FILENO);
-      ::close(saved_);
-    }
-  }
-
- private:
-  int saved_ = -1;
-};
-
-}  // namespace
 
 Status checkTexture(const std::string& bytes, const std::string& path, bool needAlpha) {
   std::vector<unsigned char> buffer(bytes.begin(), bytes.end());
   cv::Mat image;
   if (!buffer.empty()) {
-    StderrSilencer quiet;
+    QuietStderr quiet;  // libpng prints its own warnings about a damaged file
     try {
       image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
     } catch (const cv::Exception&) {

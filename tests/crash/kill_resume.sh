@@ -18,15 +18,21 @@ pass=0 fail=0
 check() { if [ "$1" = ok ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $2"; fi; }
 now_ms() { date +%s%3N; }
 
-# Output hashes as recorded in the stamps: "stage path hash" lines, sorted.
+# Output hashes as recorded in the stamps: "stage path hash" lines, sorted. Left out: the report
+# (it records how long each stage took and which ran, so it differs between runs by design) and
+# the H.264 files, which OpenCV 4.6's writer encodes with x264 frame threads that it gives no
+# way to set; their bytes were seen to vary between identical runs. The videos are checked by
+# their decoded frame count instead (video_frames below).
 outputs_of() {
   for stamp in "$1"/.stamps/*.json; do
     [ -e "$stamp" ] || continue
     python3 - "$stamp" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
-for path, h in sorted(s["outputs"].items()):
-    print(s["stage"], path, h)
+if s["stage"] != "report":
+    for path, h in sorted(s["outputs"].items()):
+        if not path.endswith(".mp4"):
+            print(s["stage"], path, h)
 PY
   done | sort
 }
@@ -49,30 +55,45 @@ PY
   done
 }
 
+# Decoded frame counts of the videos.
+video_frames() {
+  for f in "$1"/*.mp4; do
+    [ -e "$f" ] || continue
+    echo "$(basename "$f") $(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames \
+      -of csv=p=0 "$f")"
+  done
+}
+
 t0=$(now_ms)
 "$bin" build "$scene" --out "$work/ref" -j 1 >/dev/null 2>&1 || { echo "reference build failed"; exit 1; }
 total=$(( $(now_ms) - t0 ))
 reference=$(outputs_of "$work/ref/$stem")
+reference_videos=$(video_frames "$work/ref/$stem")
 echo "reference build: ${total} ms, $(wc -l <<<"$reference") output files"
 
+# Log-spaced kill times from 5 ms to the full build time, in seconds.
+delays=($(python3 -c "
+n, total = $kills, max($total, 5)
+print(' '.join('%.3f' % (0.005 * (total / 5.0) ** (i / max(1, n - 1))) for i in range(n)))"))
 for i in $(seq 1 "$kills"); do
-  # Log-spaced kill times from 5 ms to the full build time.
-  delay=$(python3 -c "print(round(5 * (max($total, 5) / 5.0) ** (($i - 1) / max(1, $kills - 1))))")
+  delay=${delays[$((i - 1))]}
   out="$work/k$i"
   "$bin" build "$scene" --out "$out" -j 1 >/dev/null 2>&1 &
   pid=$!
-  sleep "$(python3 -c "print($delay / 1000)")"
+  sleep "$delay"
   kill -9 "$pid" 2>/dev/null
   wait "$pid" 2>/dev/null
   before=$(finished_stages "$out/$stem" | sort)
-  log=$("$bin" build "$scene" --out "$out" -j 1 --explain 2>&1) || { check no "kill $i (${delay} ms): resume failed: $log"; continue; }
+  log=$("$bin" build "$scene" --out "$out" -j 1 --explain 2>&1) || { check no "kill $i (${delay} s): resume failed: $log"; continue; }
   for stage in $before; do
-    grep -q "^$stem: $stage ran:" <<<"$log" && check no "kill $i (${delay} ms): stage $stage had finished but ran again"
+    grep -q "^$stem: $stage ran:" <<<"$log" && check no "kill $i (${delay} s): stage $stage had finished but ran again"
   done
   check ok
-  [ "$(outputs_of "$out/$stem")" = "$reference" ] && check ok || check no "kill $i (${delay} ms): outputs differ from the reference"
+  [ "$(outputs_of "$out/$stem")" = "$reference" ] && check ok || check no "kill $i (${delay} s): outputs differ from the reference"
+  [ "$(video_frames "$out/$stem")" = "$reference_videos" ] && check ok ||
+    check no "kill $i (${delay} s): videos differ from the reference: $(video_frames "$out/$stem")"
   find "$out" -name "*.tmp.*" | grep -q . && check no "kill $i: temp files left: $(find "$out" -name '*.tmp.*')" || check ok
-  echo "kill $i at ${delay} ms: finished before: $(echo $before)"
+  echo "kill $i at ${delay} s: finished before: $(echo $before)"
 done
 
 # SIGINT: stops within a second, exit 130, no temp files, says what was kept.

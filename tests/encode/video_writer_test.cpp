@@ -70,13 +70,20 @@ TEST_F(VideoWriterTest, WritesH264Yuv420pWithEveryFrame) {
 }
 
 TEST_F(VideoWriterTest, DownscaledPreview) {
-  auto result = encodeVideo(frames, dir + "/preview.webm", 25, 160);
+  auto result = encodeVideo(frames, dir + "/preview.mp4", 25, 160);
   ASSERT_TRUE(result.isOk()) << result.status().message();
   std::string probe = run("ffprobe -v error -show_entries stream=codec_name,width,height -of "
-                          "default=noprint_wrappers=1 " + dir + "/preview.webm");
-  EXPECT_NE(probe.find("codec_name=vp8"), std::string::npos) << probe;
+                          "default=noprint_wrappers=1 " + dir + "/preview.mp4");
+  EXPECT_NE(probe.find("codec_name=h264"), std::string::npos) << probe;
   EXPECT_NE(probe.find("width=160"), std::string::npos) << probe;
   EXPECT_NE(probe.find("height=90"), std::string::npos) << probe;
+}
+
+TEST_F(VideoWriterTest, SameFramesGiveTheSameBytes) {
+  ASSERT_TRUE(encodeVideo(frames, dir + "/a.mp4", 25).isOk());
+  ASSERT_TRUE(encodeVideo(frames, dir + "/b.mp4", 25).isOk());
+  RealFileSystem fs;
+  EXPECT_EQ(*fs.readFile(dir + "/a.mp4"), *fs.readFile(dir + "/b.mp4"));
 }
 
 TEST_F(VideoWriterTest, MissingFrameIsAnErrorAndWritesNothing) {

@@ -3,3 +3,21 @@ foreach(scene bridge boiler terrain)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/golden/build_scenes.sh $<TARGET_FILE:shadowplay> scenes/${scene}.yaml
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+
+# Golden tests (issue 7): the small variants in scenes/ are built through render once per run
+# (golden_build_<scene>, a fixture), then the plan, the motion and the key-frame renders are
+# checked against expected/<scene>/. SHADOWPLAY_UPDATE_GOLDENS=1 ctest -R golden rewrites them.
+# A frame failure leaves <build>/golden/failures/<scene>/index.html (expected, actual, diff).
+add_executable(golden_check golden_check.cpp golden_data.cpp golden_frames.cpp)
+target_link_libraries(golden_check PRIVATE sp_stages sp_cli)
+set(golden_work ${CMAKE_BINARY_DIR}/golden)
+set(golden_expected ${CMAKE_SOURCE_DIR}/tests/golden/expected)
+foreach(scene bridge boiler terrain)
+  set(args tests/golden/scenes/${scene}.yaml ${golden_work} ${golden_expected})
+  add_test(NAME golden_build_${scene} COMMAND golden_check build ${args} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(golden_build_${scene} PROPERTIES FIXTURES_SETUP golden_${scene} TIMEOUT 150)
+  foreach(check plan motion frames)
+    add_test(NAME golden_${check}_${scene} COMMAND golden_check ${check} ${args} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(golden_${check}_${scene} PROPERTIES FIXTURES_REQUIRED golden_${scene} SKIP_RETURN_CODE 77 TIMEOUT 60)
+  endforeach()
+endforeach()

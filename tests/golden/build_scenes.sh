@@ -25,10 +25,12 @@ for scene in "${scenes[@]}"; do
   st=$("$bin" status "$scene" --out "$out" 2>&1)
   ! grep -q 'stale' <<<"$st" && check ok || check no "$scene: status after a build: $st"
 
-  # Same scene with one more comment line, built into the same output folder under the same stem.
+  # A small copy of the scene (320x180, so it renders fast), built, then given one more comment
+  # line: only parse may rerun.
   mkdir -p "$out/edited"
-  { echo "# a comment the puppeteer added"; sed 's|\.\./puppets|'"$PWD"'/puppets|; s|textures/wood.png|'"$PWD"'/scenes/textures/wood.png|' "$scene"; } \
-    > "$out/edited/$stem.yaml"
+  { echo "# a comment the puppeteer added"
+    sed 's|\.\./puppets|'"$PWD"'/puppets|; s|textures/wood.png|'"$PWD"'/scenes/textures/wood.png|;
+         s|resolution: \[1280, 720\]|resolution: [320, 180]|' "$scene"; } > "$out/edited/$stem.yaml"
   "$bin" build "$out/edited/$stem.yaml" --out "$out/e" >/dev/null 2>&1
   echo "# and another" >> "$out/edited/$stem.yaml"
   log=$("$bin" build "$out/edited/$stem.yaml" --out "$out/e" --explain 2>&1)

@@ -3,6 +3,8 @@
 // the stage is cached, and its output is byte-identical run to run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -87,6 +89,25 @@ TEST_P(ShippedSceneLegs, NoLegEverOverlapsASameLayerObstacle) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ShippedSceneLegs, ::testing::Values("bridge", "boiler", "terrain"));
+
+// The terrain scene (the paper's Figure 9c): the pendulum legs meet the ground, the search
+// bends them, and on the step (x > 2.0) the knees are bent while no foot sinks in.
+TEST(LegsStage, TerrainKneesBendOnTheStep) {
+  const std::string dir = makeTempDir();
+  std::vector<StageOutcome> outcomes;
+  Status status = buildLegs("terrain", dir, outcomes);
+  ASSERT_TRUE(status.isOk()) << status.message();
+  json motion = json::parse(readAll(dir + "/motion.json"));
+  EXPECT_GT(motion["stats"]["frames_corrected"].get<long>(), 20);
+  double deepestKneeOnStep = 0;
+  for (auto& frame : motion["frames"]) {
+    const json& q = frame["q"];
+    if (q[0].get<double>() < 2.05) continue;
+    deepestKneeOnStep = std::min({deepestKneeOnStep, q[configIndexOfJoint(8)].get<double>(),
+                                  q[configIndexOfJoint(10)].get<double>()});
+  }
+  EXPECT_LT(deepestKneeOnStep, -10 * M_PI / 180) << "knees should bend on the step";
+}
 
 TEST(LegsStage, IsCachedAndGivesTheSameBytesInAFreshFolder) {
   const std::string dir = makeTempDir();

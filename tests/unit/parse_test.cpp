@@ -63,7 +63,7 @@ TEST(ShippedScenes, AllThreeParse) {
 }
 
 TEST_F(ParseTest, NormalisesUnitsAndFillsTheStartFromRest) {
-  fs.files["scenes/t.yaml"] = edit("{t: 0, x: 0.4, y: 0.56}", "{t: 0, x: 0.4, y: 0.56, j3: 45}");
+  fs.files["scenes/t.yaml"] = edit("{t: 0, x: 0.4, y: 0.53,", "{t: 0, x: 0.4, y: 0.53, j3: 45,");
   ParseDeps deps;
   auto scene = parseSceneFile(fs, "scenes/t.yaml", deps);
   ASSERT_TRUE(scene.isOk()) << scene.status().message();
@@ -130,19 +130,19 @@ TEST_F(ParseTest, MissingKey) {
 }
 
 TEST_F(ParseTest, KeyFrameOffScreen) {
-  EXPECT_EQ(errorOf(edit("{t: 9, x: 2.7, y: 0.72}", "{t: 9, x: 3.7, y: 0.72}")),
+  EXPECT_EQ(errorOf(edit("{t: 9, x: 2.7, y: 0.7,", "{t: 9, x: 3.7, y: 0.7,")),
             "scenes/t.yaml:42:19: error: key frame 2 (t = 9 s) puts the pelvis outside the screen: x = 3.7 m, "
             "but the screen spans 0 to 3.2 m in x\n"
-            "        - {t: 9, x: 3.7, y: 0.72}\n"
+            "        - {t: 9, x: 3.7, y: 0.7, j7: 40, j8: -80, j9: 40, j10: -80}\n"
             "                    ^");
 }
 
 TEST_F(ParseTest, JointAngleOutsideItsLimits) {
-  EXPECT_EQ(errorOf(edit("{t: 9, x: 2.7, y: 0.72}", "{t: 9, x: 2.7, y: 0.72, j4: 120}")),
-            "scenes/t.yaml:42:37: error: key frame 2 (t = 9 s): j4 = 120 deg is outside the limits of joint 4 "
+  EXPECT_EQ(errorOf(edit("{t: 9, x: 2.7, y: 0.7,", "{t: 9, x: 2.7, y: 0.7, j4: 120,")),
+            "scenes/t.yaml:42:36: error: key frame 2 (t = 9 s): j4 = 120 deg is outside the limits of joint 4 "
             "'near_forearm' [-10, 100] deg\n"
-            "        - {t: 9, x: 2.7, y: 0.72, j4: 120}\n"
-            "                                      ^");
+            "        - {t: 9, x: 2.7, y: 0.7, j4: 120, j7: 40, j8: -80, j9: 40, j10: -80}\n"
+            "                                     ^");
 }
 
 TEST_F(ParseTest, KeyFramesMustMoveForwardInTime) {

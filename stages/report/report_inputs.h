@@ -1,0 +1,66 @@
+// What the report shows, gathered from a build's output folder. Every file past scene.json is
+// optional: the report describes whatever stages are registered and have run.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pipeline/scene_model.h"
+#include "pipeline/stage_engine.h"
+
+namespace sp {
+
+// One stage's line in the report: its record and whether it ran in this build.
+struct StageRecord {
+  std::string stage;
+  bool recorded = false;   // a stamp exists
+  bool ranNow = false;     // its stamp changed since the report was last written
+  double seconds = 0;      // wall time of its last run
+  std::string stampHash;   // SHA-256 of the stamp file
+  std::vector<std::string> outputs;
+};
+
+// Planner statistics of one primary phase (primary/phase-NN.json).
+struct PhaseStats {
+  std::string file;
+  std::string actor;
+  int phase = 0;
+  double t0 = 0, t1 = 0;
+  std::string planner;
+  std::map<std::string, double> numbers;  // the numeric entries of "stats", by name
+};
+
+// One timed configuration of an actor.
+struct TimedPose {
+  double t = 0;
+  std::vector<double> q;  // kDof values
+};
+
+// The per-frame motion of one actor and which file it came from.
+struct ActorMotion {
+  std::string actor;
+  std::string source;  // motion.json or trajectory.json
+  std::vector<TimedPose> frames;
+};
+
+struct ReportInputs {
+  Scene scene;
+  std::vector<StageRecord> stages;     // in pipeline order, the report itself left out
+  std::vector<PhaseStats> phases;
+  std::optional<ActorMotion> motion;
+  std::vector<std::string> frames;     // frame files, relative to the out folder, in order
+  std::optional<std::string> video;    // <scene>.mp4 when encode wrote it
+};
+
+// Reads the phase files that primary/plan.json lists.
+StatusOr<std::vector<PhaseStats>> readPhaseStats(FileSystem& fs, const std::string& outDir);
+// Reads motion.json, else trajectory.json; nullopt when neither exists.
+StatusOr<std::optional<ActorMotion>> readActorMotion(FileSystem& fs, const std::string& outDir);
+// The stamps of the given stages; `previous` maps stage -> stamp hash as the last report saw it.
+std::vector<StageRecord> readStageRecords(FileSystem& fs, const std::string& outDir,
+                                          const std::vector<std::string>& stages,
+                                          const std::map<std::string, std::string>& previous);
+
+}  // namespace sp

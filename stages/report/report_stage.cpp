@@ -1,0 +1,122 @@
+#include "stages/report/report_stage.h"
+
+#include <nlohmann/json.hpp>
+
+#include "pipeline/hash.h"
+#include "pipeline/stage_engine.h"
+#include "stages/parse/parse_stage.h"
+#include "stages/registry.h"
+#include "stages/report/contact_sheet.h"
+#include "stages/report/report_html.h"
+
+namespace sp {
+
+namespace {
+
+// Every pipeline stage before the report.
+std::vector<std::string> upstreamStages() {
+  std::vector<std::string> names;
+  for (auto& n : pipelineStageNames())
+    if (n != "report") names.push_back(n);
+  return names;
+}
+
+// The frame files the render stage recorded, in order.
+std::vector<std::string> renderedFrames(FileSystem& fs, const std::string& outDir) {
+  std::vector<std::string> frames;
+  auto text = fs.readFile(StageEngine::stampPath(outDir, "render"));
+  auto stamp = text.isOk() ? Stamp::fromJson(*text) : std::nullopt;
+  if (!stamp) return frames;
+  for (auto& [path, hash] : stamp->outputs)
+    if (path.rfind("frames/", 0) == 0 && fs.exists(joinPath(outDir, path))) frames.push_back(path);
+  return frames;  // std::map order: zero-padded names sort in frame order
+}
+
+// The MP4 the encode stage recorded, if any.
+std::optional<std::string> encodedVideo(FileSystem& fs, const std::string& outDir, const std::string& sceneName) {
+  auto text = fs.readFile(StageEngine::stampPath(outDir, "encode"));
+  auto stamp = text.isOk() ? Stamp::fromJson(*text) : std::nullopt;
+  std::string name = sceneName + ".mp4";
+  if (stamp && stamp->outputs.count(name) && fs.exists(joinPath(outDir, name))) return name;
+  return std::nullopt;
+}
+
+// stage -> stamp hash as the previous report saw them.
+std::map<std::string, std::string> previousStamps(FileSystem& fs, const std::string& outDir) {
+  std::map<std::string, std::string> seen;
+  auto text = fs.readFile(joinPath(outDir, kReportRecord));
+  if (!text.isOk()) return seen;
+  auto record = nlohmann::json::parse(*text, nullptr, false);
+  if (record.is_discarded() || !record.contains("stamps") || !record["stamps"].is_object()) return seen;
+  for (auto& [stage, hash] : record["stamps"].items())
+    if (hash.is_string()) seen[stage] = hash.get<std::string>();
+  return seen;
+}
+
+class ReportStage : public Stage {
+ public:
+  std::string name() const override { return "report"; }
+  std::string codeVersion() const override { return "report-1"; }
+  // Only parse is required; the others are read when their records exist.
+  std::vector<std::string> dependsOn() const override { return {"parse"}; }
+
+  StatusOr<KeyParts> keyParts(StageContext& ctx) override {
+    KeyParts parts;
+    // Keyed on what each stage produced, not on its whole record, so that a stage that reruns
+    // with the same outputs (a comment edit reruns parse) does not rerun the report (early cut-off).
+    for (auto& stage : upstreamStages()) {
+      auto text = ctx.fs.readFile(StageEngine::stampPath(ctx.outDir, stage));
+      auto stamp = text.isOk() ? Stamp::fromJson(*text) : std::nullopt;
+      KeyHasher outputs;
+      if (stamp)
+        for (auto& [path, hash] : stamp->outputs) outputs.add(path, hash);
+      parts["stamp " + stage] = stamp ? outputs.hex() : "none";
+    }
+    return parts;
+  }
+
+  std::vector<std::string> outputs(StageContext& ctx) override {
+    std::vector<std::string> out{kReportHtml, kReportRecord};
+    if (!renderedFrames(ctx.fs, ctx.outDir).empty()) out.push_back(kContactSheetPng);
+    return out;
+  }
+
+  Status run(StageContext& ctx) override {
+    auto scene = loadParsedScene(ctx);
+    if (!scene.isOk()) return scene.status();
+    ReportInputs in;
+    in.scene = *scene;
+    in.stages = readStageRecords(ctx.fs, ctx.outDir, upstreamStages(), previousStamps(ctx.fs, ctx.outDir));
+    auto phases = readPhaseStats(ctx.fs, ctx.outDir);
+    if (!phases.isOk()) return phases.status();
+    in.phases = *phases;
+    auto motion = readActorMotion(ctx.fs, ctx.outDir);
+    if (!motion.isOk()) return motion.status();
+    in.motion = *motion;
+    in.frames = renderedFrames(ctx.fs, ctx.outDir);
+    in.video = encodedVideo(ctx.fs, ctx.outDir, scene->name);
+
+    std::string sheet;
+    if (!in.frames.empty()) {
+      auto png = contactSheetPng(ctx.fs, ctx.outDir, in.frames, scene->screen.fps);
+      if (!png.isOk()) return png.status();
+      SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kContactSheetPng), *png));
+      sheet = kContactSheetPng;
+    } else {
+      SP_RETURN_IF_ERROR(ctx.fs.removeFile(ctx.outPath(kContactSheetPng)));
+    }
+    nlohmann::json record = {{"format", "shadowplay-report/1"}, {"stamps", nlohmann::json::object()}};
+    for (auto& s : in.stages)
+      if (s.recorded) record["stamps"][s.stage] = s.stampHash;
+    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kReportHtml), reportHtml(in, sheet)));
+    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kReportRecord), record.dump(1) + "\n"));
+    ctx.notes.push_back("wrote " + ctx.outPath(kReportHtml));
+    return Status::ok();
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Stage> makeReportStage() { return std::make_unique<ReportStage>(); }
+
+}  // namespace sp

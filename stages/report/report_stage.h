@@ -1,0 +1,14 @@
+// The report stage: out/<scene>/report.html, a page to look at after a build (video, contact
+// sheet, arm joints over time, pelvis path, planner statistics, stage timings). Registered last;
+// it reads every other stage's record and output when present.
+#pragma once
+
+#include <memory>
+
+#include "pipeline/stage.h"
+
+namespace sp {
+
+std::unique_ptr<Stage> makeReportStage();
+
+}  // namespace sp

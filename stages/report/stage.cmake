@@ -1,0 +1,31 @@
+# The report stage (issue 7): out/<scene>/report.html with a contact sheet (OpenCV) and SVG charts.
+target_sources(sp_stages PRIVATE
+  ${CMAKE_SOURCE_DIR}/stages/report/contact_sheet.cpp
+  ${CMAKE_SOURCE_DIR}/stages/report/report_html.cpp
+  ${CMAKE_SOURCE_DIR}/stages/report/report_inputs.cpp
+  ${CMAKE_SOURCE_DIR}/stages/report/report_stage.cpp
+  ${CMAKE_SOURCE_DIR}/stages/report/svg_charts.cpp)
+
+include(GoogleTest)
+add_executable(report_tests
+  ${CMAKE_SOURCE_DIR}/tests/report/report_test_support.cpp
+  ${CMAKE_SOURCE_DIR}/tests/report/report_stage_test.cpp
+  ${CMAKE_SOURCE_DIR}/tests/report/svg_charts_test.cpp)
+target_link_libraries(report_tests PRIVATE sp_stages GTest::gtest_main)
+target_compile_definitions(report_tests PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(report_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# Opens a built report in headless Chromium: no script error, a screenshot that is not blank.
+add_executable(screenshot_check ${CMAKE_SOURCE_DIR}/tests/report/screenshot_check.cpp)
+target_link_libraries(screenshot_check PRIVATE opencv_core opencv_imgcodecs)
+target_include_directories(screenshot_check PRIVATE ${OpenCV_INCLUDE_DIRS})
+find_program(SP_CHROMIUM chromium)
+if(SP_CHROMIUM)
+  add_test(NAME report_chromium
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/report/chromium_check.sh $<TARGET_FILE:shadowplay> ${SP_CHROMIUM}
+                   ${CMAKE_BINARY_DIR}/report-chromium
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(report_chromium PROPERTIES TIMEOUT 150)
+else()
+  message(STATUS "chromium not found: the report_chromium test is left out (apt-get install chromium)")
+endif()

@@ -1,0 +1,26 @@
+// Inline SVG drawings for the report: the arm joints over time (the paper's Figure 8) and the
+// pelvis path over the scene with the key frames marked.
+#pragma once
+
+#include <string>
+
+#include "pipeline/scene_model.h"
+#include "stages/report/report_inputs.h"
+
+namespace sp {
+
+// The joints the report plots: every joint of the scene's swing groups, in group order.
+std::vector<int> armJoints(const Scene& scene);
+
+// A line chart of the arm joints' angles (degrees) over time; `highlight` is drawn thick, with
+// its swing limits dashed, and the first actor's key frame times as vertical lines.
+std::string jointPlotSvg(const Scene& scene, const ActorMotion& motion, int highlight = 5);
+
+// The screen with its objects (world space, y up), the pelvis track of `motion` when given and
+// the first actor's key frames as numbered circles.
+std::string pelvisPathSvg(const Scene& scene, const ActorMotion* motion);
+
+// Escapes text for HTML and SVG (&, <, >, ", ').
+std::string escapeXml(const std::string& text);
+
+}  // namespace sp

@@ -1,0 +1,58 @@
+# Golden-test variant of scenes/boiler.yaml (tests/golden/): 320x180 at 10 fps, paths fixed up.
+# Keep it in step with scenes/boiler.yaml; then SHADOWPLAY_UPDATE_GOLDENS=1 ctest -R golden.
+# Figure 9(b) of the paper: the scholar starts inside a boiler and climbs out.
+# Inside, the walls leave the arms little room, so the swing must give way; outside it
+# resumes. The boiler is one concave (U-shaped) outline on the scholar's layer.
+# Units: metres, degrees, seconds. See docs/scene-format.md.
+screen:
+  size: [3.2, 1.8]
+  resolution: [320, 180]
+  fps: 10
+lantern:
+  position: [1.5, 1.2]
+  distance: 1.0
+  size: 0.12
+  colour: [1.0, 0.74, 0.42]
+  flicker: 0.07
+layers:
+  - {name: kitchen, depth: 0.3}
+  - {name: stage, depth: 0.0}
+objects:
+  - name: stove_wall
+    layer: kitchen
+    polygon: [[0.6, 0.2], [2.0, 0.2], [2.0, 1.0], [1.8, 1.3], [0.8, 1.3], [0.6, 1.0]]
+    colour: [0.4, 0.3, 0.2]
+    opacity: 0.5
+  - name: fire
+    layer: kitchen
+    polygon: [[1.0, 0.2], [1.5, 0.2], [1.4, 0.35], [1.3, 0.28], [1.25, 0.4], [1.18, 0.28], [1.1, 0.36]]
+    colour: [0.9, 0.4, 0.1]
+    opacity: 0.7
+  - name: ground
+    layer: stage
+    polygon: [[0.0, 0.0], [3.2, 0.0], [3.2, 0.22], [0.0, 0.22]]
+    colour: [0.35, 0.22, 0.1]
+  - name: boiler
+    layer: stage
+    polygon: [[1.02, 0.22], [1.48, 0.22], [1.48, 0.72], [1.51, 0.76], [1.41, 0.76], [1.41, 0.3],
+              [1.09, 0.3], [1.09, 0.76], [0.99, 0.76], [1.02, 0.72]]
+    colour: [0.25, 0.25, 0.28]
+    draw_order: 2
+actors:
+  - name: scholar
+    puppet: ../../../puppets/scholar/puppet.yaml
+    layer: stage
+    draw_order: 1
+    keyframes:
+      - {t: 0, x: 1.25, y: 0.635}
+      - {t: 8, x: 2.45, y: 0.57}
+pattern:
+  stride: 0.7
+  groups:
+    - {name: near_arm, joints: [3, 4], limits: [[-30, 30], [0, 25]], start: forward}
+    - {name: far_arm, joints: [5, 6], limits: [[-30, 30], [0, 25]], start: back}
+planner:
+  seed: 11
+  step: 0.05
+  iterations: 60000
+  restarts: 6

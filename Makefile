@@ -30,12 +30,13 @@ test-sanitize: setup
 
 # Fuzz the scene and puppet parsers with libFuzzer for FUZZ_SECONDS (clang, ASan, UBSan).
 FUZZ_SECONDS ?= 60
+FUZZ_FLAGS ?= -seed=1
 fuzz: setup
 	@cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DSHADOWPLAY_FUZZ=ON \
 	  -DSHADOWPLAY_STAGES="" > /dev/null
 	@cmake --build build-fuzz -j $(JOBS) --target parse_fuzzer
 	mkdir -p build-fuzz/corpus && cp -n tests/fuzz/corpus/* build-fuzz/corpus/
-	SHADOWPLAY_SOURCE_DIR=$(CURDIR) build-fuzz/parse_fuzzer -max_total_time=$(FUZZ_SECONDS) -max_len=16384 \
+	SHADOWPLAY_SOURCE_DIR=$(CURDIR) build-fuzz/parse_fuzzer $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) -max_len=16384 \
 	  -print_final_stats=1 build-fuzz/corpus
 
 clean:

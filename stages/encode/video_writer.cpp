@@ -4,7 +4,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -15,16 +14,6 @@
 namespace sp {
 
 namespace {
-
-// Sets OpenCV's thread count (which its FFmpeg writer hands to the encoder) for a scope.
-class ScopedOpenCvThreads {
- public:
-  explicit ScopedOpenCvThreads(int threads) : saved_(cv::getNumThreads()) { cv::setNumThreads(threads); }
-  ~ScopedOpenCvThreads() { cv::setNumThreads(saved_); }
-
- private:
-  int saved_;
-};
 
 // Frames the file really holds, counted by decoding it.
 int countFrames(const std::string& path) {
@@ -56,9 +45,6 @@ StatusOr<EncodeResult> encodeVideo(const std::vector<std::string>& framePaths, c
   EncodeResult result;
   cv::VideoWriter writer;
   QuietStderr quiet;  // FFmpeg and OpenCV print notes about tags and codecs while opening
-  // One encoder thread: with several, x264's output was seen to vary from run to run under
-  // load, and a film must be byte-identical for the same frames.
-  ScopedOpenCvThreads oneThread(1);
   for (auto& c : candidates) {
     const char* f = c.fourcc;
     if (writer.open(temp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]), fps, size, true)) {

@@ -166,21 +166,11 @@ class PuppetSpace : public ob::RealVectorStateSpace {
   std::array<double, kDof> weights_;
 };
 
-// The state space: pelvis on the screen, every angle inside its joint's limits (no wrapping).
+// The state space: configurationBounds with the puppet's workspace-weighted distance.
 std::shared_ptr<ob::RealVectorStateSpace> makeSpace(const ConfigurationValidator& validator, double step) {
   // Motions are checked every step / 5 of workspace travel (step is the pelvis's EXTEND step).
   auto space = std::make_shared<PuppetSpace>(validator.world().kinematics().puppet(), step / 5.0);
-  ob::RealVectorBounds bounds(kDof);
-  bounds.setLow(0, 0);
-  bounds.setHigh(0, validator.screen().x());
-  bounds.setLow(1, 0);
-  bounds.setHigh(1, validator.screen().y());
-  for (auto& joint : validator.world().kinematics().puppet().joints) {
-    auto i = static_cast<unsigned>(configIndexOfJoint(joint.id));
-    bounds.setLow(i, joint.minAngle);
-    bounds.setHigh(i, joint.maxAngle);
-  }
-  space->setBounds(bounds);
+  space->setBounds(configurationBounds(validator));
   space->setup();
   return space;
 }
@@ -296,6 +286,20 @@ PhasePlan planPhase(const PhaseRequest& request) {
   }
   plan.outcome = PhaseOutcome::kUnsolved;
   return plan;
+}
+
+ob::RealVectorBounds configurationBounds(const ConfigurationValidator& validator) {
+  ob::RealVectorBounds bounds(kDof);
+  bounds.setLow(0, 0);
+  bounds.setHigh(0, validator.screen().x());
+  bounds.setLow(1, 0);
+  bounds.setHigh(1, validator.screen().y());
+  for (auto& joint : validator.world().kinematics().puppet().joints) {
+    auto i = static_cast<unsigned>(configIndexOfJoint(joint.id));
+    bounds.setLow(i, joint.minAngle);
+    bounds.setHigh(i, joint.maxAngle);
+  }
+  return bounds;
 }
 
 double configurationPathLength(const std::vector<Waypoint>& path) {

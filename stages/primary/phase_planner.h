@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <ompl/base/spaces/RealVectorBounds.h>
+
 #include "stages/primary/configuration_validator.h"
 #include "stages/primary/swing_pattern.h"
 
@@ -65,6 +67,10 @@ struct PhasePlan {
 
 // Plans the phase; never throws, never prints.
 PhasePlan planPhase(const PhaseRequest& request);
+
+// Bounds of the 12-DOF configuration space: the pelvis on the screen, every angle inside its
+// joint's limits (angles do not wrap). Shared by the planners and the secondary smoothing.
+ompl::base::RealVectorBounds configurationBounds(const ConfigurationValidator& validator);
 
 // Length of a path in configuration space and of the pelvis's track, m.
 double configurationPathLength(const std::vector<Waypoint>& path);

@@ -1,5 +1,7 @@
 #include "stages/secondary/path_smoothing.h"
 
+#include "stages/primary/phase_planner.h"
+
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -51,17 +53,7 @@ class SeededSimplifier : public og::PathSimplifier {
 // The 12-DOF space: pelvis on the screen, angles inside their limits (as the planner's).
 ob::SpaceInformationPtr makeSpaceInformation(const ConfigurationValidator& validator, double resolution) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(kDof);
-  ob::RealVectorBounds bounds(kDof);
-  bounds.setLow(0, 0);
-  bounds.setHigh(0, validator.screen().x());
-  bounds.setLow(1, 0);
-  bounds.setHigh(1, validator.screen().y());
-  for (auto& joint : validator.world().kinematics().puppet().joints) {
-    auto i = static_cast<unsigned>(configIndexOfJoint(joint.id));
-    bounds.setLow(i, joint.minAngle);
-    bounds.setHigh(i, joint.maxAngle);
-  }
-  space->setBounds(bounds);
+  space->setBounds(configurationBounds(validator));
   space->setup();
   space->setLongestValidSegmentFraction(resolution / space->getMaximumExtent());
   auto si = std::make_shared<ob::SpaceInformation>(space);

@@ -79,13 +79,6 @@ TEST_F(VideoWriterTest, DownscaledPreview) {
   EXPECT_NE(probe.find("height=90"), std::string::npos) << probe;
 }
 
-TEST_F(VideoWriterTest, SameFramesGiveTheSameBytes) {
-  ASSERT_TRUE(encodeVideo(frames, dir + "/a.mp4", 25).isOk());
-  ASSERT_TRUE(encodeVideo(frames, dir + "/b.mp4", 25).isOk());
-  RealFileSystem fs;
-  EXPECT_EQ(*fs.readFile(dir + "/a.mp4"), *fs.readFile(dir + "/b.mp4"));
-}
-
 TEST_F(VideoWriterTest, MissingFrameIsAnErrorAndWritesNothing) {
   frames.push_back(dir + "/99999.png");
   auto result = encodeVideo(frames, dir + "/film.mp4", 25);

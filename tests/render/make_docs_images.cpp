@@ -1,7 +1,9 @@
 // make_docs_images: renders a few frames of each shipped scene for docs/images/ — the whole
-// screen at 1280x720 scaled to 640x360, and a 1:1 detail around the puppet.
+// screen at 1280x720 scaled to 640x360, and a 1:1 detail around the puppet. Poses come from
+// the scene's built motion (BUILD_OUT/<scene>/motion.json, after `shadowplay build`), or from
+// the key frames when there is none.
 //
-//   make_docs_images OUT_DIR scenes/bridge.yaml scenes/boiler.yaml ...
+//   make_docs_images OUT_DIR BUILD_OUT scenes/bridge.yaml scenes/boiler.yaml ...
 #include <algorithm>
 #include <cstdio>
 #include <opencv2/imgcodecs.hpp>
@@ -10,6 +12,7 @@
 
 #include "pipeline/file_system.h"
 #include "pipeline/kinematics.h"
+#include "stages/legs/motion_file.h"
 #include "stages/parse/scene_parser.h"
 #include "stages/render/gl_context.h"
 #include "stages/render/pose_source.h"
@@ -17,15 +20,15 @@
 #include "stages/render/shadow_renderer.h"
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(stderr, "usage: make_docs_images OUT_DIR SCENE.yaml...\n");
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: make_docs_images OUT_DIR BUILD_OUT SCENE.yaml...\n");
     return 2;
   }
-  std::string outDir = argv[1];
+  std::string outDir = argv[1], buildOut = argv[2];
   sp::RealFileSystem fs;
   auto context = sp::makeGlContext("osmesa");
   if (!context.isOk()) return std::fprintf(stderr, "%s\n", context.status().message().c_str()), 1;
-  for (int a = 2; a < argc; ++a) {
+  for (int a = 3; a < argc; ++a) {
     sp::ParseDeps deps;
     auto scene = sp::parseSceneFile(fs, argv[a], deps);
     if (!scene.isOk()) return std::fprintf(stderr, "%s\n", scene.status().message().c_str()), 1;
@@ -33,8 +36,14 @@ int main(int argc, char** argv) {
     if (!assets.isOk()) return std::fprintf(stderr, "%s\n", assets.status().message().c_str()), 1;
     auto renderer = sp::ShadowRenderer::create((*context)->gl(), *scene, *assets);
     if (!renderer.isOk()) return std::fprintf(stderr, "%s\n", renderer.status().message().c_str()), 1;
-    auto frames = sp::poseSource(*scene);
     std::string stem = sp::fileStem(argv[a]);
+    auto frames = sp::poseSource(*scene);
+    auto motionText = fs.readFile(buildOut + "/" + stem + "/" + sp::kMotionJson);
+    if (motionText.isOk()) {
+      auto motion = sp::motionFileFromJson(*motionText);
+      if (!motion.isOk()) return std::fprintf(stderr, "%s\n", motion.status().message().c_str()), 1;
+      frames = sp::posesFromMotion(*scene, motion->actor, motion->frames);
+    }
     for (double at : {0.1, 0.5, 0.9}) {
       long index = static_cast<long>(at * (frames.size() - 1));
       cv::Mat image, small;

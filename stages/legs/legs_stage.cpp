@@ -47,6 +47,31 @@ std::string statsNote(const std::string& actor, const LegMotionStats& s) {
   return note.str();
 }
 
+// What the stage reads: the trajectory (and its text, for the key), the scene, which actor.
+struct LegsInputs {
+  std::string trajectoryText;
+  Trajectory trajectory;
+  Scene scene;
+  size_t actor = 0;
+};
+
+StatusOr<LegsInputs> loadInputs(StageContext& ctx) {
+  LegsInputs in;
+  auto text = ctx.fs.readFile(ctx.outPath(kTrajectoryFile));
+  if (!text.isOk()) return text.status();
+  in.trajectoryText = *text;
+  auto trajectory = trajectoryFromJson(*text);
+  if (!trajectory.isOk()) return trajectory.status();
+  in.trajectory = *trajectory;
+  auto scene = loadParsedScene(ctx);
+  if (!scene.isOk()) return scene.status();
+  in.scene = *scene;
+  auto a = actorIndex(in.scene, in.trajectory.actor);
+  if (!a.isOk()) return a.status();
+  in.actor = *a;
+  return in;
+}
+
 class LegsStage : public Stage {
  public:
   std::string name() const override { return "legs"; }
@@ -54,21 +79,16 @@ class LegsStage : public Stage {
   std::vector<std::string> dependsOn() const override { return {"secondary"}; }
 
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {
-    auto text = ctx.fs.readFile(ctx.outPath(kTrajectoryFile));
-    if (!text.isOk()) return text.status();
-    auto trajectory = trajectoryFromJson(*text);
-    if (!trajectory.isOk()) return trajectory.status();
-    auto scene = loadParsedScene(ctx);
-    if (!scene.isOk()) return scene.status();
-    auto a = actorIndex(*scene, trajectory->actor);
-    if (!a.isOk()) return a.status();
-    const json sceneJson = sceneJsonValue(*scene);
-    const std::string layer = scene->actors[*a].layer;
+    auto in = loadInputs(ctx);
+    if (!in.isOk()) return in.status();
+    const json sceneJson = sceneJsonValue(in->scene);
+    const size_t a = in->actor;
+    const std::string layer = in->scene.actors[a].layer;
     json obstacles = json::array();
     for (const json& o : sceneJson["objects"])
       if (o["layer"] == layer) obstacles.push_back(o);
-    return KeyParts{{kTrajectoryFile, sha256Hex(*text)},
-                    {"puppet", sha256Hex(sceneJson["actors"][*a]["puppet"].dump())},
+    return KeyParts{{kTrajectoryFile, sha256Hex(in->trajectoryText)},
+                    {"puppet", sha256Hex(sceneJson["actors"][a]["puppet"].dump())},
                     {"layer", layer},
                     {"obstacles", sha256Hex(obstacles.dump())},
                     {"settings", settingsText(legsStageSettings())}};
@@ -77,25 +97,21 @@ class LegsStage : public Stage {
   std::vector<std::string> outputs(StageContext&) override { return {kMotionJson}; }
 
   Status run(StageContext& ctx) override {
-    auto text = ctx.fs.readFile(ctx.outPath(kTrajectoryFile));
-    if (!text.isOk()) return text.status();
-    auto trajectory = trajectoryFromJson(*text);
-    if (!trajectory.isOk()) return trajectory.status();
-    auto scene = loadParsedScene(ctx);
-    if (!scene.isOk()) return scene.status();
-    auto a = actorIndex(*scene, trajectory->actor);
-    if (!a.isOk()) return a.status();
-    const Actor& actor = scene->actors[*a];
+    auto in = loadInputs(ctx);
+    if (!in.isOk()) return in.status();
+    const Scene& scene = in->scene;
+    const Trajectory& trajectory = in->trajectory;
+    const Actor& actor = scene.actors[in->actor];
     ctx.progress.start("legs " + actor.name, 1);
     std::vector<TimedConfiguration> frames;
-    for (const TrajectoryFrame& frame : trajectory->frames) frames.push_back({frame.t, frame.q});
+    for (const TrajectoryFrame& frame : trajectory.frames) frames.push_back({frame.t, frame.q});
     auto motion =
-        computeLegMotion(actor.puppet, sameLayerObstacles(*scene, actor.layer), frames, legsStageSettings());
+        computeLegMotion(actor.puppet, sameLayerObstacles(scene, actor.layer), frames, legsStageSettings());
     if (!motion.isOk()) return motion.status();
     ctx.progress.update(1);
     ctx.progress.finish();
     SP_RETURN_IF_ERROR(
-        ctx.fs.writeFileAtomic(ctx.outPath(kMotionJson), motionFileJson(*scene, actor, trajectory->fps, *motion)));
+        ctx.fs.writeFileAtomic(ctx.outPath(kMotionJson), motionFileJson(scene, actor, trajectory.fps, *motion)));
     ctx.notes.push_back(statsNote(actor.name, motion->stats));
     return Status::ok();
   }

@@ -25,15 +25,8 @@ namespace {
 using json = nlohmann::json;
 using legs_testing::polygonsOverlap;
 
-std::string makeTempDir() {
-  char pattern[] = "/tmp/sp-legs-test-XXXXXX";
-  return mkdtemp(pattern);
-}
-
-std::string readAll(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
+using testing::makeTempDir;
+using testing::readAll;
 
 Status buildLegs(const std::string& sceneName, const std::string& outDir, std::vector<StageOutcome>& outcomes) {
   RealFileSystem fs;

@@ -10,20 +10,13 @@
 
 #include "pipeline/file_system.h"
 #include "stages/legs/timed_path.h"
+#include "../test_support.h"
 #include "stages/parse/scene_parser.h"
 
 namespace sp::legs_testing {
 
-inline std::string sourceDir() { return SHADOWPLAY_SOURCE_DIR; }
-
-// The shipped scene, parsed.
-inline Scene shippedScene(const std::string& name) {
-  RealFileSystem fs;
-  ParseDeps deps;
-  auto scene = parseSceneFile(fs, sourceDir() + "/scenes/" + name + ".yaml", deps);
-  if (!scene.isOk()) std::abort();
-  return *scene;
-}
+using sp::testing::shippedScene;
+using sp::testing::sourceDir;
 
 // A trajectory sampled at `fps` from a function of time over [0, duration].
 inline std::vector<TimedConfiguration> sampleTrajectory(double fps, double duration,

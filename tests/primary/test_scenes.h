@@ -6,18 +6,11 @@
 #include <string>
 #include <unistd.h>
 
+#include "../test_support.h"
 #include "pipeline/file_system.h"
 #include "stages/parse/scene_parser.h"
 
 namespace sp::testing {
-
-inline std::string sourceDir() { return SHADOWPLAY_SOURCE_DIR; }
-
-// A fresh temp folder.
-inline std::string makeTempDir() {
-  char pattern[] = "/tmp/sp-primary-test-XXXXXX";
-  return mkdtemp(pattern);
-}
 
 // A small scene: ground on the stage layer, an optional closed box (four walls) around
 // `box` = (x0, y0, x1, y1), a tree on another layer, and the given key frames (YAML lines).
@@ -43,20 +36,6 @@ inline std::string writeScene(const std::string& dir, const std::string& name, c
     << "    - {name: far_arm, joints: [5, 6], limits: [[-30, 30], [0, 25]], start: back}\n"
     << "planner: " << planner << "\n";
   return path;
-}
-
-inline std::string readAll(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
-
-// The shipped scene, parsed.
-inline Scene shippedScene(const std::string& name) {
-  RealFileSystem fs;
-  ParseDeps deps;
-  auto scene = parseSceneFile(fs, sourceDir() + "/scenes/" + name + ".yaml", deps);
-  if (!scene.isOk()) std::abort();
-  return *scene;
 }
 
 }  // namespace sp::testing

@@ -7,6 +7,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "../test_support.h"
 #include "pipeline/file_system.h"
 #include "pipeline/progress.h"
 #include "pipeline/stage_engine.h"
@@ -17,17 +18,6 @@
 
 namespace sp::testing {
 
-inline std::string sourceDir() { return SHADOWPLAY_SOURCE_DIR; }
-
-inline std::string makeTempDir() {
-  char pattern[] = "/tmp/sp-secondary-test-XXXXXX";
-  return mkdtemp(pattern);
-}
-
-inline std::string readAll(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
 
 // A small open scene (ground only on the actor's layer, a tree on another layer) with the
 // given key frame lines and timing.easing.

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pipeline/interrupt.h"
 #include "pipeline/stage_engine.h"
 #include "stages/encode/video_writer.h"
 #include "stages/parse/parse_stage.h"
@@ -11,11 +12,12 @@ namespace sp {
 namespace {
 
 constexpr int kPreviewWidth = 480;
+constexpr int kPreviewQuality = 60;  // crf 26: a quick look, a tenth of the film's bytes
 
 class EncodeStage : public Stage {
  public:
   std::string name() const override { return "encode"; }
-  std::string codeVersion() const override { return "encode-1"; }
+  std::string codeVersion() const override { return "encode-2"; }
   std::vector<std::string> dependsOn() const override { return {"render"}; }
 
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {
@@ -23,7 +25,8 @@ class EncodeStage : public Stage {
     if (!scene.isOk()) return scene.status();
     auto frames = renderedFrames(ctx);
     if (!frames.isOk()) return frames.status();
-    nlohmann::json settings = {{"fps", scene->screen.fps}, {"format", formatOf(ctx, *scene)}};
+    nlohmann::json settings = {
+        {"fps", scene->screen.fps}, {"quality", scene->video.quality}, {"format", formatOf(ctx, *scene)}};
     return KeyParts{{"frames", frames->dump()}, {"video settings", settings.dump()}};
   }
 
@@ -46,17 +49,25 @@ class EncodeStage : public Stage {
     for (auto& [name, hash] : frames->items()) paths.push_back(ctx.outPath(name));
     nlohmann::json report = {{"format", formatOf(ctx, *scene)}, {"frames", paths.size()}};
     if (formatOf(ctx, *scene) == "mp4") {
-      ctx.progress.start("encode", 2);
-      auto film = encodeVideo(paths, ctx.outPath(scene->name + ".mp4"), scene->screen.fps);
-      if (!film.isOk()) return film.status();
-      ctx.progress.update(1);
-      auto preview = encodeVideo(paths, ctx.outPath("preview.mp4"), scene->screen.fps, kPreviewWidth);
-      if (!preview.isOk()) return preview.status();
+      EncodeSettings settings;
+      settings.fps = scene->screen.fps;
+      settings.quality = scene->video.quality;
+      std::vector<VideoTarget> targets{{ctx.outPath(scene->name + ".mp4"), 0},
+                                       {ctx.outPath("preview.mp4"), kPreviewWidth, kPreviewQuality}};
+      ctx.progress.start("encode", static_cast<long>(paths.size()));
+      auto videos = encodeVideos(
+          paths, targets, settings, [&](int done) { ctx.progress.update(done); },
+          [] { return interruptRequested(); });
       ctx.progress.finish();
-      report["codec"] = film->codec;
-      report["warning"] = film->warning;
-      if (!film->warning.empty()) ctx.notes.push_back("warning: " + film->warning);
-      ctx.notes.push_back("wrote " + std::to_string(film->frames) + " frames (" + film->codec + ")");
+      if (!videos.isOk()) return videos.status();
+      const EncodeResult& film = videos->front();
+      report["codec"] = film.codec;
+      report["encoder"] = film.encoder;
+      report["crf"] = film.crf;
+      report["warning"] = film.warning;
+      if (!film.warning.empty()) ctx.notes.push_back("warning: " + film.warning);
+      ctx.notes.push_back("wrote " + std::to_string(film.frames) + " frames (" + film.codec + ", " + film.encoder +
+                          (film.crf >= 0 ? ", crf " + std::to_string(film.crf) : std::string()) + ")");
     }
     return ctx.fs.writeFileAtomic(ctx.outPath("encode.json"), report.dump(1) + "\n");
   }

@@ -2,14 +2,18 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <fstream>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <sstream>
 
 #include "pipeline/file_system.h"
 #include "pipeline/quiet_stderr.h"
+#include "stages/encode/mp4_times.h"
 
 namespace sp {
 
@@ -25,67 +29,173 @@ int countFrames(const std::string& path) {
   return n;
 }
 
+// A path as a quoted GStreamer property value.
+std::string gstreamerQuoted(const std::string& path) {
+  std::string out = "\"";
+  for (char c : path) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// The GStreamer pipeline behind OpenCV's appsrc: x264 at a constant rate factor, High
+// profile, yuv420p, the index at the front so browsers can start playing before the whole
+// file has arrived. Reproducible bytes need one encoder thread and no macroblock tree: with
+// mb-tree on, repeated encodes in one process were seen to give one of two bitstreams (the
+// same pixels, different intra-mode choices).
+std::string x264Pipeline(const std::string& path, int crf) {
+  return "appsrc ! videoconvert ! video/x-raw,format=I420 ! x264enc pass=qual quantizer=" + std::to_string(crf) +
+         " speed-preset=medium threads=1 mb-tree=false ! video/x-h264,profile=high ! mp4mux faststart=true ! filesink location=" +
+         gstreamerQuoted(path);
+}
+
+// Opens `writer` on the first backend that works; fills codec, encoder, crf and warning.
+bool openFirst(cv::VideoWriter& writer, const std::string& temp, const cv::Size& size, const EncodeSettings& settings,
+               int quality, EncodeResult& result) {
+  QuietStderr quiet;  // GStreamer, FFmpeg and OpenCV print notes about elements, tags and codecs
+  for (VideoBackend backend : settings.backends) {
+    switch (backend) {
+      case VideoBackend::kGstreamerX264: {
+        int crf = crfForQuality(quality);
+        if (writer.open(x264Pipeline(temp, crf), cv::CAP_GSTREAMER, 0, settings.fps, size, true)) {
+          result.codec = "h264";
+          result.encoder = "x264enc (GStreamer)";
+          result.crf = crf;
+          return true;
+        }
+        break;
+      }
+      case VideoBackend::kFfmpegH264:
+        if (writer.open(temp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), settings.fps, size, true)) {
+          result.codec = "h264";
+          result.encoder = "libx264 (FFmpeg)";
+          result.warning = "GStreamer's x264enc could not be opened (Debian: gstreamer1.0-plugins-ugly and "
+                           "gstreamer1.0-plugins-good); wrote H.264 at FFmpeg's default quality, so video.quality "
+                           "was not applied and the bytes may differ between builds";
+          return true;
+        }
+        break;
+      case VideoBackend::kFfmpegMpeg4:
+        if (writer.open(temp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), settings.fps, size, true)) {
+          result.codec = "mpeg4";
+          result.encoder = "mpeg4 (FFmpeg)";
+          result.warning = "H.264 could not be opened; wrote MPEG-4 Part 2 instead, which some players and "
+                           "browsers do not play, and video.quality was not applied";
+          return true;
+        }
+        break;
+    }
+  }
+  return false;
+}
+
+// Clears the muxer's wall-clock times in the file, so equal frames give equal bytes.
+Status clearTimesInFile(const std::string& path) {
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return Status::ioError("cannot read back the video " + path);
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    bytes = buffer.str();
+  }
+  auto changed = clearMp4Times(bytes);
+  if (!changed.isOk()) return Status::failed("the encoder wrote a malformed MP4: " + changed.status().message());
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) return Status::ioError("cannot write the video " + path);
+  return Status::ok();
+}
+
+// One target being written.
+struct OpenVideo {
+  EncodeResult result;
+  std::string temp;
+  cv::Size size;
+  cv::VideoWriter writer;
+};
+
 }  // namespace
 
-StatusOr<EncodeResult> encodeVideo(const std::vector<std::string>& framePaths, const std::string& path,
-                                   double fps, int maxWidth) {
-  if (framePaths.empty()) return Status::failed("no frames to encode into " + path);
+int crfForQuality(int quality) {
+  int q = quality < 1 ? 1 : (quality > 100 ? 100 : quality);
+  return static_cast<int>(std::lround(50.0 - 40.0 * (q - 1) / 99.0));
+}
+
+StatusOr<std::vector<EncodeResult>> encodeVideos(const std::vector<std::string>& framePaths,
+                                                 const std::vector<VideoTarget>& targets,
+                                                 const EncodeSettings& settings,
+                                                 const std::function<void(int)>& onFrame,
+                                                 const std::function<bool()>& stop) {
+  if (targets.empty()) return std::vector<EncodeResult>{};
+  if (framePaths.empty()) return Status::failed("no frames to encode into " + targets.front().path);
   cv::Mat first = cv::imread(framePaths.front(), cv::IMREAD_COLOR);
   if (first.empty()) return Status::ioError("cannot read frame " + framePaths.front());
-  cv::Size size = first.size();
-  if (maxWidth > 0 && size.width > maxWidth)
-    size = cv::Size(maxWidth, (size.height * maxWidth / size.width) & ~1);
 
-  std::string temp = path + kTempMarker + std::to_string(::getpid()) + ".mp4";
-  struct Candidate {
-    const char* fourcc;
-    const char* codec;
+  std::vector<std::unique_ptr<OpenVideo>> videos;
+  auto abandon = [&videos](Status status) -> Status {
+    for (auto& v : videos) {
+      v->writer.release();
+      std::remove(v->temp.c_str());
+    }
+    return status;
   };
-  const std::vector<Candidate> candidates{{"avc1", "h264"}, {"mp4v", "mpeg4"}};
-  EncodeResult result;
-  cv::VideoWriter writer;
-  QuietStderr quiet;  // FFmpeg and OpenCV print notes about tags and codecs while opening
-  for (auto& c : candidates) {
-    const char* f = c.fourcc;
-    if (writer.open(temp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]), fps, size, true)) {
-      result.codec = c.codec;
-      break;
-    }
+  for (auto& target : targets) {
+    auto v = std::make_unique<OpenVideo>();
+    v->size = first.size();
+    if (target.maxWidth > 0 && v->size.width > target.maxWidth)
+      v->size = cv::Size(target.maxWidth, (v->size.height * target.maxWidth / v->size.width) & ~1);
+    v->temp = target.path + kTempMarker + std::to_string(::getpid()) + ".mp4";
+    v->result.path = target.path;
+    v->result.width = v->size.width;
+    v->result.height = v->size.height;
+    int quality = target.quality > 0 ? target.quality : settings.quality;
+    bool opened = openFirst(v->writer, v->temp, v->size, settings, quality, v->result);
+    videos.push_back(std::move(v));
+    if (!opened) return abandon(Status::failed("no video encoder could be opened for " + target.path));
   }
-  if (!writer.isOpened()) {
-    std::remove(temp.c_str());
-    return Status::failed("no video encoder could be opened for " + path);
-  }
-  if (result.codec != "h264")
-    result.warning = "H.264 (avc1) could not be opened; wrote MPEG-4 Part 2 instead, which some players and "
-                     "browsers do not play";
+
+  int done = 0;
   for (auto& framePath : framePaths) {
-    cv::Mat frame = cv::imread(framePath, cv::IMREAD_COLOR);
-    if (frame.empty()) {
-      writer.release();
-      std::remove(temp.c_str());
-      return Status::ioError("cannot read frame " + framePath);
+    if (stop && stop()) return abandon(Status::interrupted("encode: interrupted"));
+    cv::Mat frame = done == 0 ? first : cv::imread(framePath, cv::IMREAD_COLOR);
+    if (frame.empty()) return abandon(Status::ioError("cannot read frame " + framePath));
+    if (frame.size() != first.size())
+      return abandon(Status::failed("frame " + framePath + " has a different size from the first frame"));
+    for (auto& v : videos) {
+      if (frame.size() == v->size) {
+        v->writer.write(frame);
+      } else {
+        cv::Mat small;
+        cv::resize(frame, small, v->size, 0, 0, cv::INTER_AREA);
+        v->writer.write(small);
+      }
     }
-    if (frame.size() != first.size()) {
-      writer.release();
-      std::remove(temp.c_str());
-      return Status::failed("frame " + framePath + " has a different size from the first frame");
-    }
-    if (frame.size() != size) cv::resize(frame, frame, size, 0, 0, cv::INTER_AREA);
-    writer.write(frame);
+    ++done;
+    if (onFrame) onFrame(done);
   }
-  writer.release();
-  result.frames = countFrames(temp);
-  if (result.frames != static_cast<int>(framePaths.size())) {
-    std::remove(temp.c_str());
-    return Status::failed("the encoder wrote " + std::to_string(result.frames) + " of " +
-                          std::to_string(framePaths.size()) + " frames to " + path);
+  {
+    QuietStderr quiet;  // GStreamer reports the end of the stream
+    for (auto& v : videos) v->writer.release();
   }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    std::remove(temp.c_str());
-    return Status::ioError("cannot rename the video into " + path);
+
+  std::vector<EncodeResult> results;
+  for (auto& v : videos) {
+    v->result.frames = countFrames(v->temp);
+    if (v->result.frames != static_cast<int>(framePaths.size()))
+      return abandon(Status::failed("the encoder wrote " + std::to_string(v->result.frames) + " of " +
+                                    std::to_string(framePaths.size()) + " frames to " + v->result.path));
+    Status cleared = clearTimesInFile(v->temp);
+    if (!cleared.isOk()) return abandon(cleared);
   }
-  return result;
+  for (auto& v : videos) {
+    if (std::rename(v->temp.c_str(), v->result.path.c_str()) != 0)
+      return abandon(Status::ioError("cannot rename the video into " + v->result.path));
+    results.push_back(v->result);
+  }
+  return results;
 }
 
 }  // namespace sp

@@ -1,7 +1,12 @@
-// Writes a frame sequence to a video file with OpenCV's VideoWriter (H.264 in MP4, or
-// MPEG-4 Part 2 when H.264 cannot be opened), checking that every frame landed.
+// Writes a frame sequence to MP4 files with OpenCV's VideoWriter, checking that every frame
+// landed. The preferred route is OpenCV's GStreamer backend with x264enc, the one route
+// through OpenCV 4.6 that takes encoder settings: the scene's quality (as x264's constant
+// rate factor) and one encoder thread, so the bytes depend only on the frames. When that
+// cannot be opened, OpenCV's FFmpeg backend writes H.264 at its fixed defaults, and failing
+// that MPEG-4 Part 2; both fallbacks say so in a warning.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -9,21 +14,55 @@
 
 namespace sp {
 
-// How an encode went.
+// One way of writing the video, in the order they are tried.
+enum class VideoBackend {
+  kGstreamerX264,  // OpenCV + GStreamer x264enc: quality applied, reproducible bytes
+  kFfmpegH264,     // OpenCV + FFmpeg, fourcc avc1: quality ignored (OpenCV 4.6 passes no options)
+  kFfmpegMpeg4,    // OpenCV + FFmpeg, fourcc mp4v: MPEG-4 Part 2, which browsers do not play
+};
+
+// A video to write from the frames: its path, when > 0 the width to downscale to, and when
+// > 0 a quality (1..100) of its own instead of the settings' one.
+struct VideoTarget {
+  std::string path;
+  int maxWidth = 0;
+  int quality = 0;
+};
+
+// How to encode.
+struct EncodeSettings {
+  double fps = 25;
+  int quality = 90;  // 1..100, the scene's video.quality
+  std::vector<VideoBackend> backends{VideoBackend::kGstreamerX264, VideoBackend::kFfmpegH264,
+                                     VideoBackend::kFfmpegMpeg4};
+};
+
+// How one video's encode went.
 struct EncodeResult {
+  std::string path;
   std::string codec;    // "h264" or "mpeg4"
-  int frames = 0;       // frames written and read back
+  std::string encoder;  // the route taken, e.g. "x264enc (GStreamer)"
+  int crf = -1;         // the constant rate factor applied, -1 when the route takes none
+  int width = 0;
+  int height = 0;
+  int frames = 0;       // frames written and read back by decoding
   std::string warning;  // set when the encoder fell back
 };
 
-// Encodes the PNG frames (all the same size) into the MP4 file `path` at `fps`. Writes
-// to a temporary name and renames it into place; fails (never writes nothing silently) when
-// no encoder opens or the file holds fewer frames than given. `maxWidth` > 0 downscales (for
-// previews). The encoder runs at its defaults: OpenCV 4.6's writer ignores encoder options
-// (OPENCV_FFMPEG_WRITER_OPTIONS), so neither a per-scene quality nor the encoder's thread
-// count can be set; x264 runs with its own frame threads, and the bytes of two encodes of the
-// same frames were seen to differ (the decoded frame count never does).
-StatusOr<EncodeResult> encodeVideo(const std::vector<std::string>& framePaths, const std::string& path,
-                                   double fps, int maxWidth = 0);
+// x264's constant rate factor for a quality of 1..100: 100 -> 10 (visually lossless), 90 -> 14,
+// 50 -> 30, 1 -> 50 (x264enc's coarsest).
+int crfForQuality(int quality);
+
+// Encodes the PNG frames (all the same size) into every target at once, reading each frame
+// once. Each video is written to a temporary name, its header times are cleared (see
+// mp4_times.h) and it is renamed into place; on any failure no target is left half written.
+// Fails (never writes nothing silently) when no backend opens or a file holds fewer frames than
+// given. `onFrame(done)` is called after each frame; `stop()` returning true ends the encode as
+// interrupted.
+StatusOr<std::vector<EncodeResult>> encodeVideos(const std::vector<std::string>& framePaths,
+                                                 const std::vector<VideoTarget>& targets,
+                                                 const EncodeSettings& settings,
+                                                 const std::function<void(int)>& onFrame = nullptr,
+                                                 const std::function<bool()>& stop = nullptr);
 
 }  // namespace sp

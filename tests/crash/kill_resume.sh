@@ -18,11 +18,9 @@ pass=0 fail=0
 check() { if [ "$1" = ok ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $2"; fi; }
 now_ms() { date +%s%3N; }
 
-# Output hashes as recorded in the stamps: "stage path hash" lines, sorted. Left out: the report
-# (it records how long each stage took and which ran, so it differs between runs by design) and
-# the H.264 files, which OpenCV 4.6's writer encodes with x264 frame threads that it gives no
-# way to set; their bytes were seen to vary between identical runs. The videos are checked by
-# their decoded frame count instead (video_frames below).
+# Output hashes as recorded in the stamps: "stage path hash" lines, sorted, videos included.
+# Left out: the report, which records how long each stage took and which ran, so it differs
+# between runs by design.
 outputs_of() {
   for stamp in "$1"/.stamps/*.json; do
     [ -e "$stamp" ] || continue
@@ -31,8 +29,7 @@ import json, sys
 s = json.load(open(sys.argv[1]))
 if s["stage"] != "report":
     for path, h in sorted(s["outputs"].items()):
-        if not path.endswith(".mp4"):
-            print(s["stage"], path, h)
+        print(s["stage"], path, h)
 PY
   done | sort
 }
@@ -55,20 +52,10 @@ PY
   done
 }
 
-# Decoded frame counts of the videos.
-video_frames() {
-  for f in "$1"/*.mp4; do
-    [ -e "$f" ] || continue
-    echo "$(basename "$f") $(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames \
-      -of csv=p=0 "$f")"
-  done
-}
-
 t0=$(now_ms)
 "$bin" build "$scene" --out "$work/ref" -j 1 >/dev/null 2>&1 || { echo "reference build failed"; exit 1; }
 total=$(( $(now_ms) - t0 ))
 reference=$(outputs_of "$work/ref/$stem")
-reference_videos=$(video_frames "$work/ref/$stem")
 echo "reference build: ${total} ms, $(wc -l <<<"$reference") output files"
 
 # Log-spaced kill times from 5 ms to the full build time, in seconds.
@@ -90,8 +77,6 @@ for i in $(seq 1 "$kills"); do
   done
   check ok
   [ "$(outputs_of "$out/$stem")" = "$reference" ] && check ok || check no "kill $i (${delay} s): outputs differ from the reference"
-  [ "$(video_frames "$out/$stem")" = "$reference_videos" ] && check ok ||
-    check no "kill $i (${delay} s): videos differ from the reference: $(video_frames "$out/$stem")"
   find "$out" -name "*.tmp.*" | grep -q . && check no "kill $i: temp files left: $(find "$out" -name '*.tmp.*')" || check ok
   echo "kill $i at ${delay} s: finished before: $(echo $before)"
 done

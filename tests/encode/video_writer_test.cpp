@@ -48,44 +48,153 @@ class VideoWriterTest : public ::testing::Test {
 
 }  // namespace
 
-TEST_F(VideoWriterTest, WritesH264Yuv420pWithEveryFrame) {
-  auto result = encodeVideo(frames, dir + "/film.mp4", 25);
-  ASSERT_TRUE(result.isOk()) << result.status().message();
-  EXPECT_EQ(result->codec, "h264");
-  EXPECT_EQ(result->frames, 30);
-  EXPECT_TRUE(result->warning.empty());
-  std::string probe = run("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-                          "stream=codec_name,profile,pix_fmt,width,height,nb_read_frames,r_frame_rate -show_entries "
-                          "format=duration -of default=noprint_wrappers=1 " + dir + "/film.mp4");
-  EXPECT_NE(probe.find("codec_name=h264"), std::string::npos) << probe;
-  EXPECT_NE(probe.find("pix_fmt=yuv420p"), std::string::npos) << probe;
-  EXPECT_NE(probe.find("width=320"), std::string::npos) << probe;
-  EXPECT_NE(probe.find("height=180"), std::string::npos) << probe;
-  EXPECT_NE(probe.find("nb_read_frames=30"), std::string::npos) << probe;
-  EXPECT_NE(probe.find("r_frame_rate=25/1"), std::string::npos) << probe;
-  EXPECT_NE(probe.find("duration=1.2"), std::string::npos) << probe;
-  // Nothing but the film is left in the folder (no temp files).
+// The probe of a file: codec, profile, pixel format, size, frames counted by decoding, rate, duration.
+std::string probe(const std::string& path) {
+  return run("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+             "stream=codec_name,profile,pix_fmt,width,height,nb_read_frames,r_frame_rate -show_entries "
+             "format=duration -of default=noprint_wrappers=1 " + path);
+}
+
+std::string readBytes(const std::string& path) {
+  RealFileSystem fs;
+  auto bytes = fs.readFile(path);
+  return bytes.isOk() ? *bytes : std::string();
+}
+
+void expectNoTempFiles(const std::string& dir) {
   RealFileSystem fs;
   for (auto& name : fs.listDir(dir)) EXPECT_EQ(name.find(kTempMarker), std::string::npos) << name;
 }
 
-TEST_F(VideoWriterTest, DownscaledPreview) {
-  auto result = encodeVideo(frames, dir + "/preview.mp4", 25, 160);
+TEST_F(VideoWriterTest, WritesH264HighYuv420pWithEveryFrameAtTheScenesQuality) {
+  EncodeSettings settings;
+  auto result = encodeVideos(frames, {{dir + "/film.mp4", 0}}, settings);
   ASSERT_TRUE(result.isOk()) << result.status().message();
-  std::string probe = run("ffprobe -v error -show_entries stream=codec_name,width,height -of "
-                          "default=noprint_wrappers=1 " + dir + "/preview.mp4");
-  EXPECT_NE(probe.find("codec_name=h264"), std::string::npos) << probe;
-  EXPECT_NE(probe.find("width=160"), std::string::npos) << probe;
-  EXPECT_NE(probe.find("height=90"), std::string::npos) << probe;
+  ASSERT_EQ(result->size(), 1u);
+  const EncodeResult& film = result->front();
+  EXPECT_EQ(film.codec, "h264");
+  EXPECT_EQ(film.encoder, "x264enc (GStreamer)");
+  EXPECT_EQ(film.crf, crfForQuality(90));
+  EXPECT_EQ(film.frames, 30);
+  EXPECT_TRUE(film.warning.empty()) << film.warning;
+  std::string p = probe(dir + "/film.mp4");
+  EXPECT_NE(p.find("codec_name=h264"), std::string::npos) << p;
+  EXPECT_NE(p.find("profile=High"), std::string::npos) << p;
+  EXPECT_NE(p.find("pix_fmt=yuv420p"), std::string::npos) << p;
+  EXPECT_NE(p.find("width=320"), std::string::npos) << p;
+  EXPECT_NE(p.find("height=180"), std::string::npos) << p;
+  EXPECT_NE(p.find("nb_read_frames=30"), std::string::npos) << p;
+  EXPECT_NE(p.find("r_frame_rate=25/1"), std::string::npos) << p;
+  EXPECT_NE(p.find("duration=1.2"), std::string::npos) << p;
+  expectNoTempFiles(dir);
 }
 
-TEST_F(VideoWriterTest, MissingFrameIsAnErrorAndWritesNothing) {
+TEST_F(VideoWriterTest, FilmAndDownscaledPreviewInOnePass) {
+  int calls = 0;
+  auto result = encodeVideos(frames, {{dir + "/film.mp4", 0}, {dir + "/preview.mp4", 160, 60}}, EncodeSettings{},
+                             [&](int done) { EXPECT_EQ(done, ++calls); });
+  ASSERT_TRUE(result.isOk()) << result.status().message();
+  EXPECT_EQ(calls, 30);
+  ASSERT_EQ(result->size(), 2u);
+  EXPECT_EQ((*result)[1].width, 160);
+  EXPECT_EQ((*result)[1].height, 90);
+  EXPECT_EQ((*result)[0].crf, crfForQuality(90));  // the settings' quality
+  EXPECT_EQ((*result)[1].crf, crfForQuality(60));  // the preview's own
+  std::string p = probe(dir + "/preview.mp4");
+  EXPECT_NE(p.find("codec_name=h264"), std::string::npos) << p;
+  EXPECT_NE(p.find("width=160"), std::string::npos) << p;
+  EXPECT_NE(p.find("height=90"), std::string::npos) << p;
+  EXPECT_NE(p.find("nb_read_frames=30"), std::string::npos) << p;
+}
+
+TEST_F(VideoWriterTest, HigherQualityWritesMoreBytes) {
+  EncodeSettings coarse, fine;
+  coarse.quality = 20;
+  fine.quality = 100;
+  auto a = encodeVideos(frames, {{dir + "/coarse.mp4", 0}}, coarse);
+  auto b = encodeVideos(frames, {{dir + "/fine.mp4", 0}}, fine);
+  ASSERT_TRUE(a.isOk() && b.isOk());
+  EXPECT_EQ(a->front().crf, crfForQuality(20));
+  EXPECT_EQ(b->front().crf, 10);
+  size_t coarseBytes = readBytes(dir + "/coarse.mp4").size();
+  size_t fineBytes = readBytes(dir + "/fine.mp4").size();
+  EXPECT_GT(fineBytes, coarseBytes * 3 / 2) << coarseBytes << " vs " << fineBytes;
+}
+
+TEST_F(VideoWriterTest, TwoEncodesOfTheSameFramesAreByteIdentical) {
+  ASSERT_TRUE(encodeVideos(frames, {{dir + "/a.mp4", 0}, {dir + "/pa.mp4", 160}}, EncodeSettings{}).isOk());
+  // The muxer stamps the time in seconds; make sure the clock has moved on.
+  ::usleep(1100 * 1000);
+  ASSERT_TRUE(encodeVideos(frames, {{dir + "/b.mp4", 0}, {dir + "/pb.mp4", 160}}, EncodeSettings{}).isOk());
+  std::string a = readBytes(dir + "/a.mp4");
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == readBytes(dir + "/b.mp4"));
+  EXPECT_TRUE(readBytes(dir + "/pa.mp4") == readBytes(dir + "/pb.mp4"));
+}
+
+TEST_F(VideoWriterTest, FfmpegFallbackWarnsThatQualityWasNotApplied) {
+  EncodeSettings settings;
+  settings.backends = {VideoBackend::kFfmpegH264};
+  auto result = encodeVideos(frames, {{dir + "/film.mp4", 0}}, settings);
+  ASSERT_TRUE(result.isOk()) << result.status().message();
+  EXPECT_EQ(result->front().codec, "h264");
+  EXPECT_EQ(result->front().crf, -1);
+  EXPECT_NE(result->front().warning.find("video.quality was not applied"), std::string::npos);
+  EXPECT_NE(probe(dir + "/film.mp4").find("nb_read_frames=30"), std::string::npos);
+}
+
+TEST_F(VideoWriterTest, Mpeg4FallbackWarnsAndWritesMpeg4) {
+  EncodeSettings settings;
+  settings.backends = {VideoBackend::kFfmpegMpeg4};
+  auto result = encodeVideos(frames, {{dir + "/film.mp4", 0}}, settings);
+  ASSERT_TRUE(result.isOk()) << result.status().message();
+  EXPECT_EQ(result->front().codec, "mpeg4");
+  EXPECT_NE(result->front().warning.find("MPEG-4 Part 2"), std::string::npos);
+  std::string p = probe(dir + "/film.mp4");
+  EXPECT_NE(p.find("codec_name=mpeg4"), std::string::npos) << p;
+  EXPECT_NE(p.find("nb_read_frames=30"), std::string::npos) << p;
+}
+
+TEST_F(VideoWriterTest, NoEncoderIsAnErrorAndWritesNothing) {
+  EncodeSettings settings;
+  settings.backends = {};
+  auto result = encodeVideos(frames, {{dir + "/film.mp4", 0}}, settings);
+  ASSERT_FALSE(result.isOk());
+  EXPECT_EQ(result.status().message(), "no video encoder could be opened for " + dir + "/film.mp4");
+  RealFileSystem fs;
+  EXPECT_FALSE(fs.exists(dir + "/film.mp4"));
+  expectNoTempFiles(dir);
+}
+
+TEST_F(VideoWriterTest, MissingFrameIsAnErrorAndWritesNoTarget) {
   frames.push_back(dir + "/99999.png");
-  auto result = encodeVideo(frames, dir + "/film.mp4", 25);
+  auto result = encodeVideos(frames, {{dir + "/film.mp4", 0}, {dir + "/preview.mp4", 160}}, EncodeSettings{});
   EXPECT_FALSE(result.isOk());
   EXPECT_EQ(result.status().message(), "cannot read frame " + dir + "/99999.png");
   RealFileSystem fs;
   EXPECT_FALSE(fs.exists(dir + "/film.mp4"));
+  EXPECT_FALSE(fs.exists(dir + "/preview.mp4"));
+  expectNoTempFiles(dir);
+}
+
+TEST_F(VideoWriterTest, StopEndsTheEncodeAsInterruptedAndLeavesNothing) {
+  int seen = 0;
+  auto result = encodeVideos(
+      frames, {{dir + "/film.mp4", 0}}, EncodeSettings{}, [&](int done) { seen = done; }, [&] { return seen >= 5; });
+  ASSERT_FALSE(result.isOk());
+  EXPECT_EQ(result.status().code(), StatusCode::kInterrupted);
+  EXPECT_EQ(seen, 5);
+  RealFileSystem fs;
+  EXPECT_FALSE(fs.exists(dir + "/film.mp4"));
+  expectNoTempFiles(dir);
+}
+
+TEST(CrfForQuality, MapsTheScenesQualityOntoX264sRateFactor) {
+  EXPECT_EQ(crfForQuality(100), 10);
+  EXPECT_EQ(crfForQuality(90), 14);
+  EXPECT_EQ(crfForQuality(50), 30);
+  EXPECT_EQ(crfForQuality(1), 50);
+  for (int q = 2; q <= 100; ++q) EXPECT_LE(crfForQuality(q), crfForQuality(q - 1)) << q;
 }
 
 }  // namespace sp

@@ -15,3 +15,4 @@ gtest_discover_tests(unit_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_
 add_subdirectory(bad-input)
 add_subdirectory(golden)
 add_subdirectory(crash)
+add_subdirectory(determinism)

@@ -68,6 +68,14 @@ BiasedRRTConnect::Motion* BiasedRRTConnect::addMotion(Tree& tree, const ob::Stat
   return m;
 }
 
+bool BiasedRRTConnect::sameOutsidePattern(const ob::State* a, const ob::State* b) const {
+  const double* va = valuesOf(a);
+  const double* vb = valuesOf(b);
+  for (size_t i = 0; i < patternDim_.size(); ++i)
+    if (!patternDim_[i] && va[i] != vb[i]) return false;
+  return true;
+}
+
 BiasedRRTConnect::Grow BiasedRRTConnect::extend(Tree& tree, Motion* near, const ob::State* target, bool biased,
                                                 Motion*& added) {
   added = nullptr;
@@ -91,6 +99,10 @@ BiasedRRTConnect::Grow BiasedRRTConnect::extend(Tree& tree, Motion* near, const 
       return reached && si_->distance(scratchBiased_, target) < 1e-12 ? Grow::kReached : Grow::kAdvanced;
     }
     ++stats_.biasRefused;
+    if (refusalHoldsForNew_ && sameOutsidePattern(scratchBiased_, scratchNew_) && refusalHoldsForNew_()) {
+      ++stats_.newSkipped;
+      return Grow::kTrapped;
+    }
   }
   const long before = checks();
   const bool ok = si_->checkMotion(near->state, scratchNew_);
@@ -134,6 +146,9 @@ ob::PlannerStatus BiasedRRTConnect::solve(const ob::PlannerTerminationCondition&
   if (!scratchNew_) scratchNew_ = si_->allocState();
   if (!scratchBiased_) scratchBiased_ = si_->allocState();
   if (!sampler_) sampler_ = si_->allocStateSampler();
+  patternDim_.assign(si_->getStateDimension(), false);
+  for (auto& group : pattern_.groups())
+    for (int d : group.dims) patternDim_[static_cast<size_t>(d)] = true;
 
   const SwingState initial = pattern_.initialState();
   while (const ob::State* st = pis_.nextStart()) addMotion(startTree_, st, nullptr, initial);

@@ -2,8 +2,9 @@
 // single-query path planning", ICRA 2000) with the motion-pattern-biased EXTEND of Li & Hsu
 // (section 4.2): every node carries a swing state; after Q_new is computed toward Q_rand the
 // pattern dims are moved along the swing instead (Q_new'), which is kept when it and the motion
-// to it are valid, else Q_new is kept. Works on any RealVectorStateSpace whose dims 0 and 1 are
-// the body's position.
+// to it are valid, else Q_new is kept (unchecked and refused when the reason Q_new' was refused
+// does not involve the pattern dims, see setRefusalTest). Works on any RealVectorStateSpace whose
+// dims 0 and 1 are the body's position.
 #pragma once
 
 #include <functional>
@@ -30,6 +31,7 @@ struct BiasedStats {
   long checksExtendNew = 0;    // checking Q_new (EXTEND, no bias or after a refusal)
   long checksConnect = 0;      // every check made by CONNECT steps
   long connectSteps = 0;       // CONNECT steps
+  long newSkipped = 0;         // Q_new not checked: the refusal of Q_new' holds for it too
 };
 
 class BiasedRRTConnect : public ompl::base::Planner {
@@ -46,6 +48,10 @@ class BiasedRRTConnect : public ompl::base::Planner {
   const BiasedStats& stats() const { return stats_; }
   // Reads the validity checker's running count (for the check breakdown in the stats).
   void setCheckCounter(std::function<long()> counter) { checkCounter_ = std::move(counter); }
+  // Asked right after the motion to Q_new' was refused: true when that refusal does not depend on
+  // the pattern dims (the end state touched with a part the pattern does not move), so Q_new,
+  // which differs from Q_new' only there, is refused too and need not be checked.
+  void setRefusalTest(std::function<bool()> test) { refusalHoldsForNew_ = std::move(test); }
   // Swing state of each state of the last solution path, in path order (time forward).
   const std::vector<SwingState>& solutionSwing() const { return solutionSwing_; }
 
@@ -62,6 +68,8 @@ class BiasedRRTConnect : public ompl::base::Planner {
   // One EXTEND step from `near` toward `target`; `added` is the new node when not trapped.
   Grow extend(Tree& tree, Motion* near, const ompl::base::State* target, bool biased, Motion*& added);
   Motion* addMotion(Tree& tree, const ompl::base::State* state, Motion* parent, SwingState swing);
+  // Whether two states agree in every dim the pattern does not move.
+  bool sameOutsidePattern(const ompl::base::State* a, const ompl::base::State* b) const;
   // Distance between the body positions (dims 0, 1) of two states.
   double bodyDistance(const ompl::base::State* a, const ompl::base::State* b) const;
   void storeSolution(Motion* startSide, Motion* goalSide);
@@ -77,6 +85,8 @@ class BiasedRRTConnect : public ompl::base::Planner {
   ompl::base::State* scratchBiased_ = nullptr;
   BiasedStats stats_;
   std::function<long()> checkCounter_;
+  std::function<bool()> refusalHoldsForNew_;
+  std::vector<bool> patternDim_;  // per configuration dim: moved by the pattern
   bool inConnect_ = false;
   long checks() const { return checkCounter_ ? checkCounter_() : 0; }
   std::vector<SwingState> solutionSwing_;

@@ -3,6 +3,8 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/geometry/shape/convex.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace sp {
@@ -30,7 +32,42 @@ std::shared_ptr<fcl::CollisionGeometry<double>> makePrism(const Triangle2& t) {
   return convex;
 }
 
+double Box2::gap(const Box2& o) const {
+  const double dx = std::max({0.0, min.x() - o.max.x(), o.min.x() - max.x()});
+  const double dy = std::max({0.0, min.y() - o.max.y(), o.min.y() - max.y()});
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+double separation(const Triangle2& a, const Triangle2& b) {
+  double best = -std::numeric_limits<double>::infinity();
+  auto along = [&](const Triangle2& t) {
+    for (int e = 0; e < 3; ++e) {
+      const Eigen::Vector2d edge = t[(e + 1) % 3] - t[e];
+      const double length = edge.norm();
+      if (length <= 0) continue;
+      const Eigen::Vector2d n(-edge.y() / length, edge.x() / length);
+      double aMin = n.dot(a[0]), aMax = aMin, bMin = n.dot(b[0]), bMax = bMin;
+      for (int k = 1; k < 3; ++k) {
+        const double pa = n.dot(a[k]), pb = n.dot(b[k]);
+        aMin = std::min(aMin, pa), aMax = std::max(aMax, pa);
+        bMin = std::min(bMin, pb), bMax = std::max(bMax, pb);
+      }
+      best = std::max({best, bMin - aMax, aMin - bMax});
+    }
+  };
+  along(a);
+  along(b);
+  return best;
+}
+
 namespace {
+
+// The prisms share their z range, so two of them touch exactly when their triangles do, and two
+// triangles are disjoint exactly when one of their six edge normals separates them: that exact
+// 2-D test rejects the disjoint pairs, and FCL decides only the pairs that overlap. (FCL's own
+// answer for disjoint pairs is not always right: on these tall, thin prisms it reports contacts
+// between triangles up to several millimetres apart, e.g. an arm beside the boiler's rim.)
+bool disjoint(const Triangle2& a, const Triangle2& b) { return separation(a, b) > 0; }
 
 ConvexPiece pieceOf(const Triangle2& t) {
   ConvexPiece piece;
@@ -51,6 +88,24 @@ bool piecesTouch(const ConvexPiece& a, const fcl::Transform3d& ta, const ConvexP
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   return fcl::collide(a.geometry.get(), ta, b.geometry.get(), fcl::Transform3d::Identity(), request, result) > 0;
+}
+
+Box2 triangleBox(const Triangle2& t) {
+  Box2 box;
+  box.min = t[0].cwiseMin(t[1]).cwiseMin(t[2]);
+  box.max = t[0].cwiseMax(t[1]).cwiseMax(t[2]);
+  return box;
+}
+
+Box2 outlineBox(const Frame2& frame, const Polygon& outline) {
+  Box2 box;
+  box.min = box.max = frame * outline[0];
+  for (auto& p : outline) {
+    Eigen::Vector2d w = frame * p;
+    box.min = box.min.cwiseMin(w);
+    box.max = box.max.cwiseMax(w);
+  }
+  return box;
 }
 
 }  // namespace
@@ -96,28 +151,66 @@ std::pair<int, int> CollisionWorld::firstTouch(const Configuration& q) const {
     const auto& outline = joints[j].part.outline;
     if (outline.empty()) continue;
     const Frame2& frame = frames[static_cast<size_t>(joints[j].id - 1)];
-    Box2 partBox;
-    partBox.min = partBox.max = frame * outline[0];
-    for (auto& p : outline) {
-      Eigen::Vector2d w = frame * p;
-      partBox.min = partBox.min.cwiseMin(w);
-      partBox.max = partBox.max.cwiseMax(w);
-    }
-    fcl::Transform3d tf = planarTransform(frame);
+    const Box2 partBox = outlineBox(frame, outline);
+    bool placed = false;  // tf (FCL's pose of the part) is made when first needed
+    fcl::Transform3d tf;
     for (size_t o = 0; o < obstacles_.size(); ++o) {
       const Obstacle& obstacle = obstacles_[o];
       if (!partBox.overlaps(obstacle.box)) continue;
+      if (!placed) {
+        tf = planarTransform(frame);
+        placed = true;
+      }
       for (auto& piece : parts_[j]) {
-        Box2 pieceBox = boundsOf({frame * piece.triangle[0], frame * piece.triangle[1], frame * piece.triangle[2]});
+        const Triangle2 world{frame * piece.triangle[0], frame * piece.triangle[1], frame * piece.triangle[2]};
+        const Box2 pieceBox = triangleBox(world);
         if (!pieceBox.overlaps(obstacle.box)) continue;
         for (auto& other : obstacle.pieces) {
           if (!pieceBox.overlaps(other.box)) continue;
+          if (disjoint(world, other.triangle)) continue;
           if (piecesTouch(piece, tf, other)) return {static_cast<int>(j), static_cast<int>(o)};
         }
       }
     }
   }
   return {-1, -1};
+}
+
+double CollisionWorld::partClearance(size_t j, const Frame2& frame) const {
+  const auto& outline = kinematics_.puppet().joints[j].part.outline;
+  double clearance = std::numeric_limits<double>::infinity();
+  if (outline.empty()) return clearance;
+  const Box2 partBox = outlineBox(frame, outline);
+  bool placed = false;
+  fcl::Transform3d tf;
+  for (const Obstacle& obstacle : obstacles_) {
+    if (!partBox.overlaps(obstacle.box)) {
+      clearance = std::min(clearance, partBox.gap(obstacle.box));
+      continue;
+    }
+    if (!placed) {
+      tf = planarTransform(frame);
+      placed = true;
+    }
+    for (auto& piece : parts_[j]) {
+      const Triangle2 world{frame * piece.triangle[0], frame * piece.triangle[1], frame * piece.triangle[2]};
+      const Box2 pieceBox = triangleBox(world);
+      if (!pieceBox.overlaps(obstacle.box)) {
+        clearance = std::min(clearance, pieceBox.gap(obstacle.box));
+        continue;
+      }
+      for (auto& other : obstacle.pieces) {
+        if (!pieceBox.overlaps(other.box)) {
+          clearance = std::min(clearance, pieceBox.gap(other.box));
+          continue;
+        }
+        const double apart = separation(world, other.triangle);
+        if (apart <= 0 && piecesTouch(piece, tf, other)) return -1;
+        clearance = std::min(clearance, std::max(apart, 0.0));
+      }
+    }
+  }
+  return clearance;
 }
 
 bool CollisionWorld::touches(const Configuration& q) const { return firstTouch(q).first >= 0; }
@@ -136,7 +229,8 @@ std::optional<std::string> CollisionWorld::polygonContact(const Polygon& worldPo
     for (auto& obstacle : obstacles_) {
       if (!piece.box.overlaps(obstacle.box)) continue;
       for (auto& other : obstacle.pieces)
-        if (piece.box.overlaps(other.box) && piecesTouch(piece, fcl::Transform3d::Identity(), other))
+        if (piece.box.overlaps(other.box) && !disjoint(t, other.triangle) &&
+            piecesTouch(piece, fcl::Transform3d::Identity(), other))
           return obstacle.name;
     }
   }

@@ -1,5 +1,6 @@
 // The collision world of one actor: the obstacles on its layer and its parts, as FCL convex
-// prisms (each outline is ear-clipped into triangles, each triangle extruded along z).
+// prisms (each outline is ear-clipped into triangles, each triangle extruded along z). Pairs of
+// triangles an exact 2-D separating-axis test shows disjoint never reach FCL.
 #pragma once
 
 #include <memory>
@@ -23,6 +24,9 @@ struct Box2 {
   bool overlaps(const Box2& o) const {
     return min.x() <= o.max.x() && o.min.x() <= max.x() && min.y() <= o.max.y() && o.min.y() <= max.y();
   }
+  // Euclidean gap between the boxes (0 when they overlap): a lower bound on the distance between
+  // any two sets inside them.
+  double gap(const Box2& o) const;
 };
 
 // Bounding box of points.
@@ -61,6 +65,11 @@ class CollisionWorld {
   std::optional<Contact> firstContact(const Configuration& q) const;
   // True when any part at q touches an obstacle (firstContact without building its names).
   bool touches(const Configuration& q) const;
+  // Lower bound on the distance from part `index` (in joint order) placed at `frame` to every
+  // obstacle, or a negative value when the part touches one (the same decision as `touches`).
+  double partClearance(size_t index, const Frame2& frame) const;
+  // Number of parts (joint order, as `partClearance` indexes them).
+  size_t partCount() const { return parts_.size(); }
   // True when a world-space polygon touches an obstacle (used for tests and probes).
   std::optional<std::string> polygonContact(const Polygon& worldPolygon) const;
 
@@ -76,6 +85,10 @@ class CollisionWorld {
   std::vector<Obstacle> obstacles_;
   std::vector<std::vector<ConvexPiece>> parts_;  // per joint id - 1, in the joint's frame
 };
+
+// Largest separation of two triangles along their six edge normals: positive means disjoint and
+// then it is a lower bound on their distance; at most 0 when they overlap.
+double separation(const Triangle2& a, const Triangle2& b);
 
 // FCL prism (z in [-1, 1]) over a triangle.
 std::shared_ptr<fcl::CollisionGeometry<double>> makePrism(const Triangle2& triangle);

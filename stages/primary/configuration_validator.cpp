@@ -5,15 +5,17 @@
 
 namespace sp {
 
-bool ConfigurationValidator::valid(const Configuration& q) const {
+bool ConfigurationValidator::withinLimits(const Configuration& q) const {
   if (q[0] < 0 || q[0] > screen_.x() || q[1] < 0 || q[1] > screen_.y()) return false;
   const double slack = 1e-9;
   for (auto& joint : world_.kinematics().puppet().joints) {
     double angle = q[static_cast<size_t>(configIndexOfJoint(joint.id))];
     if (angle < joint.minAngle - slack || angle > joint.maxAngle + slack) return false;
   }
-  return !world_.touches(q);
+  return true;
 }
+
+bool ConfigurationValidator::valid(const Configuration& q) const { return withinLimits(q) && !world_.touches(q); }
 
 std::string ConfigurationValidator::explain(const Configuration& q) const {
   if (q[0] < 0 || q[0] > screen_.x() || q[1] < 0 || q[1] > screen_.y()) {

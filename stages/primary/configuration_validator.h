@@ -15,6 +15,8 @@ class ConfigurationValidator {
 
   // True when q is valid.
   bool valid(const Configuration& q) const;
+  // The part of `valid` before any collision test: the pelvis on the screen, joints in limits.
+  bool withinLimits(const Configuration& q) const;
   // Empty when q is valid, else why not ("part 'skirt' touches 'boiler'", ...).
   std::string explain(const Configuration& q) const;
 

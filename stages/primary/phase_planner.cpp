@@ -9,12 +9,12 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
-#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include "stages/primary/biased_rrt_connect.h"
+#include "stages/primary/puppet_validity.h"
 #include "stages/primary/seeded_sampler.h"
 
 namespace sp {
@@ -61,67 +61,6 @@ void fromConfiguration(const Configuration& q, ob::State* s) {
   double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
   for (int i = 0; i < kDof; ++i) v[i] = q[static_cast<size_t>(i)];
 }
-
-// OMPL's validity checker over our validator; counts the checks.
-class PuppetValidityChecker : public ob::StateValidityChecker {
- public:
-  PuppetValidityChecker(const ob::SpaceInformationPtr& si, const ConfigurationValidator& validator)
-      : ob::StateValidityChecker(si), validator_(validator) {}
-  bool isValid(const ob::State* state) const override {
-    ++checks;
-    return validator_.valid(toConfiguration(state));
-  }
-  mutable long checks = 0;
-
- private:
-  const ConfigurationValidator& validator_;
-};
-
-// How far any point of the puppet can move along a straight motion in configuration space: the
-// pelvis's travel plus, per joint on a part's chain, the joint's turn times the longest reach
-// from that joint to any point of the part (pivot offsets down the chain plus the part's own
-// radius); the maximum over the parts. A bound, not an estimate: linear interpolation of the
-// angles moves no point of the part faster than this.
-class WorkspaceReach {
- public:
-  explicit WorkspaceReach(const Puppet& puppet) {
-    for (auto& joint : puppet.joints) {
-      double radius = 0;
-      for (auto& p : joint.part.outline) radius = std::max(radius, p.norm());
-      Chain chain;
-      double offset = 0;  // from the current ancestor's pivot down to this part's pivot
-      for (const Joint* k = &joint;;) {
-        chain.push_back({configIndexOfJoint(k->id), offset + radius});
-        if (k->parent == 0) break;
-        offset += k->pivot.norm();
-        k = &puppet.joint(k->parent);
-      }
-      chains_.push_back(std::move(chain));
-    }
-  }
-  double bound(const double* a, const double* b) const {
-    const double body = std::hypot(a[0] - b[0], a[1] - b[1]);
-    double worst = 0;
-    for (auto& chain : chains_) {
-      double sweep = 0;
-      for (auto& [dim, reach] : chain) sweep += reach * std::abs(a[dim] - b[dim]);
-      worst = std::max(worst, sweep);
-    }
-    return body + worst;
-  }
-  // Per configuration dim: 1 for the pelvis's x and y, else the joint's longest reach, m.
-  std::array<double, kDof> weights() const {
-    std::array<double, kDof> w{};
-    w[0] = w[1] = 1;
-    for (auto& chain : chains_)
-      for (auto& [dim, reach] : chain) w[static_cast<size_t>(dim)] = std::max(w[static_cast<size_t>(dim)], reach);
-    return w;
-  }
-
- private:
-  using Chain = std::vector<std::pair<int, double>>;  // (configuration dim, reach in m)
-  std::vector<Chain> chains_;
-};
 
 // The puppet's configuration space, with motions validated at a workspace resolution: a motion
 // is checked at enough states that no point of the puppet moves more than `resolution` metres
@@ -215,9 +154,12 @@ PhasePlan planPhase(const PhaseRequest& request) {
     auto space = makeSpace(validator, request.settings.step);
     useSeededSampler(space, record.seed);
     auto si = std::make_shared<ob::SpaceInformation>(space);
-    auto checker = std::make_shared<PuppetValidityChecker>(si, validator);
-    si->setStateValidityChecker(checker);
-    si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+    // Validity as OMPL's DiscreteMotionValidator over our validator would give, same answers and
+    // check counts, with collision tests a part's clearance makes unnecessary skipped.
+    auto checker = usePuppetValidity(si, validator);
+    std::vector<int> patternDims;  // both planners test the swinging parts last (order only)
+    for (auto& group : request.pattern.groups()) patternDims.insert(patternDims.end(), group.dims.begin(), group.dims.end());
+    checker->testLast(patternDims);
     si->setup();
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     ob::ScopedState<> start(space), goal(space);
@@ -230,6 +172,7 @@ PhasePlan planPhase(const PhaseRequest& request) {
     if (request.kind == PlannerKind::kBiased) {
       auto planner = std::make_shared<BiasedRRTConnect>(si, request.pattern, request.settings.step, record.budget);
       planner->setCheckCounter([c = checker.get()] { return c->checks; });
+      planner->setRefusalTest([c = checker.get()] { return c->refusedIndependentlyOfLastDims(); });
       planner->setProblemDefinition(pdef);
       planner->setup();
       status = planner->solve(ob::PlannerTerminationCondition([] { return interruptRequested(); }));
@@ -243,6 +186,7 @@ PhasePlan planPhase(const PhaseRequest& request) {
       record.checksBiasRefused = s.checksBiasRefused;
       record.checksExtendNew = s.checksExtendNew;
       record.checksConnect = s.checksConnect;
+      record.newSkipped = s.newSkipped;
       if (status == ob::PlannerStatus::EXACT_SOLUTION) {
         auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
         const auto& swing = planner->solutionSwing();
@@ -271,6 +215,8 @@ PhasePlan planPhase(const PhaseRequest& request) {
         waypoints = plainWaypoints(*pdef->getSolutionPath()->as<og::PathGeometric>(), request.pattern);
     }
     record.collisionChecks = checker->checks;
+    record.partTests = checker->partTests;
+    record.partsCertified = checker->partsCertified;
     record.solved = status == ob::PlannerStatus::EXACT_SOLUTION;  // an approximate path does not count
     record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     plan.attempts.push_back(record);

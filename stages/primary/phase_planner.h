@@ -41,6 +41,10 @@ struct AttemptRecord {
   long biasTaken = 0, biasRefused = 0;
   // Biased planner: where the checks went (Q_new' kept / refused, Q_new in EXTEND, CONNECT).
   long checksBiasTaken = 0, checksBiasRefused = 0, checksExtendNew = 0, checksConnect = 0;
+  long newSkipped = 0;  // biased: Q_new left unchecked, refused for the reason Q_new' was
+  // The work inside the checks (both planners): part-against-obstacles tests made, and those a
+  // clearance proved unnecessary.
+  long partTests = 0, partsCertified = 0;
   bool solved = false;
   double seconds = 0;  // wall time; never written to a hashed output
 };

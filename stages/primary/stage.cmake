@@ -1,4 +1,5 @@
-# The primary stage (issue 3): the biased RRT-Connect planner on OMPL, collisions with FCL.
+# The primary stage (issue 3): the biased RRT-Connect planner on OMPL, collisions with FCL (behind an
+# exact 2-D rejection test).
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
 
@@ -12,6 +13,7 @@ target_sources(sp_stages PRIVATE
   ${CMAKE_SOURCE_DIR}/stages/primary/phase_file.cpp
   ${CMAKE_SOURCE_DIR}/stages/primary/phase_planner.cpp
   ${CMAKE_SOURCE_DIR}/stages/primary/primary_stage.cpp
+  ${CMAKE_SOURCE_DIR}/stages/primary/puppet_validity.cpp
   ${CMAKE_SOURCE_DIR}/stages/primary/seeded_sampler.cpp
   ${CMAKE_SOURCE_DIR}/stages/primary/swing_pattern.cpp
   ${CMAKE_SOURCE_DIR}/stages/primary/triangulate.cpp)
@@ -24,6 +26,7 @@ add_executable(primary_tests
   ${CMAKE_SOURCE_DIR}/tests/primary/experiments_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/primary/figure5_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/primary/primary_stage_test.cpp
+  ${CMAKE_SOURCE_DIR}/tests/primary/puppet_validity_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/primary/swing_pattern_test.cpp)
 target_link_libraries(primary_tests PRIVATE sp_stages GTest::gtest_main)
 target_compile_definitions(primary_tests PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -50,11 +50,12 @@ int main(int argc, char** argv) {
     CollisionWorld world(*scene, actor.layer, actor.puppet);
     ConfigurationValidator validator(world, scene->screen.size);
     auto poses = resolveKeyFrames(actor);
+    double biasedMedian = 0;
     for (PlannerKind kind : {PlannerKind::kBiased, PlannerKind::kPlain}) {
       std::vector<double> ms, checks, length, pelvis;
       int solved = 0;
       double sumTaken = 0, sumRefused = 0, sumNew = 0, sumConnect = 0, sumAll = 0, sumAttempts = 0, sumRuns = 0;
-      double sumIter = 0, sumBiasTaken = 0, sumBiasRefused = 0;
+      double sumIter = 0, sumBiasTaken = 0, sumBiasRefused = 0, sumSkipped = 0, sumPartTests = 0, sumCertified = 0;
       for (int seed = 0; seed < seeds; ++seed) {
         auto t0 = std::chrono::steady_clock::now();
         bool ok = true;
@@ -74,7 +75,8 @@ int main(int argc, char** argv) {
           for (auto& a : plan.attempts) {
             sumTaken += a.checksBiasTaken, sumRefused += a.checksBiasRefused, sumNew += a.checksExtendNew;
             sumConnect += a.checksConnect, sumAll += a.collisionChecks, sumIter += a.iterations;
-            sumBiasTaken += a.biasTaken, sumBiasRefused += a.biasRefused;
+            sumBiasTaken += a.biasTaken, sumBiasRefused += a.biasRefused, sumSkipped += a.newSkipped;
+            sumPartTests += a.partTests, sumCertified += a.partsCertified;
           }
           sumAttempts += plan.attempts.size();
           if (breakdown) {
@@ -98,14 +100,18 @@ int main(int argc, char** argv) {
           pelvis.push_back(pel);
         }
       }
-      std::printf("%-7s %-7s %5d/%-3d %10.1f %10.1f %12.0f %12.2f %12.2f\n", name, plannerKindName(kind).c_str(),
+      std::printf("%-7s %-7s %5d/%-3d %10.2f %10.2f %12.0f %12.2f %12.2f\n", name, plannerKindName(kind).c_str(),
                   solved, seeds, median(ms), maxOf(ms), median(checks), median(length), median(pelvis));
+      if (kind == PlannerKind::kBiased) biasedMedian = median(ms);
+      else if (median(ms) > 0)
+        std::printf("%-7s biased/plain median time %.2fx\n", name, biasedMedian / median(ms));
       if (breakdown)
         std::fprintf(stderr,
                      "  %s %s: checks total %.0f = Q_new' kept %.0f + Q_new' refused %.0f + Q_new %.0f + CONNECT %.0f;"
-                     " iterations %.0f, attempts/phase %.2f, Q_new' kept %.0f refused %.0f\n",
+                     " iterations %.0f, attempts/phase %.2f, Q_new' kept %.0f refused %.0f, Q_new skipped %.0f;"
+                     " part tests %.0f (+ %.0f proved clear)\n",
                      name, plannerKindName(kind).c_str(), sumAll, sumTaken, sumRefused, sumNew, sumConnect, sumIter,
-                     sumAttempts / sumRuns, sumBiasTaken, sumBiasRefused);
+                     sumAttempts / sumRuns, sumBiasTaken, sumBiasRefused, sumSkipped, sumPartTests, sumCertified);
     }
   }
   std::printf("(time: wall clock per scene plan incl. restarts; checks: validity checks; cs-len: configuration-space\n"

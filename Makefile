@@ -21,12 +21,17 @@ compile: configure
 test: compile
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer.
+# The whole suite under AddressSanitizer (leaks included) and UndefinedBehaviorSanitizer, at -O1
+# so that it builds and runs in reasonable time. tests/sanitize/lsan.supp names the leaks of
+# third-party libraries (Mesa, GStreamer, fontconfig) that are not ours to fix.
+SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 test-sanitize: setup
-	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADOWPLAY_SANITIZE=ON $(CMAKE_FLAGS) > /dev/null
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+	  -DSHADOWPLAY_SANITIZE=ON $(CMAKE_FLAGS) > /dev/null
 	@cmake --build build-asan -j $(JOBS)
-	cd build-asan && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS)
+	cd build-asan && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS)
 
 # Fuzz the scene and puppet parsers with libFuzzer for FUZZ_SECONDS (clang, ASan, UBSan).
 FUZZ_SECONDS ?= 60

@@ -179,6 +179,13 @@ json sceneJsonValue(const Scene& s) {
 
 std::string sceneToJson(const Scene& scene) { return sceneJsonValue(scene).dump(1) + "\n"; }
 
+std::string sceneJsonWithout(const std::string& sceneJson, const std::vector<std::string>& sections) {
+  nlohmann::json j = nlohmann::json::parse(sceneJson, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return sceneJson;
+  for (auto& section : sections) j.erase(section);
+  return j.dump();
+}
+
 StatusOr<Scene> sceneFromJson(const std::string& text) {
   json j = json::parse(text, nullptr, false);
   if (j.is_discarded()) return Status::ioError("scene.json is not valid JSON");

@@ -176,6 +176,10 @@ struct Scene {
 std::string sceneToJson(const Scene& scene);
 // The same as a JSON value, for stages that key on a part of the scene.
 nlohmann::json sceneJsonValue(const Scene& scene);
+// scene.json's text without the named top-level sections, for a stage's cache key: a stage
+// keys on what it reads, so a change to another stage's settings (video.quality) leaves it be.
+// Text that is not a JSON object is returned as it is.
+std::string sceneJsonWithout(const std::string& sceneJson, const std::vector<std::string>& sections);
 // Reads the JSON that sceneToJson wrote.
 StatusOr<Scene> sceneFromJson(const std::string& text);
 

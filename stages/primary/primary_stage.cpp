@@ -70,7 +70,9 @@ class PrimaryStage : public Stage {
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {
     auto text = ctx.fs.readFile(ctx.outPath(kSceneJson));
     if (!text.isOk()) return text.status();
-    return KeyParts{{"scene.json", sha256Hex(*text)}, {"--planner", ctx.options.planner}};
+    // The whole scene but the render and video settings, which planning never reads.
+    return KeyParts{{"scene.json", sha256Hex(sceneJsonWithout(*text, {"render", "video"}))},
+                    {"--planner", ctx.options.planner}};
   }
 
   std::vector<std::string> outputs(StageContext& ctx) override {

@@ -38,6 +38,15 @@ for scene in "${scenes[@]}"; do
   [[ "$log" == *"$stem: parse ran: scene file"*"changed"* ]] && [ "$ran" = 1 ] && check ok ||
     check no "$scene: comment edit should rerun parse only: $log"
   ls "$out/$stem"/*.tmp.* >/dev/null 2>&1 && check no "$scene: temp files left" || check ok
+
+  # A new video quality re-encodes (parse reads the file again) and renders nothing.
+  before=$(cksum < "$out/e/$stem/$stem.mp4")
+  echo "video: {quality: 40}" >> "$out/edited/$stem.yaml"
+  log=$("$bin" build "$out/edited/$stem.yaml" --out "$out/e" --explain 2>&1)
+  ran=$(grep ' ran: ' <<<"$log" | sed 's/^[^:]*: \([a-z]*\) ran:.*/\1/' | tr '\n' ' ')
+  [ "$ran" = "parse encode report " ] && check ok || check no "$scene: a quality edit should rerun parse, encode and report only: $log"
+  [ "$(cksum < "$out/e/$stem/$stem.mp4")" != "$before" ] && check ok || check no "$scene: the video did not change with its quality"
+  grep -q '"crf": 34' "$out/e/$stem/encode.json" && check ok || check no "$scene: encode.json: $(cat "$out/e/$stem/encode.json")"
 done
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

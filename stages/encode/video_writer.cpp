@@ -43,10 +43,11 @@ std::string gstreamerQuoted(const std::string& path) {
 // profile, yuv420p, the index at the front so browsers can start playing before the whole
 // file has arrived. Reproducible bytes need one encoder thread and no macroblock tree: with
 // mb-tree on, repeated encodes in one process were seen to give one of two bitstreams (the
-// same pixels, different intra-mode choices).
+// same pixels, different intra-mode choices). A short lookahead (10 frames, not 40) keeps the
+// flush on Ctrl-C short: releasing the writer encodes what x264 holds, ~0.4 s at 720p.
 std::string x264Pipeline(const std::string& path, int crf) {
   return "appsrc ! videoconvert ! video/x-raw,format=I420 ! x264enc pass=qual quantizer=" + std::to_string(crf) +
-         " speed-preset=medium threads=1 mb-tree=false ! video/x-h264,profile=high ! mp4mux faststart=true ! filesink location=" +
+         " speed-preset=medium threads=1 mb-tree=false rc-lookahead=10 ! video/x-h264,profile=high ! mp4mux faststart=true ! filesink location=" +
          gstreamerQuoted(path);
 }
 

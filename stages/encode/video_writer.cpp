@@ -55,6 +55,15 @@ std::string x264Pipeline(const std::string& path, int crf) {
 bool openFirst(cv::VideoWriter& writer, const std::string& temp, const cv::Size& size, const EncodeSettings& settings,
                int quality, EncodeResult& result) {
   QuietStderr quiet;  // GStreamer, FFmpeg and OpenCV print notes about elements, tags and codecs
+  // OpenCV's FFmpeg writer with one fourcc; it takes no encoder settings.
+  auto openFfmpeg = [&](const char* f, const char* codec, const char* encoder, const char* warning) {
+    if (!writer.open(temp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]), settings.fps, size, true))
+      return false;
+    result.codec = codec;
+    result.encoder = encoder;
+    result.warning = warning;
+    return true;
+  };
   for (VideoBackend backend : settings.backends) {
     switch (backend) {
       case VideoBackend::kGstreamerX264: {
@@ -68,23 +77,17 @@ bool openFirst(cv::VideoWriter& writer, const std::string& temp, const cv::Size&
         break;
       }
       case VideoBackend::kFfmpegH264:
-        if (writer.open(temp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), settings.fps, size, true)) {
-          result.codec = "h264";
-          result.encoder = "libx264 (FFmpeg)";
-          result.warning = "GStreamer's x264enc could not be opened (Debian: gstreamer1.0-plugins-ugly and "
-                           "gstreamer1.0-plugins-good); wrote H.264 at FFmpeg's default quality, so video.quality "
-                           "was not applied and the bytes may differ between builds";
+        if (openFfmpeg("avc1", "h264", "libx264 (FFmpeg)",
+                       "GStreamer's x264enc could not be opened (Debian: gstreamer1.0-plugins-ugly and "
+                       "gstreamer1.0-plugins-good); wrote H.264 at FFmpeg's default quality, so video.quality "
+                       "was not applied and the bytes may differ between builds"))
           return true;
-        }
         break;
       case VideoBackend::kFfmpegMpeg4:
-        if (writer.open(temp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), settings.fps, size, true)) {
-          result.codec = "mpeg4";
-          result.encoder = "mpeg4 (FFmpeg)";
-          result.warning = "H.264 could not be opened; wrote MPEG-4 Part 2 instead, which some players and "
-                           "browsers do not play, and video.quality was not applied";
+        if (openFfmpeg("mp4v", "mpeg4", "mpeg4 (FFmpeg)",
+                       "H.264 could not be opened; wrote MPEG-4 Part 2 instead, which some players and "
+                       "browsers do not play, and video.quality was not applied"))
           return true;
-        }
         break;
     }
   }

@@ -148,44 +148,27 @@ std::pair<int, int> CollisionWorld::firstTouch(const Configuration& q) const {
   auto frames = kinematics_.jointFrames(q);
   const auto& joints = kinematics_.puppet().joints;
   for (size_t j = 0; j < joints.size(); ++j) {
-    const auto& outline = joints[j].part.outline;
-    if (outline.empty()) continue;
-    const Frame2& frame = frames[static_cast<size_t>(joints[j].id - 1)];
-    const Box2 partBox = outlineBox(frame, outline);
-    bool placed = false;  // tf (FCL's pose of the part) is made when first needed
-    fcl::Transform3d tf;
-    for (size_t o = 0; o < obstacles_.size(); ++o) {
-      const Obstacle& obstacle = obstacles_[o];
-      if (!partBox.overlaps(obstacle.box)) continue;
-      if (!placed) {
-        tf = planarTransform(frame);
-        placed = true;
-      }
-      for (auto& piece : parts_[j]) {
-        const Triangle2 world{frame * piece.triangle[0], frame * piece.triangle[1], frame * piece.triangle[2]};
-        const Box2 pieceBox = triangleBox(world);
-        if (!pieceBox.overlaps(obstacle.box)) continue;
-        for (auto& other : obstacle.pieces) {
-          if (!pieceBox.overlaps(other.box)) continue;
-          if (disjoint(world, other.triangle)) continue;
-          if (piecesTouch(piece, tf, other)) return {static_cast<int>(j), static_cast<int>(o)};
-        }
-      }
-    }
+    if (joints[j].part.outline.empty()) continue;
+    const int o = partTouch(j, frames[static_cast<size_t>(joints[j].id - 1)], nullptr);
+    if (o >= 0) return {static_cast<int>(j), o};
   }
   return {-1, -1};
 }
 
-double CollisionWorld::partClearance(size_t j, const Frame2& frame) const {
+int CollisionWorld::partTouch(size_t j, const Frame2& frame, double* clearance) const {
   const auto& outline = kinematics_.puppet().joints[j].part.outline;
-  double clearance = std::numeric_limits<double>::infinity();
-  if (outline.empty()) return clearance;
+  if (clearance) *clearance = std::numeric_limits<double>::infinity();
+  if (outline.empty()) return -1;
+  auto keep = [clearance](double gap) {
+    if (clearance) *clearance = std::min(*clearance, gap);
+  };
   const Box2 partBox = outlineBox(frame, outline);
-  bool placed = false;
+  bool placed = false;  // tf (FCL's pose of the part) is made when first needed
   fcl::Transform3d tf;
-  for (const Obstacle& obstacle : obstacles_) {
+  for (size_t o = 0; o < obstacles_.size(); ++o) {
+    const Obstacle& obstacle = obstacles_[o];
     if (!partBox.overlaps(obstacle.box)) {
-      clearance = std::min(clearance, partBox.gap(obstacle.box));
+      keep(partBox.gap(obstacle.box));
       continue;
     }
     if (!placed) {
@@ -196,21 +179,26 @@ double CollisionWorld::partClearance(size_t j, const Frame2& frame) const {
       const Triangle2 world{frame * piece.triangle[0], frame * piece.triangle[1], frame * piece.triangle[2]};
       const Box2 pieceBox = triangleBox(world);
       if (!pieceBox.overlaps(obstacle.box)) {
-        clearance = std::min(clearance, pieceBox.gap(obstacle.box));
+        keep(pieceBox.gap(obstacle.box));
         continue;
       }
       for (auto& other : obstacle.pieces) {
         if (!pieceBox.overlaps(other.box)) {
-          clearance = std::min(clearance, pieceBox.gap(other.box));
+          keep(pieceBox.gap(other.box));
           continue;
         }
         const double apart = separation(world, other.triangle);
-        if (apart <= 0 && piecesTouch(piece, tf, other)) return -1;
-        clearance = std::min(clearance, std::max(apart, 0.0));
+        if (apart <= 0 && piecesTouch(piece, tf, other)) return static_cast<int>(o);
+        keep(std::max(apart, 0.0));
       }
     }
   }
-  return clearance;
+  return -1;
+}
+
+double CollisionWorld::partClearance(size_t j, const Frame2& frame) const {
+  double clearance = 0;
+  return partTouch(j, frame, &clearance) >= 0 ? -1 : clearance;
 }
 
 bool CollisionWorld::touches(const Configuration& q) const { return firstTouch(q).first >= 0; }

@@ -80,6 +80,10 @@ class CollisionWorld {
   void addObstacle(const std::string& name, const std::vector<Polygon>& outlines);
   // Index of the first part (in joint order) touching an obstacle and that obstacle, or -1.
   std::pair<int, int> firstTouch(const Configuration& q) const;
+  // Part `j` at `frame` against the obstacles in order: the index of the first it touches, or -1.
+  // When `clearance` is given it receives a lower bound on the distance to all of them (when
+  // none is touched).
+  int partTouch(size_t j, const Frame2& frame, double* clearance) const;
 
   Kinematics kinematics_;
   std::vector<Obstacle> obstacles_;

@@ -159,8 +159,10 @@ int CollisionWorld::partTouch(size_t j, const Frame2& frame, double* clearance) 
   const auto& outline = kinematics_.puppet().joints[j].part.outline;
   if (clearance) *clearance = std::numeric_limits<double>::infinity();
   if (outline.empty()) return -1;
-  auto keep = [clearance](double gap) {
-    if (clearance) *clearance = std::min(*clearance, gap);
+  // Keeps the smaller of the clearance so far and the gap between two boxes (only when asked:
+  // the gap costs a square root).
+  auto keep = [clearance](const Box2& a, const Box2& b) {
+    if (clearance) *clearance = std::min(*clearance, a.gap(b));
   };
   const Box2 partBox = outlineBox(frame, outline);
   bool placed = false;  // tf (FCL's pose of the part) is made when first needed
@@ -168,7 +170,7 @@ int CollisionWorld::partTouch(size_t j, const Frame2& frame, double* clearance) 
   for (size_t o = 0; o < obstacles_.size(); ++o) {
     const Obstacle& obstacle = obstacles_[o];
     if (!partBox.overlaps(obstacle.box)) {
-      keep(partBox.gap(obstacle.box));
+      keep(partBox, obstacle.box);
       continue;
     }
     if (!placed) {
@@ -179,17 +181,17 @@ int CollisionWorld::partTouch(size_t j, const Frame2& frame, double* clearance) 
       const Triangle2 world{frame * piece.triangle[0], frame * piece.triangle[1], frame * piece.triangle[2]};
       const Box2 pieceBox = triangleBox(world);
       if (!pieceBox.overlaps(obstacle.box)) {
-        keep(pieceBox.gap(obstacle.box));
+        keep(pieceBox, obstacle.box);
         continue;
       }
       for (auto& other : obstacle.pieces) {
         if (!pieceBox.overlaps(other.box)) {
-          keep(pieceBox.gap(other.box));
+          keep(pieceBox, other.box);
           continue;
         }
         const double apart = separation(world, other.triangle);
         if (apart <= 0 && piecesTouch(piece, tf, other)) return static_cast<int>(o);
-        keep(std::max(apart, 0.0));
+        if (clearance) *clearance = std::min(*clearance, std::max(apart, 0.0));
       }
     }
   }

@@ -48,25 +48,24 @@ add_library(sp_pipeline STATIC
 target_include_directories(sp_pipeline PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads)
 
-# The stages, one folder each.
-add_library(sp_stages STATIC
-  stages/registry.cpp
-  stages/parse/asset_check.cpp
-  stages/parse/parse_stage.cpp
-  stages/parse/puppet_parser.cpp
-  stages/parse/scene_parser.cpp
-  stages/parse/yaml_reader.cpp)
-target_link_libraries(sp_stages PUBLIC sp_pipeline yaml-cpp assimp::assimp ${OpenCV_LIBS})
-target_include_directories(sp_stages PUBLIC ${OpenCV_INCLUDE_DIRS})
+# Below the stages, shared by several of them (docs/architecture.md): the motion model and the
+# files that pass between stages.
+include(motion/motion.cmake)
+include(formats/formats.cmake)
 
 enable_testing()
 include(GoogleTest)
 
-# Each later stage adds its sources, libraries and tests from its own folder.
+# The stages, one folder and one library (sp_stage_<name>) each; a stage library links only the
+# shared libraries above. sp_stages is the registry, which links every stage that is built.
+add_library(sp_stages STATIC stages/registry.cpp)
+include(stages/parse/stage.cmake)
+target_link_libraries(sp_stages PUBLIC sp_stage_parse)
 set(SHADOWPLAY_STAGES "primary;secondary;legs;render;encode;report" CACHE STRING
-    "Stage folders whose stage.cmake is included (all by default)")
+    "Stage folders after parse whose stage.cmake is included (all by default)")
 foreach(stage ${SHADOWPLAY_STAGES})
-  include(${CMAKE_SOURCE_DIR}/stages/${stage}/stage.cmake OPTIONAL)
+  include(${CMAKE_SOURCE_DIR}/stages/${stage}/stage.cmake)
+  target_link_libraries(sp_stages PUBLIC sp_stage_${stage})
 endforeach()
 
 # Command-line helpers (image comparison for `compare` and the golden tests).
@@ -87,6 +86,6 @@ add_subdirectory(tests)
 
 if(SHADOWPLAY_FUZZ)
   add_executable(parse_fuzzer tests/fuzz/parse_fuzzer.cpp)
-  target_link_libraries(parse_fuzzer PRIVATE sp_stages)
+  target_link_libraries(parse_fuzzer PRIVATE sp_stage_parse)
   target_link_options(parse_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()

@@ -11,8 +11,9 @@
 #include "pipeline/diagnostic.h"
 #include "pipeline/interrupt.h"
 #include "pipeline/stage_engine.h"
-#include "stages/registry.h"
+#include "stages/parse/scene_parser.h"
 #include "stages/primary/experiments.h"
+#include "stages/registry.h"
 
 #ifndef SHADOWPLAY_VERSION
 #define SHADOWPLAY_VERSION "0.0.0"
@@ -226,17 +227,20 @@ int main(int argc, char** argv) {
   experiment->add_option("--object", experimentObject, "yield: the obstacle the actor starts in")->capture_default_str();
   auto runExperiment = [&]() -> Status {
     RealFileSystem fs;
+    ParseDeps deps;
+    auto scene = parseSceneFile(fs, experimentScene, deps);
+    if (!scene.isOk()) return scene.status();
     std::string report;
     if (experimentName == "fig8") {
       Fig8Options o;
       o.outDir = experimentOut;
       o.seeds = experimentSeeds;
-      SP_RETURN_IF_ERROR(runFig8Experiment(fs, experimentScene, o, report));
+      SP_RETURN_IF_ERROR(runFig8Experiment(fs, *scene, o, report));
     } else {
       YieldOptions o;
       o.seeds = experimentSeeds;
       o.object = experimentObject;
-      SP_RETURN_IF_ERROR(runYieldExperiment(fs, experimentScene, o, report));
+      SP_RETURN_IF_ERROR(runYieldExperiment(fs, *scene, o, report));
     }
     std::fputs(report.c_str(), stdout);
     return Status::ok();

@@ -87,6 +87,11 @@ std::string StageEngine::stampPath(const std::string& outDir, const std::string&
   return joinPath(outDir, ".stamps/" + stage + ".json");
 }
 
+std::optional<Stamp> StageEngine::readStamp(FileSystem& fs, const std::string& outDir, const std::string& stage) {
+  auto text = fs.readFile(stampPath(outDir, stage));
+  return text.isOk() ? Stamp::fromJson(*text) : std::nullopt;
+}
+
 int StageEngine::removeTempFiles(FileSystem& fs, const std::string& dir) {
   int removed = 0;
   for (auto& name : fs.listDir(dir)) {

@@ -61,6 +61,8 @@ class StageEngine {
 
   // Where a stage's stamp lives.
   static std::string stampPath(const std::string& outDir, const std::string& stage);
+  // The stamp a stage left under `outDir`, if it is there and readable.
+  static std::optional<Stamp> readStamp(FileSystem& fs, const std::string& outDir, const std::string& stage);
   // Removes temporary files a killed build left under `dir`; returns how many.
   static int removeTempFiles(FileSystem& fs, const std::string& dir);
 

@@ -3,8 +3,8 @@
 #include "stages/encode/encode_stage.h"
 #include "stages/legs/legs_stage.h"
 #include "stages/parse/parse_stage.h"
-#include "stages/render/render_stage.h"
 #include "stages/primary/primary_stage.h"
+#include "stages/render/render_stage.h"
 #include "stages/report/report_stage.h"
 #include "stages/secondary/secondary_stage.h"
 
@@ -23,7 +23,9 @@ Status registerStages(StageEngine& engine) {
   SP_RETURN_IF_ERROR(engine.add(makeLegsStage()));
   SP_RETURN_IF_ERROR(engine.add(makeRenderStage()));
   SP_RETURN_IF_ERROR(engine.add(makeEncodeStage()));
-  SP_RETURN_IF_ERROR(engine.add(makeReportStage()));
+  std::vector<std::string> upstream = pipelineStageNames();
+  upstream.pop_back();  // the report itself
+  SP_RETURN_IF_ERROR(engine.add(makeReportStage(std::move(upstream))));
   return Status::ok();
 }
 

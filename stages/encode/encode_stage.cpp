@@ -2,10 +2,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "formats/scene_file.h"
 #include "pipeline/interrupt.h"
 #include "pipeline/stage_engine.h"
 #include "stages/encode/video_writer.h"
-#include "stages/parse/parse_stage.h"
 
 namespace sp {
 
@@ -79,10 +79,8 @@ class EncodeStage : public Stage {
 
   // The render stage's frames (name -> hash), in order, from its stamp.
   static StatusOr<nlohmann::json> renderedFrames(StageContext& ctx) {
-    auto text = ctx.fs.readFile(StageEngine::stampPath(ctx.outDir, "render"));
-    if (!text.isOk()) return Status::failed("the render stage has no record; render first");
-    auto stamp = Stamp::fromJson(*text);
-    if (!stamp) return Status::failed("the render stage's record is unreadable");
+    auto stamp = StageEngine::readStamp(ctx.fs, ctx.outDir, "render");
+    if (!stamp) return Status::failed("the render stage has no readable record; render first");
     nlohmann::json frames = nlohmann::json::object();
     for (auto& [path, hash] : stamp->outputs)
       if (path.rfind("frames/", 0) == 0) frames[path] = hash;

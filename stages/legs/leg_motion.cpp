@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "pipeline/kinematics.h"
 
@@ -272,5 +273,18 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
   stats.meanBfsDepth = tally.found > 0 ? static_cast<double>(tally.depthSum) / static_cast<double>(tally.found) : 0.0;
   return motion;
 }
+
+nlohmann::json legMotionStatsJson(const LegMotionStats& s) {
+  return {{"frames", s.frames},
+          {"frames_corrected", s.framesCorrected},
+          {"searches", s.searches},
+          {"searches_found", s.searchesFound},
+          {"mean_bfs_depth", s.meanBfsDepth},
+          {"max_bfs_depth", s.maxBfsDepth},
+          {"collision_checks", s.collisionChecks},
+          {"frames_without_free_pose", s.framesWithoutFreePose},
+          {"frames_with_leg_contact", s.framesWithLegContact}};
+}
+
 
 }  // namespace sp

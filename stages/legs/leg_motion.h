@@ -5,10 +5,12 @@
 
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
+#include "motion/timed_path.h"
 #include "pipeline/scene_model.h"
 #include "stages/legs/leg_pendulum.h"
 #include "stages/legs/leg_search.h"
-#include "stages/legs/timed_path.h"
 
 namespace sp {
 
@@ -41,5 +43,8 @@ struct LegMotion {
 StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& obstacles,
                                      const std::vector<TimedConfiguration>& trajectory,
                                      const LegMotionSettings& settings = {});
+
+// The stats as motion.json records them.
+nlohmann::json legMotionStatsJson(const LegMotionStats& stats);
 
 }  // namespace sp

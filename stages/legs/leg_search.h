@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "motion/collision_world.h"
 #include "pipeline/scene_model.h"
-#include "stages/primary/collision_world.h"
 
 namespace sp {
 

@@ -3,10 +3,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "formats/motion_file.h"
+#include "formats/scene_file.h"
+#include "formats/trajectory_file.h"
 #include "pipeline/hash.h"
-#include "stages/legs/motion_file.h"
-#include "stages/parse/parse_stage.h"
-#include "stages/secondary/trajectory_file.h"
 
 namespace sp {
 
@@ -111,7 +111,8 @@ class LegsStage : public Stage {
     ctx.progress.update(1);
     ctx.progress.finish();
     SP_RETURN_IF_ERROR(
-        ctx.fs.writeFileAtomic(ctx.outPath(kMotionJson), motionFileJson(scene, actor, trajectory.fps, *motion)));
+        ctx.fs.writeFileAtomic(ctx.outPath(kMotionJson), motionFileJson(scene, actor, trajectory.fps, motion->frames,
+                                                                   legMotionStatsJson(motion->stats))));
     ctx.notes.push_back(statsNote(actor.name, motion->stats));
     return Status::ok();
   }

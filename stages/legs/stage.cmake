@@ -1,13 +1,11 @@
-# The legs stage (issue 5): pendulum legs and breadth-first collision correction. It reuses the
-# primary stage's collision world (FCL) and reads the secondary stage's trajectory.json, so
-# the primary and secondary folders must be built too.
-target_sources(sp_stages PRIVATE
+# The legs stage (issue 5): pendulum legs and breadth-first collision correction, on the shared
+# collision world (FCL); reads trajectory.json, writes motion.json (both in sp_formats).
+add_library(sp_stage_legs STATIC
   ${CMAKE_SOURCE_DIR}/stages/legs/leg_motion.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/leg_pendulum.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/leg_search.cpp
-  ${CMAKE_SOURCE_DIR}/stages/legs/legs_stage.cpp
-  ${CMAKE_SOURCE_DIR}/stages/legs/motion_file.cpp
-  ${CMAKE_SOURCE_DIR}/stages/legs/timed_path.cpp)
+  ${CMAKE_SOURCE_DIR}/stages/legs/legs_stage.cpp)
+target_link_libraries(sp_stage_legs PUBLIC sp_pipeline sp_motion sp_formats)
 
 # Unit and scene tests of the stage (GoogleTest, run by ctest).
 file(GLOB LEGS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/legs/*.cpp)

@@ -1,7 +1,6 @@
 #include "stages/parse/parse_stage.h"
 
-#include <nlohmann/json.hpp>
-
+#include "formats/scene_file.h"
 #include "stages/parse/scene_parser.h"
 
 namespace sp {
@@ -26,14 +25,8 @@ class ParseStage : public Stage {
     ParseDeps deps;
     auto scene = parseSceneFile(ctx.fs, ctx.sceneFile, deps);
     if (!scene.isOk()) return scene.status();
-    nlohmann::json map;
-    for (auto& actor : scene->actors) {
-      nlohmann::json frames = nlohmann::json::array();
-      for (auto& k : actor.keyframes) frames.push_back(k.where);
-      map["actors"][actor.name]["keyframes"] = frames;
-    }
     SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kSceneJson), sceneToJson(*scene)));
-    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kSourceMapJson), map.dump(1) + "\n"));
+    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kSourceMapJson), sourceMapJson(*scene)));
     ctx.discoveredInputs = deps.files;
     ctx.notes.push_back("read " + std::to_string(deps.files.size()) + " puppet and asset files");
     return Status::ok();
@@ -43,23 +36,5 @@ class ParseStage : public Stage {
 }  // namespace
 
 std::unique_ptr<Stage> makeParseStage() { return std::make_unique<ParseStage>(); }
-
-StatusOr<Scene> loadParsedScene(StageContext& ctx) {
-  auto text = ctx.fs.readFile(ctx.outPath(kSceneJson));
-  if (!text.isOk()) return text.status();
-  auto scene = sceneFromJson(*text);
-  if (!scene.isOk()) return scene.status();
-  auto map = ctx.fs.readFile(ctx.outPath(kSourceMapJson));
-  if (map.isOk()) {
-    auto j = nlohmann::json::parse(*map, nullptr, false);
-    for (auto& actor : scene->actors) {
-      if (j.is_discarded() || !j.contains("actors") || !j["actors"].contains(actor.name)) continue;
-      auto& frames = j["actors"][actor.name]["keyframes"];
-      for (size_t i = 0; i < actor.keyframes.size() && i < frames.size(); ++i)
-        actor.keyframes[i].where = frames[i].get<std::string>();
-    }
-  }
-  return scene;
-}
 
 }  // namespace sp

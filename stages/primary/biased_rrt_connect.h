@@ -14,7 +14,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 
-#include "stages/primary/swing_pattern.h"
+#include "motion/swing_pattern.h"
 
 namespace sp {
 

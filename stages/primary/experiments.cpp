@@ -7,7 +7,6 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "stages/parse/scene_parser.h"
 #include "stages/primary/keyframe_poses.h"
 #include "stages/primary/periodicity.h"
 #include "stages/primary/phase_planner.h"
@@ -26,13 +25,11 @@ struct Setup {
   std::vector<Configuration> poses;
 };
 
-StatusOr<std::shared_ptr<Setup>> loadSetup(FileSystem& fs, const std::string& sceneFile) {
-  ParseDeps deps;
-  auto scene = parseSceneFile(fs, sceneFile, deps);
-  if (!scene.isOk()) return scene.status();
-  if (scene->actors.empty()) return Status::badInput(sceneFile + ": error: the scene has no actor");
+StatusOr<std::shared_ptr<Setup>> loadSetup(FileSystem& fs, const Scene& scene) {
+  const std::string& sceneFile = scene.file;
+  if (scene.actors.empty()) return Status::badInput(sceneFile + ": error: the scene has no actor");
   auto setup = std::make_shared<Setup>();
-  setup->scene = *scene;
+  setup->scene = scene;
   const Actor& actor = setup->scene.actors[0];
   setup->world = std::make_unique<CollisionWorld>(setup->scene, actor.layer, actor.puppet);
   setup->validator = std::make_unique<ConfigurationValidator>(*setup->world, setup->scene.screen.size);
@@ -169,9 +166,10 @@ void drawPlot(const std::string& path, const std::vector<std::string>& names,
 
 }  // namespace
 
-Status runFig8Experiment(FileSystem& fs, const std::string& sceneFile, const Fig8Options& options,
+Status runFig8Experiment(FileSystem& fs, const Scene& scene, const Fig8Options& options,
                          std::string& report) {
-  auto loaded = loadSetup(fs, sceneFile);
+  const std::string& sceneFile = scene.file;
+  auto loaded = loadSetup(fs, scene);
   if (!loaded.isOk()) return loaded.status();
   const Setup& setup = **loaded;
   const std::vector<std::string> names{"plain-2", "plain-7", "biased-2"};
@@ -238,9 +236,10 @@ Status runFig8Experiment(FileSystem& fs, const std::string& sceneFile, const Fig
   return Status::ok();
 }
 
-Status runYieldExperiment(FileSystem& fs, const std::string& sceneFile, const YieldOptions& options,
+Status runYieldExperiment(FileSystem& fs, const Scene& scene, const YieldOptions& options,
                           std::string& report) {
-  auto loaded = loadSetup(fs, sceneFile);
+  const std::string& sceneFile = scene.file;
+  auto loaded = loadSetup(fs, scene);
   if (!loaded.isOk()) return loaded.status();
   const Setup& setup = **loaded;
   const SceneObject* object = nullptr;

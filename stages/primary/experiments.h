@@ -5,6 +5,7 @@
 #include <string>
 
 #include "pipeline/file_system.h"
+#include "pipeline/scene_model.h"
 #include "pipeline/status.h"
 
 namespace sp {
@@ -14,10 +15,9 @@ struct Fig8Options {
   int seeds = 20;
 };
 
-// Runs the three experiments over `seeds` seeds, writes joint5.csv and joint5.png, and fills
+// `scene` comes parsed (the caller runs the parser). Runs the three experiments over `seeds` seeds, writes joint5.csv and joint5.png, and fills
 // `report` with the periodicity measures per experiment.
-Status runFig8Experiment(FileSystem& fs, const std::string& sceneFile, const Fig8Options& options,
-                         std::string& report);
+Status runFig8Experiment(FileSystem& fs, const Scene& scene, const Fig8Options& options, std::string& report);
 
 struct YieldOptions {
   int seeds = 20;
@@ -26,7 +26,6 @@ struct YieldOptions {
 
 // Plans the scene with the biased planner over `seeds` seeds and reports the arm swing
 // amplitude while the pelvis is inside `object` and once it is clear of it.
-Status runYieldExperiment(FileSystem& fs, const std::string& sceneFile, const YieldOptions& options,
-                          std::string& report);
+Status runYieldExperiment(FileSystem& fs, const Scene& scene, const YieldOptions& options, std::string& report);
 
 }  // namespace sp

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "stages/primary/configuration_validator.h"
+#include "motion/configuration_validator.h"
 
 namespace sp {
 

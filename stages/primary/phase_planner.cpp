@@ -13,9 +13,10 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
+#include "motion/configuration_bounds.h"
+#include "motion/seeded_sampler.h"
 #include "stages/primary/biased_rrt_connect.h"
 #include "stages/primary/puppet_validity.h"
-#include "stages/primary/seeded_sampler.h"
 
 namespace sp {
 
@@ -29,24 +30,6 @@ std::optional<PlannerKind> plannerKindFromName(const std::string& name) {
 }
 
 std::string plannerKindName(PlannerKind kind) { return kind == PlannerKind::kBiased ? "biased" : "plain"; }
-
-long PhasePlan::iterations() const {
-  long n = 0;
-  for (auto& a : attempts) n += a.iterations;
-  return n;
-}
-
-long PhasePlan::collisionChecks() const {
-  long n = 0;
-  for (auto& a : attempts) n += a.collisionChecks;
-  return n;
-}
-
-double PhasePlan::seconds() const {
-  double s = 0;
-  for (auto& a : attempts) s += a.seconds;
-  return s;
-}
 
 namespace {
 
@@ -232,40 +215,6 @@ PhasePlan planPhase(const PhaseRequest& request) {
   }
   plan.outcome = PhaseOutcome::kUnsolved;
   return plan;
-}
-
-ob::RealVectorBounds configurationBounds(const ConfigurationValidator& validator) {
-  ob::RealVectorBounds bounds(kDof);
-  bounds.setLow(0, 0);
-  bounds.setHigh(0, validator.screen().x());
-  bounds.setLow(1, 0);
-  bounds.setHigh(1, validator.screen().y());
-  for (auto& joint : validator.world().kinematics().puppet().joints) {
-    auto i = static_cast<unsigned>(configIndexOfJoint(joint.id));
-    bounds.setLow(i, joint.minAngle);
-    bounds.setHigh(i, joint.maxAngle);
-  }
-  return bounds;
-}
-
-double configurationPathLength(const std::vector<Waypoint>& path) {
-  double length = 0;
-  for (size_t i = 1; i < path.size(); ++i) {
-    double s = 0;
-    for (int k = 0; k < kDof; ++k) {
-      double d = path[i].q[static_cast<size_t>(k)] - path[i - 1].q[static_cast<size_t>(k)];
-      s += d * d;
-    }
-    length += std::sqrt(s);
-  }
-  return length;
-}
-
-double pelvisPathLength(const std::vector<Waypoint>& path) {
-  double length = 0;
-  for (size_t i = 1; i < path.size(); ++i)
-    length += std::hypot(path[i].q[0] - path[i - 1].q[0], path[i].q[1] - path[i - 1].q[1]);
-  return length;
 }
 
 }  // namespace sp

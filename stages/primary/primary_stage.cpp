@@ -5,25 +5,18 @@
 #include <set>
 #include <sstream>
 
+#include "formats/phase_file.h"
+#include "formats/scene_file.h"
 #include "pipeline/hash.h"
 #include "pipeline/unit_cache.h"
-#include "stages/parse/parse_stage.h"
 #include "stages/primary/keyframe_poses.h"
-#include "stages/primary/phase_file.h"
+#include "stages/primary/phase_planner.h"
 
 namespace sp {
 
 using json = nlohmann::json;
 
-std::string phaseFilePath(int actorIndex, const std::string& actorName, int phase) {
-  char name[32];
-  std::snprintf(name, sizeof name, "phase-%02d.json", phase);
-  return std::string("primary/") + (actorIndex == 0 ? "" : actorName + "-") + name;
-}
-
 namespace {
-
-constexpr const char* kPlanIndex = "primary/plan.json";
 
 // Hash of everything one phase's plan depends on.
 std::string phaseKey(const json& scene, const std::string& layer, size_t actor, size_t phase,
@@ -76,7 +69,7 @@ class PrimaryStage : public Stage {
   }
 
   std::vector<std::string> outputs(StageContext& ctx) override {
-    std::vector<std::string> files{kPlanIndex};
+    std::vector<std::string> files{kPlanIndexJson};
     auto scene = loadParsedScene(ctx);
     if (!scene.isOk()) return files;
     for (size_t a = 0; a < scene->actors.size(); ++a)
@@ -96,7 +89,8 @@ class PrimaryStage : public Stage {
     for (auto& g : scene->pattern.groups) groupNames.push_back(g.name);
     SP_RETURN_IF_ERROR(ctx.fs.makeDirs(ctx.outPath("primary")));
     UnitCache cache(ctx.fs, ctx.outDir, "primary");
-    json index = {{"format", "shadowplay-primary/1"}, {"planner", ctx.options.planner}, {"actors", json::array()}};
+    PlanIndex index;
+    index.planner = ctx.options.planner;
     json timings = json::object();
     std::set<std::string> keep{"plan.json", "timings.json"};
 
@@ -107,7 +101,7 @@ class PrimaryStage : public Stage {
       auto poses = resolveKeyFrames(actor);
       auto sceneText = ctx.fs.readFile(scene->file);
       SP_RETURN_IF_ERROR(checkKeyFrames(actor, poses, validator, scene->file, sceneText.isOk() ? *sceneText : ""));
-      json phases = json::array();
+      PlanIndex::ActorPhases phases{actor.name, {}};
       const size_t count = poses.size() - 1;
       ctx.progress.start("primary " + actor.name, static_cast<long>(count));
       for (size_t k = 0; k < count; ++k) {
@@ -115,7 +109,7 @@ class PrimaryStage : public Stage {
         const std::string file = phaseFilePath(static_cast<int>(a), actor.name, static_cast<int>(k));
         const std::string unit = file.substr(std::string("primary/").size());
         keep.insert(unit);
-        phases.push_back({{"file", file}, {"t0", actor.keyframes[k].time}, {"t1", actor.keyframes[k + 1].time}});
+        phases.phases.push_back({file, actor.keyframes[k].time, actor.keyframes[k + 1].time});
         const std::string key = phaseKey(sceneJson, actor.layer, a, k, ctx.options.planner, poses[k], poses[k + 1]);
         const std::string label = "phase " + std::to_string(k + 1) + " of " + std::to_string(count);
         if (cache.fresh(unit, key, file)) {
@@ -154,12 +148,12 @@ class PrimaryStage : public Stage {
       }
       ctx.progress.update(static_cast<long>(count));
       ctx.progress.finish();
-      index["actors"].push_back({{"name", actor.name}, {"phases", phases}});
+      index.actors.push_back(std::move(phases));
     }
     // Phase files of key frames that no longer exist would mislead later stages.
     for (auto& name : ctx.fs.listDir(ctx.outPath("primary")))
       if (!keep.count(name)) SP_RETURN_IF_ERROR(ctx.fs.removeFile(ctx.outPath("primary/" + name)));
-    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kPlanIndex), index.dump(1) + "\n"));
+    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kPlanIndexJson), planIndexJson(index)));
     // Timings are not an output (they differ run to run) and never feed a key.
     if (!timings.empty())
       SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath("primary/timings.json"), timings.dump(1) + "\n"));

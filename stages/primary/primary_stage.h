@@ -12,7 +12,4 @@ inline constexpr const char* kPrimaryCodeVersion = "primary-3";
 
 std::unique_ptr<Stage> makePrimaryStage();
 
-// Relative path of a phase file ("primary/phase-00.json"; later actors get a name prefix).
-std::string phaseFilePath(int actorIndex, const std::string& actorName, int phase);
-
 }  // namespace sp

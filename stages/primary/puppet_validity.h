@@ -21,7 +21,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
 
-#include "stages/primary/configuration_validator.h"
+#include "motion/configuration_validator.h"
 
 namespace sp {
 

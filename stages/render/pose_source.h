@@ -4,8 +4,8 @@
 
 #include <vector>
 
+#include "motion/timed_path.h"
 #include "pipeline/scene_model.h"
-#include "stages/legs/timed_path.h"
 
 namespace sp {
 

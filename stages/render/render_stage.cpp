@@ -5,10 +5,11 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
+#include "formats/frames_file.h"
+#include "formats/motion_file.h"
+#include "formats/scene_file.h"
 #include "pipeline/hash.h"
 #include "pipeline/unit_cache.h"
-#include "stages/legs/motion_file.h"
-#include "stages/parse/parse_stage.h"
 #include "stages/render/frame_pool.h"
 
 namespace sp {
@@ -45,11 +46,11 @@ class RenderStage : public Stage {
 
   std::vector<std::string> outputs(StageContext& ctx) override {
     std::vector<std::string> files{kFramesIndexJson};
-    auto index = ctx.fs.readFile(ctx.outPath(kFramesIndexJson));
+    auto text = ctx.fs.readFile(ctx.outPath(kFramesIndexJson));
+    if (!text.isOk()) return files;
+    auto index = framesIndexFromJson(*text);
     if (!index.isOk()) return files;
-    auto j = nlohmann::json::parse(*index, nullptr, false);
-    if (j.is_discarded() || !j.contains("files")) return files;
-    for (auto& f : j["files"]) files.push_back(f.get<std::string>());
+    files.insert(files.end(), index->files.begin(), index->files.end());
     return files;
   }
 
@@ -112,15 +113,9 @@ class RenderStage : public Stage {
     ctx.progress.finish();
     SP_RETURN_IF_ERROR(rendered);
 
-    nlohmann::json index;
-    index["fps"] = scene.screen.fps;
-    index["width"] = scene.screen.width;
-    index["height"] = scene.screen.height;
-    index["count"] = frames.size();
-    nlohmann::json files = nlohmann::json::array();
-    for (size_t i = 0; i < frames.size(); ++i) files.push_back(framePath(static_cast<long>(i)));
-    index["files"] = files;
-    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kFramesIndexJson), index.dump(1) + "\n"));
+    FramesIndex index{scene.screen.fps, scene.screen.width, scene.screen.height, {}};
+    for (size_t i = 0; i < frames.size(); ++i) index.files.push_back(framePath(static_cast<long>(i)));
+    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kFramesIndexJson), framesIndexJson(index)));
 
     char note[300];
     double n = std::max<double>(1, static_cast<double>(timings.frames));
@@ -141,12 +136,6 @@ class RenderStage : public Stage {
 }  // namespace
 
 std::unique_ptr<Stage> makeRenderStage(RenderPoseSource source) { return std::make_unique<RenderStage>(source); }
-
-std::string framePath(long index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frames/%05ld.png", index + 1);
-  return name;
-}
 
 std::string renderLookKey(const Scene& scene, const RenderAssets& assets) {
   nlohmann::json j = sceneJsonValue(scene);

@@ -13,8 +13,6 @@
 
 namespace sp {
 
-inline constexpr const char* kFramesIndexJson = "frames.json";
-
 // Where the render stage takes its poses from.
 enum class RenderPoseSource {
   kMotionFile,  // the legs stage's motion.json (the film)
@@ -23,8 +21,6 @@ enum class RenderPoseSource {
 
 std::unique_ptr<Stage> makeRenderStage(RenderPoseSource source = RenderPoseSource::kMotionFile);
 
-// "frames/00001.png" for index 0.
-std::string framePath(long index);
 // Hash of everything but the poses and frame number that changes how frames look.
 std::string renderLookKey(const Scene& scene, const RenderAssets& assets);
 // Hash of one frame: the look key, its number and its poses.

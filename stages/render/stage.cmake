@@ -3,7 +3,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SP_OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(SP_EGL REQUIRED IMPORTED_TARGET egl)
 
-target_sources(sp_stages PRIVATE
+add_library(sp_stage_render STATIC
   ${CMAKE_SOURCE_DIR}/stages/render/egl_context.cpp
   ${CMAKE_SOURCE_DIR}/stages/render/frame_pool.cpp
   ${CMAKE_SOURCE_DIR}/stages/render/gl_api.cpp
@@ -17,7 +17,9 @@ target_sources(sp_stages PRIVATE
   ${CMAKE_SOURCE_DIR}/stages/render/shadow_renderer.cpp)
 # GL entry points are loaded through OSMesaGetProcAddress / eglGetProcAddress, so libGL is
 # not linked; the headers come from libgl-dev (GL/glcorearb.h).
-target_link_libraries(sp_stages PUBLIC PkgConfig::SP_OSMESA PkgConfig::SP_EGL assimp::assimp ${OpenCV_LIBS})
+target_link_libraries(sp_stage_render PUBLIC sp_pipeline sp_motion sp_formats PkgConfig::SP_OSMESA PkgConfig::SP_EGL
+                      assimp::assimp ${OpenCV_LIBS})
+target_include_directories(sp_stage_render PUBLIC ${OpenCV_INCLUDE_DIRS})
 set_source_files_properties(${CMAKE_SOURCE_DIR}/stages/render/render_assets.cpp PROPERTIES
   COMPILE_DEFINITIONS "SP_RENDER_SHADER_DIR=\"${CMAKE_SOURCE_DIR}/shaders\"")
 

@@ -2,47 +2,40 @@
 
 #include <nlohmann/json.hpp>
 
+#include "formats/motion_file.h"
+#include "formats/phase_file.h"
+#include "formats/trajectory_file.h"
 #include "pipeline/hash.h"
 
 namespace sp {
 
-namespace {
-
-StatusOr<nlohmann::json> readJson(FileSystem& fs, const std::string& path) {
-  auto text = fs.readFile(path);
-  if (!text.isOk()) return text.status();
-  auto value = nlohmann::json::parse(*text, nullptr, false);
-  if (value.is_discarded()) return Status::failed("report: " + path + " is not valid JSON");
-  return value;
-}
-
-}  // namespace
-
 StatusOr<std::vector<PhaseStats>> readPhaseStats(FileSystem& fs, const std::string& outDir) {
   std::vector<PhaseStats> phases;
-  std::string planPath = joinPath(outDir, "primary/plan.json");
+  const std::string planPath = joinPath(outDir, kPlanIndexJson);
   if (!fs.exists(planPath)) return phases;
-  auto plan = readJson(fs, planPath);
-  if (!plan.isOk()) return plan.status();
+  auto planText = fs.readFile(planPath);
+  if (!planText.isOk()) return planText.status();
+  auto plan = planIndexFromJson(*planText);
+  if (!plan.isOk()) return Status::failed("report: " + plan.status().message());
   nlohmann::json timings = nlohmann::json::object();  // phase file -> wall seconds, when recorded
-  if (fs.exists(joinPath(outDir, "primary/timings.json"))) {
-    auto t = readJson(fs, joinPath(outDir, "primary/timings.json"));
-    if (t.isOk() && t->is_object()) timings = *t;
+  if (auto t = fs.readFile(joinPath(outDir, "primary/timings.json")); t.isOk()) {
+    auto value = nlohmann::json::parse(*t, nullptr, false);
+    if (!value.is_discarded() && value.is_object()) timings = value;
   }
-  for (auto& actor : plan->value("actors", nlohmann::json::array())) {
-    for (auto& entry : actor.value("phases", nlohmann::json::array())) {
+  for (const PlanIndex::ActorPhases& actor : plan->actors) {
+    for (const PlanIndex::Phase& entry : actor.phases) {
+      auto text = fs.readFile(joinPath(outDir, entry.file));
+      if (!text.isOk()) return text.status();
+      auto summary = readPhaseSummary(*text);
+      if (!summary.isOk()) return Status::failed("report: " + entry.file + ": " + summary.status().message());
       PhaseStats stats;
-      stats.file = entry.value("file", "");
-      stats.t0 = entry.value("t0", 0.0);
-      stats.t1 = entry.value("t1", 0.0);
-      auto phase = readJson(fs, joinPath(outDir, stats.file));
-      if (!phase.isOk()) return phase.status();
-      stats.actor = phase->value("actor", actor.value("name", ""));
-      stats.phase = phase->value("phase", 0);
-      stats.planner = phase->value("planner", "");
-      const nlohmann::json statsJson = phase->value("stats", nlohmann::json::object());
-      for (auto& [name, value] : statsJson.items())
-        if (value.is_number()) stats.numbers[name] = value.get<double>();
+      stats.file = entry.file;
+      stats.t0 = entry.t0;
+      stats.t1 = entry.t1;
+      stats.actor = summary->actor.empty() ? actor.name : summary->actor;
+      stats.phase = summary->phase;
+      stats.planner = summary->planner;
+      stats.numbers = summary->stats;
       if (timings.contains(stats.file) && timings[stats.file].is_number())
         stats.numbers["wall seconds"] = timings[stats.file].get<double>();
       phases.push_back(stats);
@@ -51,25 +44,32 @@ StatusOr<std::vector<PhaseStats>> readPhaseStats(FileSystem& fs, const std::stri
   return phases;
 }
 
+namespace {
+
+// The frames of a motion or trajectory file as the report plots them.
+template <typename Frame>
+std::vector<TimedPose> timedPoses(const std::vector<Frame>& frames) {
+  std::vector<TimedPose> poses;
+  for (const Frame& f : frames) poses.push_back({f.t, std::vector<double>(f.q.begin(), f.q.end())});
+  return poses;
+}
+
+}  // namespace
+
 StatusOr<std::optional<ActorMotion>> readActorMotion(FileSystem& fs, const std::string& outDir) {
-  for (const char* name : {"motion.json", "trajectory.json"}) {
-    std::string path = joinPath(outDir, name);
-    if (!fs.exists(path)) continue;
-    auto file = readJson(fs, path);
-    if (!file.isOk()) return file.status();
-    ActorMotion motion;
-    motion.actor = file->value("actor", "");
-    motion.source = name;
-    for (auto& frame : file->value("frames", nlohmann::json::array())) {
-      TimedPose pose;
-      pose.t = frame.value("t", 0.0);
-      pose.q = frame.value("q", std::vector<double>{});
-      if (pose.q.size() != static_cast<size_t>(kDof))
-        return Status::failed(std::string("report: a frame of ") + name + " does not have " +
-                              std::to_string(kDof) + " values");
-      motion.frames.push_back(std::move(pose));
-    }
-    return std::optional<ActorMotion>(std::move(motion));
+  if (fs.exists(joinPath(outDir, kMotionJson))) {
+    auto text = fs.readFile(joinPath(outDir, kMotionJson));
+    if (!text.isOk()) return text.status();
+    auto motion = motionFileFromJson(*text);
+    if (!motion.isOk()) return Status::failed("report: " + motion.status().message());
+    return std::optional<ActorMotion>(ActorMotion{motion->actor, kMotionJson, timedPoses(motion->frames)});
+  }
+  if (fs.exists(joinPath(outDir, kTrajectoryFile))) {
+    auto text = fs.readFile(joinPath(outDir, kTrajectoryFile));
+    if (!text.isOk()) return text.status();
+    auto trajectory = trajectoryFromJson(*text);
+    if (!trajectory.isOk()) return Status::failed("report: trajectory.json: " + trajectory.status().message());
+    return std::optional<ActorMotion>(ActorMotion{trajectory->actor, kTrajectoryFile, timedPoses(trajectory->frames)});
   }
   return std::optional<ActorMotion>();
 }

@@ -2,10 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "formats/scene_file.h"
 #include "pipeline/hash.h"
 #include "pipeline/stage_engine.h"
-#include "stages/parse/parse_stage.h"
-#include "stages/registry.h"
 #include "stages/report/contact_sheet.h"
 #include "stages/report/report_html.h"
 
@@ -13,19 +12,10 @@ namespace sp {
 
 namespace {
 
-// Every pipeline stage before the report.
-std::vector<std::string> upstreamStages() {
-  std::vector<std::string> names;
-  for (auto& n : pipelineStageNames())
-    if (n != "report") names.push_back(n);
-  return names;
-}
-
 // The frame files the render stage recorded, in order.
 std::vector<std::string> renderedFrames(FileSystem& fs, const std::string& outDir) {
   std::vector<std::string> frames;
-  auto text = fs.readFile(StageEngine::stampPath(outDir, "render"));
-  auto stamp = text.isOk() ? Stamp::fromJson(*text) : std::nullopt;
+  auto stamp = StageEngine::readStamp(fs, outDir, "render");
   if (!stamp) return frames;
   for (auto& [path, hash] : stamp->outputs)
     if (path.rfind("frames/", 0) == 0 && fs.exists(joinPath(outDir, path))) frames.push_back(path);
@@ -34,8 +24,7 @@ std::vector<std::string> renderedFrames(FileSystem& fs, const std::string& outDi
 
 // The MP4 the encode stage recorded, if any.
 std::optional<std::string> encodedVideo(FileSystem& fs, const std::string& outDir, const std::string& sceneName) {
-  auto text = fs.readFile(StageEngine::stampPath(outDir, "encode"));
-  auto stamp = text.isOk() ? Stamp::fromJson(*text) : std::nullopt;
+  auto stamp = StageEngine::readStamp(fs, outDir, "encode");
   std::string name = sceneName + ".mp4";
   if (stamp && stamp->outputs.count(name) && fs.exists(joinPath(outDir, name))) return name;
   return std::nullopt;
@@ -55,6 +44,7 @@ std::map<std::string, std::string> previousStamps(FileSystem& fs, const std::str
 
 class ReportStage : public Stage {
  public:
+  explicit ReportStage(std::vector<std::string> upstream) : upstream_(std::move(upstream)) {}
   std::string name() const override { return "report"; }
   std::string codeVersion() const override { return "report-1"; }
   // Only parse is required; the others are read when their records exist.
@@ -64,7 +54,7 @@ class ReportStage : public Stage {
     KeyParts parts;
     // Keyed on what each stage produced, not on its whole record, so that a stage that reruns
     // with the same outputs (a comment edit reruns parse) does not rerun the report (early cut-off).
-    for (auto& stage : upstreamStages()) {
+    for (auto& stage : upstream_) {
       auto text = ctx.fs.readFile(StageEngine::stampPath(ctx.outDir, stage));
       auto stamp = text.isOk() ? Stamp::fromJson(*text) : std::nullopt;
       KeyHasher outputs;
@@ -86,7 +76,7 @@ class ReportStage : public Stage {
     if (!scene.isOk()) return scene.status();
     ReportInputs in;
     in.scene = *scene;
-    in.stages = readStageRecords(ctx.fs, ctx.outDir, upstreamStages(), previousStamps(ctx.fs, ctx.outDir));
+    in.stages = readStageRecords(ctx.fs, ctx.outDir, upstream_, previousStamps(ctx.fs, ctx.outDir));
     auto phases = readPhaseStats(ctx.fs, ctx.outDir);
     if (!phases.isOk()) return phases.status();
     in.phases = *phases;
@@ -113,10 +103,15 @@ class ReportStage : public Stage {
     ctx.notes.push_back("wrote " + ctx.outPath(kReportHtml));
     return Status::ok();
   }
+
+ private:
+  std::vector<std::string> upstream_;  // the stages before the report, in pipeline order
 };
 
 }  // namespace
 
-std::unique_ptr<Stage> makeReportStage() { return std::make_unique<ReportStage>(); }
+std::unique_ptr<Stage> makeReportStage(std::vector<std::string> upstream) {
+  return std::make_unique<ReportStage>(std::move(upstream));
+}
 
 }  // namespace sp

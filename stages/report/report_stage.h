@@ -4,11 +4,14 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "pipeline/stage.h"
 
 namespace sp {
 
-std::unique_ptr<Stage> makeReportStage();
+// `upstream`: the stages whose records and outputs the report shows, in pipeline order.
+std::unique_ptr<Stage> makeReportStage(std::vector<std::string> upstream);
 
 }  // namespace sp

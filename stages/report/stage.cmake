@@ -1,10 +1,12 @@
 # The report stage (issue 7): out/<scene>/report.html with a contact sheet (OpenCV) and SVG charts.
-target_sources(sp_stages PRIVATE
+add_library(sp_stage_report STATIC
   ${CMAKE_SOURCE_DIR}/stages/report/contact_sheet.cpp
   ${CMAKE_SOURCE_DIR}/stages/report/report_html.cpp
   ${CMAKE_SOURCE_DIR}/stages/report/report_inputs.cpp
   ${CMAKE_SOURCE_DIR}/stages/report/report_stage.cpp
   ${CMAKE_SOURCE_DIR}/stages/report/svg_charts.cpp)
+target_link_libraries(sp_stage_report PUBLIC sp_pipeline sp_formats opencv_core opencv_imgproc opencv_imgcodecs)
+target_include_directories(sp_stage_report PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 include(GoogleTest)
 add_executable(report_tests

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "stages/primary/configuration_validator.h"
+#include "motion/configuration_validator.h"
 #include "stages/secondary/path_timing.h"
 
 namespace sp {

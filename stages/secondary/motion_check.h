@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "stages/primary/configuration_validator.h"
+#include "motion/configuration_validator.h"
 #include "stages/secondary/pose_interpolation.h"
 
 namespace sp {

@@ -1,6 +1,6 @@
 #include "stages/secondary/path_smoothing.h"
 
-#include "stages/primary/phase_planner.h"
+#include "motion/configuration_bounds.h"
 
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
@@ -8,7 +8,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 
-#include "stages/primary/seeded_sampler.h"
+#include "motion/seeded_sampler.h"
 
 namespace sp {
 

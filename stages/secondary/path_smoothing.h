@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "stages/primary/configuration_validator.h"
+#include "motion/configuration_validator.h"
 
 namespace sp {
 

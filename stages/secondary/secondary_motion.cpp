@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "stages/primary/seeded_sampler.h"
+#include "motion/seeded_sampler.h"
 #include "stages/secondary/corner_snapping.h"
 #include "stages/secondary/motion_check.h"
 #include "stages/secondary/path_smoothing.h"

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "stages/primary/phase_planner.h"
-#include "stages/secondary/trajectory_file.h"
+#include "formats/trajectory_file.h"
+#include "motion/phase_plan.h"
 
 namespace sp {
 

@@ -3,11 +3,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "formats/phase_file.h"
+#include "formats/scene_file.h"
+#include "motion/seeded_sampler.h"
 #include "pipeline/hash.h"
-#include "stages/parse/parse_stage.h"
-#include "stages/primary/phase_file.h"
-#include "stages/primary/primary_stage.h"
-#include "stages/primary/seeded_sampler.h"
 #include "stages/secondary/secondary_motion.h"
 
 namespace sp {

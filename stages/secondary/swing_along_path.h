@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "stages/primary/configuration_validator.h"
-#include "stages/primary/swing_pattern.h"
+#include "motion/configuration_validator.h"
+#include "motion/swing_pattern.h"
 #include "stages/secondary/pose_interpolation.h"
 
 namespace sp {

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
+#include "formats/motion_file.h"
+#include "legs_test_support.h"
 #include "pipeline/kinematics.h"
 #include "stages/legs/leg_motion.h"
-#include "stages/legs/motion_file.h"
-#include "legs_test_support.h"
 
 namespace sp {
 namespace {
@@ -118,8 +118,8 @@ TEST(LegMotion, SameInputGivesTheSameBytes) {
   auto a = computeLegMotion(actor.puppet, sameLayerObstacles(scene, actor.layer), frames);
   auto b = computeLegMotion(actor.puppet, sameLayerObstacles(scene, actor.layer), frames);
   ASSERT_TRUE(a.isOk() && b.isOk());
-  const std::string bytes = motionFileJson(scene, actor, 25, *a);
-  EXPECT_EQ(bytes, motionFileJson(scene, actor, 25, *b));
+  const std::string bytes = motionFileJson(scene, actor, 25, a->frames, legMotionStatsJson(a->stats));
+  EXPECT_EQ(bytes, motionFileJson(scene, actor, 25, b->frames, legMotionStatsJson(b->stats)));
   auto back = motionFileFromJson(bytes);
   ASSERT_TRUE(back.isOk()) << back.status().message();
   ASSERT_EQ(back->frames.size(), frames.size());

@@ -10,11 +10,11 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "formats/motion_file.h"
+#include "legs_test_support.h"
 #include "pipeline/progress.h"
 #include "pipeline/stage_engine.h"
 #include "stages/legs/legs_stage.h"
-#include "stages/legs/motion_file.h"
-#include "legs_test_support.h"
 #include "stages/parse/parse_stage.h"
 #include "stages/primary/primary_stage.h"
 #include "stages/secondary/secondary_stage.h"

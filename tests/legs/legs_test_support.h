@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/file_system.h"
-#include "stages/legs/timed_path.h"
 #include "../test_support.h"
+#include "motion/timed_path.h"
+#include "pipeline/file_system.h"
 #include "stages/parse/scene_parser.h"
 
 namespace sp::legs_testing {

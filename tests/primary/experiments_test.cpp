@@ -18,7 +18,7 @@ TEST(Figure8, PlainWithSevenKeyFramesAndBiasedArePeriodicPlainWithTwoIsNot) {
   options.outDir = sp::testing::makeTempDir();
   options.seeds = 20;
   std::string report;
-  ASSERT_TRUE(runFig8Experiment(fs, sp::testing::sourceDir() + "/scenes/bridge.yaml", options, report).isOk());
+  ASSERT_TRUE(runFig8Experiment(fs, sp::testing::shippedScene("bridge"), options, report).isOk());
   std::istringstream csv(sp::testing::readAll(options.outDir + "/bridge/fig8/joint5.csv"));
   std::string line;
   std::getline(csv, line);
@@ -56,7 +56,7 @@ TEST(Figure9b, TheSwingYieldsInsideTheBoiler) {
   YieldOptions options;
   options.seeds = 8;
   std::string report;
-  ASSERT_TRUE(runYieldExperiment(fs, sp::testing::sourceDir() + "/scenes/boiler.yaml", options, report).isOk());
+  ASSERT_TRUE(runYieldExperiment(fs, sp::testing::shippedScene("boiler"), options, report).isOk());
   std::smatch m;
   ASSERT_TRUE(std::regex_search(report, m, std::regex("inside ([0-9.]+) deg, outside ([0-9.]+) deg"))) << report;
   EXPECT_LT(std::stod(m[1]), 0.6 * std::stod(m[2])) << report;

@@ -8,9 +8,9 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include "motion/seeded_sampler.h"
 #include "stages/primary/biased_rrt_connect.h"
 #include "stages/primary/periodicity.h"
-#include "stages/primary/seeded_sampler.h"
 
 namespace sp {
 namespace {

@@ -1,10 +1,10 @@
 // The primary stage end to end: determinism, per-phase caching, and its errors.
 #include <gtest/gtest.h>
 
+#include "formats/phase_file.h"
 #include "pipeline/progress.h"
 #include "pipeline/stage_engine.h"
 #include "stages/parse/parse_stage.h"
-#include "stages/primary/phase_file.h"
 #include "stages/primary/primary_stage.h"
 #include "test_scenes.h"
 

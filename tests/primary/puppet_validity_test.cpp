@@ -9,6 +9,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "motion/configuration_bounds.h"
 #include "stages/primary/phase_planner.h"
 #include "stages/primary/puppet_validity.h"
 #include "test_scenes.h"

@@ -10,9 +10,9 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "formats/motion_file.h"
 #include "pipeline/file_system.h"
 #include "pipeline/kinematics.h"
-#include "stages/legs/motion_file.h"
 #include "stages/parse/scene_parser.h"
 #include "stages/render/gl_context.h"
 #include "stages/render/pose_source.h"

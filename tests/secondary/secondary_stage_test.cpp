@@ -6,10 +6,10 @@
 #include <cmath>
 #include <map>
 
-#include "stages/primary/configuration_validator.h"
-#include "stages/primary/swing_pattern.h"
-#include "stages/parse/parse_stage.h"
+#include "motion/configuration_validator.h"
+#include "motion/swing_pattern.h"
 #include "secondary_test_support.h"
+#include "stages/parse/parse_stage.h"
 
 namespace sp {
 namespace {

@@ -8,13 +8,13 @@
 #include <unistd.h>
 
 #include "../test_support.h"
+#include "formats/trajectory_file.h"
 #include "pipeline/file_system.h"
 #include "pipeline/progress.h"
 #include "pipeline/stage_engine.h"
 #include "stages/parse/parse_stage.h"
 #include "stages/primary/primary_stage.h"
 #include "stages/secondary/secondary_stage.h"
-#include "stages/secondary/trajectory_file.h"
 
 namespace sp::testing {
 

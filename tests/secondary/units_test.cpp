@@ -3,12 +3,12 @@
 
 #include <cmath>
 
+#include "formats/trajectory_file.h"
 #include "pipeline/kinematics.h"
+#include "secondary_test_support.h"
 #include "stages/parse/scene_parser.h"
 #include "stages/secondary/path_timing.h"
 #include "stages/secondary/pose_interpolation.h"
-#include "stages/secondary/trajectory_file.h"
-#include "secondary_test_support.h"
 
 namespace sp {
 namespace {

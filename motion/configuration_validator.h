@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "stages/primary/collision_world.h"
+#include "motion/collision_world.h"
 
 namespace sp {
 

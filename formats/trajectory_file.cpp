@@ -1,4 +1,4 @@
-#include "stages/secondary/trajectory_file.h"
+#include "formats/trajectory_file.h"
 
 #include <nlohmann/json.hpp>
 

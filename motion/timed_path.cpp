@@ -1,4 +1,4 @@
-#include "stages/legs/timed_path.h"
+#include "motion/timed_path.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "stages/primary/seeded_sampler.h"
+#include "motion/seeded_sampler.h"
 
 #include <mutex>
 

@@ -1,4 +1,4 @@
-#include "stages/primary/triangulate.h"
+#include "motion/triangulate.h"
 
 #include <cmath>
 

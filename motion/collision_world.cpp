@@ -1,4 +1,4 @@
-#include "stages/primary/collision_world.h"
+#include "motion/collision_world.h"
 
 #include <fcl/narrowphase/collision.h>
 #include <fcl/geometry/shape/convex.h>

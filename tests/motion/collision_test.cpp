@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "stages/primary/configuration_validator.h"
-#include "test_scenes.h"
+#include "motion/configuration_validator.h"
+#include "tests/primary/test_scenes.h"
 
 namespace sp {
 namespace {

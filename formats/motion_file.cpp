@@ -1,6 +1,4 @@
-#include "stages/legs/motion_file.h"
-
-#include <nlohmann/json.hpp>
+#include "formats/motion_file.h"
 
 #include "pipeline/kinematics.h"
 
@@ -16,24 +14,13 @@ json pointsJson(const Polygon& polygon) {
   return points;
 }
 
-json statsJson(const LegMotionStats& s) {
-  return {{"frames", s.frames},
-          {"frames_corrected", s.framesCorrected},
-          {"searches", s.searches},
-          {"searches_found", s.searchesFound},
-          {"mean_bfs_depth", s.meanBfsDepth},
-          {"max_bfs_depth", s.maxBfsDepth},
-          {"collision_checks", s.collisionChecks},
-          {"frames_without_free_pose", s.framesWithoutFreePose},
-          {"frames_with_leg_contact", s.framesWithLegContact}};
-}
-
 }  // namespace
 
-std::string motionFileJson(const Scene& scene, const Actor& actor, double fps, const LegMotion& motion) {
+std::string motionFileJson(const Scene& scene, const Actor& actor, double fps,
+                           const std::vector<TimedConfiguration>& motionFrames, const json& stats) {
   const Kinematics kinematics(actor.puppet);
   json frames = json::array();
-  for (const TimedConfiguration& frame : motion.frames) {
+  for (const TimedConfiguration& frame : motionFrames) {
     json parts = json::object();
     const std::vector<Polygon> outlines = kinematics.worldOutlines(frame.q);
     for (const Joint& joint : actor.puppet.joints)
@@ -48,7 +35,7 @@ std::string motionFileJson(const Scene& scene, const Actor& actor, double fps, c
     obstacles.push_back({{"name", object.name}, {"outlines", outlines}});
   }
   json file = {{"format", kMotionFormat}, {"actor", actor.name}, {"layer", actor.layer}, {"fps", fps},
-               {"frames", frames},       {"obstacles", obstacles}, {"stats", statsJson(motion.stats)}};
+               {"frames", frames},       {"obstacles", obstacles}, {"stats", stats}};
   return file.dump() + "\n";
 }
 

@@ -1,22 +1,26 @@
 // motion.json: the final per-frame motion of one actor (see docs/motion-format.md), with the
 // world outlines of its parts and of its same-layer obstacles, so that any tool can check
-// contact without our code. Deterministic: the same motion gives the same bytes.
+// contact without our code. Written by the legs stage, read by render and the report.
+// Deterministic: the same motion gives the same bytes.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "motion/timed_path.h"
 #include "pipeline/scene_model.h"
-#include "stages/legs/leg_motion.h"
 
 namespace sp {
 
 inline constexpr const char* kMotionJson = "motion.json";
 inline constexpr const char* kMotionFormat = "shadowplay-motion/1";
 
-// Canonical JSON text of an actor's motion at `fps`, its obstacles being the scene's objects
-// on the actor's layer.
-std::string motionFileJson(const Scene& scene, const Actor& actor, double fps, const LegMotion& motion);
+// Canonical JSON text of an actor's `frames` at `fps`, its obstacles being the scene's objects
+// on the actor's layer; `stats` is the legs stage's figures (an object, written as given).
+std::string motionFileJson(const Scene& scene, const Actor& actor, double fps,
+                           const std::vector<TimedConfiguration>& frames, const nlohmann::json& stats);
 
 // What a reader of motion.json gets back (the outlines are left to the file).
 struct MotionFile {

@@ -1,4 +1,4 @@
-#include "stages/primary/swing_pattern.h"
+#include "motion/swing_pattern.h"
 
 #include <algorithm>
 #include <cmath>

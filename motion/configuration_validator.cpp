@@ -1,4 +1,4 @@
-#include "stages/primary/configuration_validator.h"
+#include "motion/configuration_validator.h"
 
 #include <cmath>
 #include <sstream>

@@ -1,7 +1,7 @@
 // The swing state machine: pace, opposition, turning at the limits, followers.
 #include <gtest/gtest.h>
 
-#include "stages/primary/swing_pattern.h"
+#include "motion/swing_pattern.h"
 
 namespace sp {
 namespace {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "motion/triangulate.h"
 #include "pipeline/kinematics.h"
 #include "pipeline/scene_model.h"
-#include "stages/primary/triangulate.h"
 
 namespace fcl {
 template <typename S>

@@ -1,0 +1,10 @@
+# sp_formats: one reader/writer per file that passes between stages (issue 12): scene.json and
+# sourcemap.json, the primary phase files and plan.json, trajectory.json, motion.json,
+# frames.json. Links only the shared libraries below the stages.
+add_library(sp_formats STATIC
+  ${CMAKE_SOURCE_DIR}/formats/frames_file.cpp
+  ${CMAKE_SOURCE_DIR}/formats/motion_file.cpp
+  ${CMAKE_SOURCE_DIR}/formats/phase_file.cpp
+  ${CMAKE_SOURCE_DIR}/formats/scene_file.cpp
+  ${CMAKE_SOURCE_DIR}/formats/trajectory_file.cpp)
+target_link_libraries(sp_formats PUBLIC sp_pipeline sp_motion)

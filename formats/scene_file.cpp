@@ -1,0 +1,35 @@
+#include "formats/scene_file.h"
+
+#include <nlohmann/json.hpp>
+
+namespace sp {
+
+std::string sourceMapJson(const Scene& scene) {
+  nlohmann::json map;
+  for (auto& actor : scene.actors) {
+    nlohmann::json frames = nlohmann::json::array();
+    for (auto& k : actor.keyframes) frames.push_back(k.where);
+    map["actors"][actor.name]["keyframes"] = frames;
+  }
+  return map.dump(1) + "\n";
+}
+
+StatusOr<Scene> loadParsedScene(StageContext& ctx) {
+  auto text = ctx.fs.readFile(ctx.outPath(kSceneJson));
+  if (!text.isOk()) return text.status();
+  auto scene = sceneFromJson(*text);
+  if (!scene.isOk()) return scene.status();
+  auto map = ctx.fs.readFile(ctx.outPath(kSourceMapJson));
+  if (map.isOk()) {
+    auto j = nlohmann::json::parse(*map, nullptr, false);
+    for (auto& actor : scene->actors) {
+      if (j.is_discarded() || !j.contains("actors") || !j["actors"].contains(actor.name)) continue;
+      auto& frames = j["actors"][actor.name]["keyframes"];
+      for (size_t i = 0; i < actor.keyframes.size() && i < frames.size(); ++i)
+        actor.keyframes[i].where = frames[i].get<std::string>();
+    }
+  }
+  return scene;
+}
+
+}  // namespace sp

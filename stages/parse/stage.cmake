@@ -1,0 +1,10 @@
+# The parse stage: the scene file and its puppets -> scene.json, sourcemap.json (YAML through
+# yaml-cpp, meshes through assimp, textures through OpenCV).
+add_library(sp_stage_parse STATIC
+  ${CMAKE_SOURCE_DIR}/stages/parse/asset_check.cpp
+  ${CMAKE_SOURCE_DIR}/stages/parse/parse_stage.cpp
+  ${CMAKE_SOURCE_DIR}/stages/parse/puppet_parser.cpp
+  ${CMAKE_SOURCE_DIR}/stages/parse/scene_parser.cpp
+  ${CMAKE_SOURCE_DIR}/stages/parse/yaml_reader.cpp)
+target_link_libraries(sp_stage_parse PUBLIC sp_pipeline sp_formats yaml-cpp assimp::assimp ${OpenCV_LIBS})
+target_include_directories(sp_stage_parse PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -38,6 +38,7 @@ add_library(sp_pipeline STATIC
   pipeline/diagnostic.cpp
   pipeline/file_system.cpp
   pipeline/hash.cpp
+  pipeline/hash_cache.cpp
   pipeline/interrupt.cpp
   pipeline/kinematics.cpp
   pipeline/progress.cpp
@@ -81,6 +82,12 @@ target_compile_definitions(shadowplay PRIVATE SHADOWPLAY_VERSION="${PROJECT_VERS
 # Asset generator for the shipped puppet's meshes and textures (tools/).
 add_executable(make_puppet_assets tools/make_puppet_assets.cpp)
 target_link_libraries(make_puppet_assets PRIVATE sp_stages)
+
+# Benchmark: a no-op rebuild with and without the stat cache (a plain program printing figures).
+if(TARGET sp_stage_report)
+  add_executable(noop_bench tests/bench/noop_bench.cpp)
+  target_link_libraries(noop_bench PRIVATE sp_stages)
+endif()
 
 add_subdirectory(tests)
 

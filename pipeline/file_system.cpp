@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace sp {
@@ -113,6 +114,16 @@ std::vector<std::string> RealFileSystem::listDir(const std::string& path) {
   return names;
 }
 
+std::optional<FileStat> RealFileSystem::statFile(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return std::nullopt;
+  FileStat out;
+  out.size = static_cast<long long>(st.st_size);
+  out.mtimeNs = static_cast<long long>(st.st_mtim.tv_sec) * 1000000000LL + st.st_mtim.tv_nsec;
+  out.inode = static_cast<unsigned long long>(st.st_ino);
+  return out;
+}
+
 // ---- FakeFileSystem ----
 
 StatusOr<std::string> FakeFileSystem::readFile(const std::string& path) {
@@ -154,6 +165,16 @@ Status FakeFileSystem::removeTree(const std::string& path) {
       ++it;
   }
   return Status::ok();
+}
+
+std::optional<FileStat> FakeFileSystem::statFile(const std::string& path) {
+  auto it = files.find(path);
+  if (it == files.end()) return std::nullopt;
+  FileStat out;
+  out.size = static_cast<long long>(it->second.size());
+  out.mtimeNs = static_cast<long long>(std::hash<std::string>{}(it->second) >> 2);
+  out.inode = std::hash<std::string>{}(path);
+  return out;
 }
 
 std::vector<std::string> FakeFileSystem::listDir(const std::string& path) {

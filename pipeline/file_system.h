@@ -2,12 +2,22 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "pipeline/status.h"
 
 namespace sp {
+
+// What a stat says of a regular file: enough to tell that it changed without reading it.
+struct FileStat {
+  long long size = 0;
+  long long mtimeNs = 0;         // last modification, ns since the epoch
+  unsigned long long inode = 0;  // a file replaced by a rename has a new inode
+
+  bool operator==(const FileStat& o) const { return size == o.size && mtimeNs == o.mtimeNs && inode == o.inode; }
+};
 
 // Side effects on files, behind an interface (a real and a fake implementation).
 class FileSystem {
@@ -28,6 +38,8 @@ class FileSystem {
   virtual Status removeTree(const std::string& path) = 0;
   // Names (not paths) of the entries of a folder, sorted; empty when it does not exist.
   virtual std::vector<std::string> listDir(const std::string& path) = 0;
+  // Size, modification time and inode of a regular file; nullopt when there is none.
+  virtual std::optional<FileStat> statFile(const std::string& path) = 0;
 };
 
 // The machine's file system (POSIX).
@@ -40,6 +52,7 @@ class RealFileSystem : public FileSystem {
   Status removeFile(const std::string& path) override;
   Status removeTree(const std::string& path) override;
   std::vector<std::string> listDir(const std::string& path) override;
+  std::optional<FileStat> statFile(const std::string& path) override;
 };
 
 // An in-memory file system for tests. It can simulate a crash in the middle of a write.
@@ -52,6 +65,9 @@ class FakeFileSystem : public FileSystem {
   Status removeFile(const std::string& path) override;
   Status removeTree(const std::string& path) override;
   std::vector<std::string> listDir(const std::string& path) override;
+  // The fake's modification time changes with the content (as if every change were seen by
+  // the clock), so edits through `files` are detected too.
+  std::optional<FileStat> statFile(const std::string& path) override;
 
   // The next `count`-th write (1 = the next one) dies after writing half its bytes to its temp
   // file, as a SIGKILL would: the temp file stays, the target is untouched.

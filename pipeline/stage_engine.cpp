@@ -83,6 +83,8 @@ std::vector<std::string> StageEngine::stageNames() const {
   return names;
 }
 
+std::string StageEngine::hashCachePath(const std::string& outDir) { return joinPath(outDir, ".hash-cache.json"); }
+
 std::string StageEngine::stampPath(const std::string& outDir, const std::string& stage) {
   return joinPath(outDir, ".stamps/" + stage + ".json");
 }
@@ -105,7 +107,8 @@ int StageEngine::removeTempFiles(FileSystem& fs, const std::string& dir) {
   return removed;
 }
 
-Status StageEngine::checkFresh(Stage& stage, StageContext& ctx, Stamp& next, std::string& reason) {
+Status StageEngine::checkFresh(Stage& stage, StageContext& ctx, HashCache& hashes, Stamp& next,
+                               std::string& reason) {
   auto parts = stage.keyParts(ctx);
   if (!parts.isOk()) return parts.status();
   next.stage = stage.name();
@@ -134,12 +137,12 @@ Status StageEngine::checkFresh(Stage& stage, StageContext& ctx, Stamp& next, std
     return Status::ok();
   }
   for (auto& [path, hash] : previous->deps) {
-    auto bytes = fs_.readFile(path);
-    if (!bytes.isOk()) {
+    auto now = hashes.hashFile(path);
+    if (!now.isOk()) {
       reason = path + " is gone";
       return Status::ok();
     }
-    if (sha256Hex(*bytes) != hash) {
+    if (*now != hash) {
       reason = path + " changed";
       return Status::ok();
     }
@@ -149,12 +152,12 @@ Status StageEngine::checkFresh(Stage& stage, StageContext& ctx, Stamp& next, std
     return Status::ok();
   }
   for (auto& [path, hash] : previous->outputs) {
-    auto bytes = fs_.readFile(ctx.outPath(path));
-    if (!bytes.isOk()) {
+    auto now = hashes.hashFile(ctx.outPath(path));
+    if (!now.isOk()) {
       reason = "output " + path + " is missing";
       return Status::ok();
     }
-    if (sha256Hex(*bytes) != hash) {
+    if (*now != hash) {
       reason = "output " + path + " is damaged or was edited";
       return Status::ok();
     }
@@ -175,13 +178,20 @@ Status StageEngine::build(const std::string& sceneFile, const std::string& outDi
   }
   SP_RETURN_IF_ERROR(fs_.makeDirs(joinPath(outDir, ".stamps")));
   removeTempFiles(fs_, outDir);
+  HashCache hashes(fs_, hashCachePath(outDir));
+  Status built = buildStages(sceneFile, outDir, options, until, hashes, outcomes);
+  Status saved = hashes.save();  // what was hashed before a failure still saves work next time
+  return built.isOk() ? saved : built;
+}
 
+Status StageEngine::buildStages(const std::string& sceneFile, const std::string& outDir, const BuildOptions& options,
+                                const std::string& until, HashCache& hashes, std::vector<StageOutcome>& outcomes) {
   for (auto& stage : stages_) {
     if (interruptRequested()) return Status::interrupted("interrupted before stage " + stage->name());
     StageContext ctx{fs_, sceneFile, outDir, options, progress_, {}, {}};
     Stamp next;
     std::string reason;
-    SP_RETURN_IF_ERROR(checkFresh(*stage, ctx, next, reason));
+    SP_RETURN_IF_ERROR(checkFresh(*stage, ctx, hashes, next, reason));
     StageOutcome outcome;
     outcome.stage = stage->name();
     if (!reason.empty()) {
@@ -198,16 +208,16 @@ Status StageEngine::build(const std::string& sceneFile, const std::string& outDi
       }
       next.deps.clear();
       for (auto& path : ctx.discoveredInputs) {
-        auto bytes = fs_.readFile(path);
-        if (!bytes.isOk()) return bytes.status();
-        next.deps[path] = sha256Hex(*bytes);
+        auto hash = hashes.hashFile(path);
+        if (!hash.isOk()) return hash.status();
+        next.deps[path] = *hash;
       }
       next.outputs.clear();
       for (auto& path : stage->outputs(ctx)) {
-        auto bytes = fs_.readFile(ctx.outPath(path));
-        if (!bytes.isOk())
+        auto hash = hashes.hashFile(ctx.outPath(path));
+        if (!hash.isOk())
           return Status::internal("stage " + stage->name() + " did not write its output " + path);
-        next.outputs[path] = sha256Hex(*bytes);
+        next.outputs[path] = *hash;
       }
       next.seconds = outcome.seconds;
       SP_RETURN_IF_ERROR(fs_.writeFileAtomic(stampPath(outDir, stage->name()), next.toJson()));
@@ -222,13 +232,14 @@ std::vector<StageState> StageEngine::status(const std::string& sceneFile, const 
                                             const BuildOptions& options) {
   std::vector<StageState> states;
   std::string staleUpstream;
+  HashCache hashes(fs_, hashCachePath(outDir));  // read-only here: status writes nothing
   for (auto& stage : stages_) {
     StageState state;
     state.stage = stage->name();
     StageContext ctx{fs_, sceneFile, outDir, options, progress_, {}, {}};
     Stamp next;
     std::string reason;
-    Status s = checkFresh(*stage, ctx, next, reason);
+    Status s = checkFresh(*stage, ctx, hashes, next, reason);
     if (!s.isOk()) reason = s.message();
     if (reason.empty() && !staleUpstream.empty()) reason = "upstream stage " + staleUpstream + " is stale";
     state.fresh = reason.empty();

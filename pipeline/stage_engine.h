@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/hash_cache.h"
 #include "pipeline/stage.h"
 
 namespace sp {
@@ -59,6 +60,8 @@ class StageEngine {
   std::vector<StageState> status(const std::string& sceneFile, const std::string& outDir,
                                  const BuildOptions& options);
 
+  // Where the stat cache of an output folder lives (machine-local, never an output).
+  static std::string hashCachePath(const std::string& outDir);
   // Where a stage's stamp lives.
   static std::string stampPath(const std::string& outDir, const std::string& stage);
   // The stamp a stage left under `outDir`, if it is there and readable.
@@ -67,8 +70,13 @@ class StageEngine {
   static int removeTempFiles(FileSystem& fs, const std::string& dir);
 
  private:
-  // Computes the stage's key; empty reason when its stamp proves it fresh.
-  Status checkFresh(Stage& stage, StageContext& ctx, Stamp& next, std::string& reason);
+  // Computes the stage's key; empty reason when its stamp proves it fresh. File hashes come
+  // through `hashes`, which reads only files whose stat changed.
+  Status checkFresh(Stage& stage, StageContext& ctx, HashCache& hashes, Stamp& next, std::string& reason);
+
+  // build()'s loop over the stages.
+  Status buildStages(const std::string& sceneFile, const std::string& outDir, const BuildOptions& options,
+                     const std::string& until, HashCache& hashes, std::vector<StageOutcome>& outcomes);
 
   FileSystem& fs_;
   Progress& progress_;

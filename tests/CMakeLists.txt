@@ -9,7 +9,8 @@ add_executable(unit_tests
   unit/kinematics_test.cpp
   unit/image_compare_test.cpp
   unit/scene_model_test.cpp
-  unit/layering_test.cpp)
+  unit/layering_test.cpp
+  unit/hash_cache_test.cpp)
 target_link_libraries(unit_tests PRIVATE sp_stages sp_cli GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

@@ -2,7 +2,8 @@
 # Determinism test: the same scene and seed built twice from clean, once with -j 1 into one
 # --out folder and once with -j 2 into another, must give byte-identical files: every stage
 # file, every frame, both videos and the unit records. Left out: what records how long things
-# took (build.log, primary/timings.json, the report, the stamps' "seconds") and the lock file;
+# took (build.log, primary/timings.json, the report, the stamps' "seconds"), the lock file and the
+# stat cache (.hash-cache.json: sizes, mtimes and inodes of this machine);
 # the stamps are compared without their "seconds". Run from the repository root.
 set -u
 bin=${1:?usage: same_bytes.sh path/to/shadowplay [scene]}
@@ -16,7 +17,7 @@ trap 'rm -rf "$work"' EXIT
 
 list() {
   (cd "$1" && find . -type f ! -name build.log ! -name timings.json ! -name report.html ! -name report.json \
-    ! -name .lock ! -path "./.stamps/*" | sort)
+    ! -name .lock ! -name .hash-cache.json ! -path "./.stamps/*" | sort)
 }
 a=$(list "$work/one/$stem")
 b=$(list "$work/two/$stem")

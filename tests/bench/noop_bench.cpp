@@ -1,0 +1,107 @@
+// noop_bench: how long a rebuild that has nothing to do takes, with the stat cache (outputs
+// answered from their size, mtime and inode) and without it (the cache removed before each
+// run, so every output and discovered input is read and hashed, as before the cache), side by
+// side; then that a truncated frame is still caught. Prints figures; asserts nothing.
+//
+//   noop_bench [--scene scenes/bridge.yaml] [--out DIR] [--runs N]
+// With --out pointing at an earlier build of the scene, the first (full) build is skipped.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+#include <unistd.h>
+
+#include "pipeline/file_system.h"
+#include "pipeline/progress.h"
+#include "pipeline/stage_engine.h"
+#include "stages/registry.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+int fail(const sp::Status& s) {
+  std::fprintf(stderr, "noop_bench: %s\n", s.message().c_str());
+  return 1;
+}
+
+// One build; its wall time in ms, and how many stages ran.
+sp::StatusOr<double> timedBuild(sp::StageEngine& engine, const std::string& scene, const std::string& out,
+                                int& ran) {
+  std::vector<sp::StageOutcome> outcomes;
+  sp::BuildOptions options;
+  options.jobs = 2;
+  auto t0 = Clock::now();
+  sp::Status s = engine.build(scene, out, options, "", outcomes);
+  double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  if (!s.isOk()) return s;
+  ran = 0;
+  for (auto& o : outcomes) ran += o.ran ? 1 : 0;
+  return ms;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scene = "scenes/bridge.yaml", out;
+  int runs = 7;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--scene")) scene = argv[i + 1];
+    if (!std::strcmp(argv[i], "--out")) out = argv[i + 1];
+    if (!std::strcmp(argv[i], "--runs")) runs = std::max(1, std::atoi(argv[i + 1]));
+  }
+  if (out.empty()) {
+    char pattern[] = "/tmp/sp-noop-XXXXXX";
+    out = mkdtemp(pattern);
+  }
+  sp::RealFileSystem fs;
+  sp::SilentProgress progress;
+  sp::StageEngine engine(fs, progress);
+  if (sp::Status s = sp::registerStages(engine); !s.isOk()) return fail(s);
+  const std::string dir = sp::joinPath(out, sp::fileStem(scene));
+  int ran = 0;
+  auto first = timedBuild(engine, scene, dir, ran);
+  if (!first.isOk()) return fail(first.status());
+  std::printf("noop_bench on %s -> %s\nfirst build: %.0f ms, %d stages ran\n", scene.c_str(), dir.c_str(), *first, ran);
+
+  long long bytes = 0;
+  for (auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) bytes += static_cast<long long>(e.file_size());
+
+  std::vector<double> warm, cold;
+  for (int r = 0; r < runs; ++r) {
+    std::filesystem::remove(sp::StageEngine::hashCachePath(dir));
+    auto c = timedBuild(engine, scene, dir, ran);
+    if (!c.isOk()) return fail(c.status());
+    if (ran) std::printf("warning: %d stages ran in a no-op build\n", ran);
+    cold.push_back(*c);
+    auto w = timedBuild(engine, scene, dir, ran);  // the cache the cold run just saved
+    if (!w.isOk()) return fail(w.status());
+    if (ran) std::printf("warning: %d stages ran in a no-op build\n", ran);
+    warm.push_back(*w);
+  }
+  std::printf("output folder: %.1f MB\n", bytes / 1e6);
+  std::printf("no-op rebuild, median of %d: without the stat cache %.1f ms, with it %.1f ms (%.1fx faster)\n", runs,
+              median(cold), median(warm), median(cold) / median(warm));
+
+  // A truncated frame must still rerun the render stage.
+  const std::string frame = sp::joinPath(dir, "frames/00001.png");
+  if (std::filesystem::exists(frame)) {
+    std::filesystem::resize_file(frame, std::filesystem::file_size(frame) / 2);
+    std::vector<sp::StageOutcome> outcomes;
+    sp::BuildOptions options;
+    options.jobs = 2;
+    if (sp::Status s = engine.build(scene, dir, options, "", outcomes); !s.isOk()) return fail(s);
+    for (auto& o : outcomes)
+      if (o.ran) std::printf("after truncating frames/00001.png: %s reran (%s)\n", o.stage.c_str(), o.reason.c_str());
+  }
+  return 0;
+}

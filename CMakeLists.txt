@@ -27,6 +27,8 @@ find_package(OpenSSL REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PNG REQUIRED)
+find_package(Boost REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -52,11 +54,12 @@ target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_j
 add_library(sp_stages STATIC
   stages/registry.cpp
   stages/parse/asset_check.cpp
+  stages/parse/outline_check.cpp
   stages/parse/parse_stage.cpp
   stages/parse/puppet_parser.cpp
   stages/parse/scene_parser.cpp
   stages/parse/yaml_reader.cpp)
-target_link_libraries(sp_stages PUBLIC sp_pipeline yaml-cpp assimp::assimp ${OpenCV_LIBS})
+target_link_libraries(sp_stages PUBLIC sp_pipeline yaml-cpp assimp::assimp ${OpenCV_LIBS} PNG::PNG Boost::headers)
 target_include_directories(sp_stages PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 enable_testing()

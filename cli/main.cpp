@@ -255,6 +255,9 @@ int main(int argc, char** argv) {
   // instead of killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
   Status result;
+  // Nothing may escape as an abort: what a stage did not turn into a Status is a bug, reported
+  // as one (exit 1), after the stages' atomic writes have left every earlier output whole.
+  try {
   if (*build) {
     for (auto& scene : scenes) {
       result = buildOne(scene, out, options, until, explain, !noWait);
@@ -277,6 +280,16 @@ int main(int argc, char** argv) {
                 d->ssim, d->maxChannelDiff, 100 * d->shareOver, tolerance.threshold,
                 worst == compareA ? "" : ("; worst frame " + worst).c_str(), d->within ? "" : ": OUTSIDE tolerance");
     return d->within ? 0 : 1;
+  }
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "shadowplay: internal error: out of memory (std::bad_alloc); please report this with the input\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shadowplay: internal error: uncaught exception: %s; please report this with the input\n", e.what());
+    return 1;
+  } catch (...) {
+    std::fprintf(stderr, "shadowplay: internal error: uncaught exception of unknown type; please report this with the input\n");
+    return 1;
   }
   if (!result.isOk()) {
     std::fprintf(stderr, "%s\n", result.message().c_str());

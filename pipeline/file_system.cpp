@@ -3,14 +3,14 @@
 #include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace sp {
 
@@ -35,15 +35,89 @@ std::string fileStem(const std::string& path) {
   return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
 }
 
+std::string formatBytes(std::uint64_t bytes) {
+  const char* units[] = {"bytes", "kB", "MB", "GB", "TB", "PB", "EB"};
+  double v = static_cast<double>(bytes);
+  int u = 0;
+  while (v >= 1000 && u < 6) v /= 1000, ++u;
+  char text[32];
+  if (u == 0) std::snprintf(text, sizeof text, "%llu bytes", static_cast<unsigned long long>(bytes));
+  else std::snprintf(text, sizeof text, v < 10 ? "%.1f %s" : "%.0f %s", v, units[u]);
+  return text;
+}
+
+std::string readErrorReason(const Status& status, const std::string& path) {
+  std::string prefix = "cannot read '" + path + "': ";
+  const std::string& m = status.message();
+  return m.compare(0, prefix.size(), prefix) == 0 ? m.substr(prefix.size()) : m;
+}
+
+Status fileTooLarge(const std::string& path, std::uint64_t size, std::uint64_t maxBytes) {
+  return Status::ioError("cannot read '" + path + "': it is " + formatBytes(size) + "; the limit for this file is " +
+                         formatBytes(maxBytes));
+}
+
+namespace {
+
+// What a non-regular file is, for messages.
+std::string fileKind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+Status notRegular(const std::string& path, const std::string& kind) {
+  return Status::ioError("cannot read '" + path + "': it is " + kind + ", not a regular file");
+}
+
+}  // namespace
+
 // ---- RealFileSystem ----
 
-StatusOr<std::string> RealFileSystem::readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::ioError("cannot read '" + path + "': " + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) return Status::ioError("error reading '" + path + "'");
-  return buffer.str();
+StatusOr<std::string> RealFileSystem::readFile(const std::string& path, std::uint64_t maxBytes) {
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it.
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return Status::ioError("cannot read '" + path + "': " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    std::string why = std::strerror(errno);
+    ::close(fd);
+    return Status::ioError("cannot read '" + path + "': " + why);
+  }
+  if (!S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return notRegular(path, fileKind(st.st_mode));
+  }
+  auto size = static_cast<std::uint64_t>(st.st_size);
+  if (size > maxBytes) {
+    ::close(fd);
+    return fileTooLarge(path, size, maxBytes);
+  }
+  std::string bytes(static_cast<size_t>(size), '\0');
+  size_t done = 0;
+  // Reads to the end (a file that grows meanwhile still stops at maxBytes).
+  while (true) {
+    if (done == bytes.size()) {
+      if (bytes.size() >= maxBytes + 1) break;
+      bytes.resize(std::min<std::uint64_t>(maxBytes + 1, std::max<std::uint64_t>(2 * bytes.size(), 4096)));
+    }
+    ssize_t n = ::read(fd, &bytes[done], bytes.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      std::string why = std::strerror(errno);
+      ::close(fd);
+      return Status::ioError("cannot read '" + path + "': " + why);
+    }
+    if (n == 0) break;
+    done += static_cast<size_t>(n);
+  }
+  ::close(fd);
+  if (done > maxBytes) return fileTooLarge(path, done, maxBytes);
+  bytes.resize(done);
+  return bytes;
 }
 
 Status RealFileSystem::writeFileAtomic(const std::string& path, const std::string& bytes) {
@@ -113,13 +187,28 @@ std::vector<std::string> RealFileSystem::listDir(const std::string& path) {
   return names;
 }
 
+StatusOr<std::uint64_t> RealFileSystem::freeSpace(const std::string& path) {
+  struct statvfs vfs {};
+  if (::statvfs(path.c_str(), &vfs) != 0)
+    return Status::ioError("cannot find the free space of '" + path + "': " + std::strerror(errno));
+  return static_cast<std::uint64_t>(vfs.f_bavail) * static_cast<std::uint64_t>(vfs.f_frsize);
+}
+
 // ---- FakeFileSystem ----
 
-StatusOr<std::string> FakeFileSystem::readFile(const std::string& path) {
+StatusOr<std::string> FakeFileSystem::readFile(const std::string& path, std::uint64_t maxBytes) {
+  auto special = specialFiles.find(path);
+  if (special != specialFiles.end()) return notRegular(path, special->second);
   auto it = files.find(path);
-  if (it == files.end()) return Status::ioError("cannot read '" + path + "': No such file or directory");
+  if (it == files.end()) {
+    if (exists(path)) return notRegular(path, "a folder");
+    return Status::ioError("cannot read '" + path + "': No such file or directory");
+  }
+  if (it->second.size() > maxBytes) return fileTooLarge(path, it->second.size(), maxBytes);
   return it->second;
 }
+
+StatusOr<std::uint64_t> FakeFileSystem::freeSpace(const std::string&) { return freeBytes; }
 
 Status FakeFileSystem::writeFileAtomic(const std::string& path, const std::string& bytes) {
   if (crashCountdown_ > 0 && --crashCountdown_ == 0) {
@@ -132,7 +221,7 @@ Status FakeFileSystem::writeFileAtomic(const std::string& path, const std::strin
 }
 
 bool FakeFileSystem::exists(const std::string& path) {
-  if (files.count(path)) return true;
+  if (files.count(path) || specialFiles.count(path)) return true;
   std::string prefix = path + "/";
   auto it = files.lower_bound(prefix);
   return it != files.end() && it->first.compare(0, prefix.size(), prefix) == 0;

@@ -1,6 +1,7 @@
 // FileSystem: the only way pipeline code touches files, so tests can use a fake.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -9,12 +10,16 @@
 
 namespace sp {
 
+// Largest file readFile takes unless the caller names a smaller limit (a stage's own outputs).
+inline constexpr std::uint64_t kMaxReadBytes = std::uint64_t{1} << 31;
+
 // Side effects on files, behind an interface (a real and a fake implementation).
 class FileSystem {
  public:
   virtual ~FileSystem() = default;
-  // Whole contents of a file.
-  virtual StatusOr<std::string> readFile(const std::string& path) = 0;
+  // Whole contents of a regular file of at most maxBytes. A folder, device, FIFO or socket, or
+  // a larger file, is refused before anything is read; the message names the path and why.
+  virtual StatusOr<std::string> readFile(const std::string& path, std::uint64_t maxBytes = kMaxReadBytes) = 0;
   // Writes to a temporary sibling and renames it into place: readers see the old file or the
   // new one, never a part.
   virtual Status writeFileAtomic(const std::string& path, const std::string& bytes) = 0;
@@ -28,30 +33,34 @@ class FileSystem {
   virtual Status removeTree(const std::string& path) = 0;
   // Names (not paths) of the entries of a folder, sorted; empty when it does not exist.
   virtual std::vector<std::string> listDir(const std::string& path) = 0;
+  // Bytes free for an unprivileged writer on the file system that holds path (a folder).
+  virtual StatusOr<std::uint64_t> freeSpace(const std::string& path) = 0;
 };
 
 // The machine's file system (POSIX).
 class RealFileSystem : public FileSystem {
  public:
-  StatusOr<std::string> readFile(const std::string& path) override;
+  StatusOr<std::string> readFile(const std::string& path, std::uint64_t maxBytes = kMaxReadBytes) override;
   Status writeFileAtomic(const std::string& path, const std::string& bytes) override;
   bool exists(const std::string& path) override;
   Status makeDirs(const std::string& path) override;
   Status removeFile(const std::string& path) override;
   Status removeTree(const std::string& path) override;
   std::vector<std::string> listDir(const std::string& path) override;
+  StatusOr<std::uint64_t> freeSpace(const std::string& path) override;
 };
 
 // An in-memory file system for tests. It can simulate a crash in the middle of a write.
 class FakeFileSystem : public FileSystem {
  public:
-  StatusOr<std::string> readFile(const std::string& path) override;
+  StatusOr<std::string> readFile(const std::string& path, std::uint64_t maxBytes = kMaxReadBytes) override;
   Status writeFileAtomic(const std::string& path, const std::string& bytes) override;
   bool exists(const std::string& path) override;
   Status makeDirs(const std::string& path) override;
   Status removeFile(const std::string& path) override;
   Status removeTree(const std::string& path) override;
   std::vector<std::string> listDir(const std::string& path) override;
+  StatusOr<std::uint64_t> freeSpace(const std::string& path) override;
 
   // The next `count`-th write (1 = the next one) dies after writing half its bytes to its temp
   // file, as a SIGKILL would: the temp file stays, the target is untouched.
@@ -60,6 +69,10 @@ class FakeFileSystem : public FileSystem {
   int writeCount() const { return writes_; }
 
   std::map<std::string, std::string> files;
+  // Paths that are not regular files, and what they are ("a character device", "a FIFO").
+  std::map<std::string, std::string> specialFiles;
+  // What freeSpace reports.
+  std::uint64_t freeBytes = std::uint64_t{1} << 40;
 
  private:
   int crashCountdown_ = 0;
@@ -68,6 +81,13 @@ class FakeFileSystem : public FileSystem {
 
 // Suffix that marks temporary files; a file whose name contains it is never a real output.
 inline constexpr const char* kTempMarker = ".tmp.";
+
+// Why readFile refused path, without the "cannot read 'path': " its message starts with.
+std::string readErrorReason(const Status& status, const std::string& path);
+// The size refusal readFile gives: "'path' is 3.2 GB; the limit for a file is 64 MB".
+Status fileTooLarge(const std::string& path, std::uint64_t size, std::uint64_t maxBytes);
+// "1.5 GB", "640 kB", "12 bytes": a byte count for messages.
+std::string formatBytes(std::uint64_t bytes);
 
 // The folder part of a path ("a/b/c" -> "a/b"; "c" -> ".").
 std::string parentDir(const std::string& path);

@@ -1,7 +1,9 @@
 #include "stages/legs/motion_file.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "pipeline/input_limits.h"
 #include "pipeline/kinematics.h"
 
 namespace sp {
@@ -55,19 +57,28 @@ std::string motionFileJson(const Scene& scene, const Actor& actor, double fps, c
 StatusOr<MotionFile> motionFileFromJson(const std::string& text) {
   json file = json::parse(text, nullptr, false);
   if (file.is_discarded() || !file.is_object()) return Status::badInput("motion.json: not a JSON object");
-  if (file.value("format", "") != kMotionFormat)
-    return Status::badInput("motion.json: format is not " + std::string(kMotionFormat));
   MotionFile motion;
-  try {
+  try {  // every type mismatch (a number where a string belongs) lands here
+    if (!file.contains("format") || file.at("format") != kMotionFormat)
+      return Status::badInput("motion.json: format is not " + std::string(kMotionFormat));
     motion.actor = file.at("actor").get<std::string>();
     motion.fps = file.at("fps").get<double>();
-    for (const json& frame : file.at("frames")) {
+    if (!std::isfinite(motion.fps) || motion.fps <= 0) return Status::badInput("motion.json: fps is not a positive number");
+    const json& frames = file.at("frames");
+    if (!frames.is_array()) return Status::badInput("motion.json: frames is not a list");
+    if (frames.size() > kMaxFilmFrames)
+      return Status::badInput("motion.json: " + std::to_string(frames.size()) + " frames; the limit is " +
+                              std::to_string(kMaxFilmFrames));
+    for (const json& frame : frames) {
       TimedConfiguration f;
       f.t = frame.at("t").get<double>();
       const json& q = frame.at("q");
       if (!q.is_array() || q.size() != static_cast<size_t>(kDof))
         return Status::badInput("motion.json: a frame's q does not have 12 values");
       for (int i = 0; i < kDof; ++i) f.q[i] = q[static_cast<size_t>(i)].get<double>();
+      bool finite = std::isfinite(f.t);
+      for (double v : f.q) finite = finite && std::isfinite(v);
+      if (!finite) return Status::badInput("motion.json: a frame holds a number that is not finite");
       motion.frames.push_back(f);
     }
   } catch (const json::exception& e) {

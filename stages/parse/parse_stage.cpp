@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pipeline/input_limits.h"
 #include "stages/parse/scene_parser.h"
 
 namespace sp {
@@ -11,12 +12,14 @@ namespace {
 class ParseStage : public Stage {
  public:
   std::string name() const override { return "parse"; }
-  std::string codeVersion() const override { return "parse-1"; }
+  std::string codeVersion() const override { return "parse-2"; }
   std::vector<std::string> dependsOn() const override { return {}; }
 
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {
-    auto text = ctx.fs.readFile(ctx.sceneFile);
-    if (!text.isOk()) return Status::badInput(ctx.sceneFile + ": error: cannot read scene file");
+    auto text = ctx.fs.readFile(ctx.sceneFile, kMaxYamlFileBytes);
+    if (!text.isOk())
+      return Status::badInput(ctx.sceneFile + ": error: cannot read the scene file: " +
+                              readErrorReason(text.status(), ctx.sceneFile));
     return KeyParts{{"scene file " + ctx.sceneFile, *text}};
   }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "pipeline/hash.h"
+#include "pipeline/input_limits.h"
 #include "stages/parse/asset_check.h"
 #include "stages/parse/yaml_reader.h"
 
@@ -33,10 +34,9 @@ Status readAsset(const YamlMap& map, const std::string& key, const std::string& 
   std::string relative;
   SP_RETURN_IF_ERROR(map.string(key, relative));
   path = resolveRelative(ownerFile, relative);
-  auto bytes = fs.readFile(path);
-  std::string kind = isMesh ? "mesh" : "texture";
-  if (!bytes.isOk())
-    return map.source().error(map.node(key), kind + " file '" + relative + "' not found (looked for " + path + ")");
+  auto bytes = readInputFile(fs, isMesh ? "mesh" : "texture", relative, path,
+                             isMesh ? kMaxMeshFileBytes : kMaxImageFileBytes);
+  if (!bytes.isOk()) return map.source().error(map.node(key), bytes.status().message());
   Status loaded = isMesh ? loadMeshTriangles(*bytes, path, true).status() : checkTexture(*bytes, path, true);
   if (!loaded.isOk()) return map.source().error(map.node(key), loaded.message());
   deps.files.push_back(path);
@@ -119,8 +119,8 @@ std::string resolveRelative(const std::string& fromFile, const std::string& rela
 }
 
 StatusOr<Puppet> parsePuppetFile(FileSystem& fs, const std::string& path, ParseDeps& deps) {
-  auto text = fs.readFile(path);
-  if (!text.isOk()) return Status::badInput(path + ": error: cannot read puppet file");
+  auto text = fs.readFile(path, kMaxYamlFileBytes);
+  if (!text.isOk()) return text.status();  // an I/O error: the scene locates it at its 'puppet' line
   deps.files.push_back(path);
   YamlSource src{path, *text};
   auto root = src.load();

@@ -17,7 +17,8 @@ struct ParseDeps {
 // Resolves `relative` against the folder of `fromFile`, lexically normalised.
 std::string resolveRelative(const std::string& fromFile, const std::string& relative);
 
-// Parses puppets/<name>/puppet.yaml. Errors are bad-input Statuses with file:line:col.
+// Parses puppets/<name>/puppet.yaml. Errors are bad-input Statuses with file:line:col, except
+// that a file which cannot be read (missing, not a regular file, too large) is an I/O error.
 StatusOr<Puppet> parsePuppetFile(FileSystem& fs, const std::string& path, ParseDeps& deps);
 
 }  // namespace sp

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "pipeline/hash.h"
+#include "pipeline/input_limits.h"
 #include "stages/parse/asset_check.h"
 #include "stages/parse/yaml_reader.h"
 
@@ -106,6 +107,7 @@ Status parseObjects(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps&
   const YamlSource& src = top.source();
   if (!list.IsSequence()) return src.error(list, "'objects' must be a list");
   std::set<std::string> names;
+  std::uint64_t outlinePoints = 0;
   for (size_t i = 0; i < list.size(); ++i) {
     YamlMap m(list[i], src, "objects[" + std::to_string(i) + "]",
               {"name", "layer", "polygon", "polygons", "mesh", "position", "scale", "texture", "colour",
@@ -135,9 +137,8 @@ Status parseObjects(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps&
       std::string relative;
       SP_RETURN_IF_ERROR(m.string("mesh", relative));
       o.mesh = resolveRelative(src.file, relative);
-      auto bytes = fs.readFile(o.mesh);
-      if (!bytes.isOk())
-        return src.error(m.node("mesh"), "mesh file '" + relative + "' not found (looked for " + o.mesh + ")");
+      auto bytes = readInputFile(fs, "mesh", relative, o.mesh, kMaxMeshFileBytes);
+      if (!bytes.isOk()) return src.error(m.node("mesh"), bytes.status().message());
       auto triangles = loadMeshTriangles(*bytes, o.mesh, false);
       if (!triangles.isOk()) return src.error(m.node("mesh"), triangles.status().message());
       deps.files.push_back(o.mesh);
@@ -159,9 +160,8 @@ Status parseObjects(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps&
       std::string relative;
       SP_RETURN_IF_ERROR(m.string("texture", relative));
       o.texture = resolveRelative(src.file, relative);
-      auto bytes = fs.readFile(o.texture);
-      if (!bytes.isOk())
-        return src.error(m.node("texture"), "texture file '" + relative + "' not found (looked for " + o.texture + ")");
+      auto bytes = readInputFile(fs, "texture", relative, o.texture, kMaxImageFileBytes);
+      if (!bytes.isOk()) return src.error(m.node("texture"), bytes.status().message());
       Status ok = checkTexture(*bytes, o.texture, false);
       if (!ok.isOk()) return src.error(m.node("texture"), ok.message());
       deps.files.push_back(o.texture);
@@ -172,6 +172,11 @@ Status parseObjects(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps&
     long order = 0;
     SP_RETURN_IF_ERROR(m.integer("draw_order", order, Range{-1000, 1000, ""}, 0L));
     o.drawOrder = static_cast<int>(order);
+    for (const Polygon& outline : o.outlines) outlinePoints += outline.size();
+    if (outlinePoints > kMaxOutlinePoints)
+      return src.error(m.self(), "object '" + o.name + "' brings the scene's outlines to " +
+                                     std::to_string(outlinePoints) + " points; the limit is " +
+                                     std::to_string(kMaxOutlinePoints) + " (see docs/scene-format.md, Limits)");
     scene.objects.push_back(o);
   }
   return Status::ok();
@@ -195,8 +200,15 @@ Status parseKeyframes(const YamlMap& am, const Scene& scene, Actor& actor) {
     SP_RETURN_IF_ERROR(m.status());
     KeyFrame k;
     k.where = src.locate(list[i]).str();
-    SP_RETURN_IF_ERROR(m.number("t", k.time, Range{0, 1e6, "s"}));
+    SP_RETURN_IF_ERROR(m.number("t", k.time, Range{0, 1e300, "s"}));
     std::string label = "key frame " + std::to_string(i + 1) + " (t = " + num(k.time) + " s)";
+    if (k.time > kMaxFilmSeconds)
+      return src.error(m.node("t"), label + " makes the film " + num(k.time / 3600) + " hours long; the limit is " +
+                                        num(kMaxFilmSeconds / 3600) + " hours (see docs/scene-format.md, Limits)");
+    if (k.time * scene.screen.fps > static_cast<double>(kMaxFilmFrames))
+      return src.error(m.node("t"), label + " makes the film " + num(std::ceil(k.time * scene.screen.fps)) +
+                                        " frames long at " + num(scene.screen.fps) + " frames/s; the limit is " +
+                                        std::to_string(kMaxFilmFrames) + " frames (see docs/scene-format.md, Limits)");
     if (!actor.keyframes.empty() && k.time <= actor.keyframes.back().time)
       return src.error(m.node("t"), label + " must come after the key frame before it (t = " +
                                         num(actor.keyframes.back().time) + " s)");
@@ -259,6 +271,10 @@ Status parseActors(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps& 
     if (!fs.exists(path))
       return src.error(m.node("puppet"), "puppet file '" + relative + "' not found (looked for " + path + ")");
     auto puppet = parsePuppetFile(fs, path, deps);
+    // A file that cannot be read is this line's fault; an error inside the puppet file is located there.
+    if (!puppet.isOk() && puppet.status().code() == StatusCode::kIoError)
+      return src.error(m.node("puppet"), "puppet file '" + relative + "' cannot be read: " +
+                                             readErrorReason(puppet.status(), path));
     if (!puppet.isOk()) return puppet.status();
     a.puppet = *puppet;
     SP_RETURN_IF_ERROR(parseKeyframes(m, scene, a));
@@ -363,8 +379,8 @@ Status parseSettings(const YamlMap& top, Scene& scene) {
 }  // namespace
 
 StatusOr<Scene> parseSceneFile(FileSystem& fs, const std::string& path, ParseDeps& deps) {
-  auto text = fs.readFile(path);
-  if (!text.isOk()) return Status::badInput(path + ": error: cannot read scene file");
+  auto text = fs.readFile(path, kMaxYamlFileBytes);
+  if (!text.isOk()) return Status::badInput(path + ": error: cannot read the scene file: " + readErrorReason(text.status(), path));
   YamlSource src{path, *text};
   auto root = src.load();
   if (!root.isOk()) return root.status();

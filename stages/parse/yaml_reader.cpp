@@ -4,6 +4,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "pipeline/input_limits.h"
+#include "stages/parse/outline_check.h"
+
 namespace sp {
 
 namespace {
@@ -149,19 +152,19 @@ Status readPolygon(const YAML::Node& node, const YamlSource& source, const std::
                    std::vector<Eigen::Vector2d>& out) {
   if (!node.IsSequence() || node.size() < 3)
     return source.error(node, what + " must be a list of at least three points [[x, y], ...]");
+  if (node.size() > kMaxOutlinePoints)
+    return source.error(node, what + " has " + std::to_string(node.size()) + " points; the limit is " +
+                                  std::to_string(kMaxOutlinePoints) + " (see docs/scene-format.md, Limits)");
   out.clear();
+  out.reserve(node.size());
   for (size_t i = 0; i < node.size(); ++i) {
     Eigen::Vector2d p;
-    SP_RETURN_IF_ERROR(readVec2(node[i], source, what + "[" + std::to_string(i) + "]", Range{}, p));
+    SP_RETURN_IF_ERROR(readVec2(node[i], source, what + "[" + std::to_string(i) + "]", Range{-1e6, 1e6, "m"}, p));
     out.push_back(p);
   }
-  double area = 0;
-  for (size_t i = 0; i < out.size(); ++i) {
-    const auto& a = out[i];
-    const auto& b = out[(i + 1) % out.size()];
-    area += a.x() * b.y() - b.x() * a.y();
-  }
-  if (std::abs(area) * 0.5 < 1e-8) return source.error(node, what + " has no area (its points are on a line)");
+  std::string problem = outlineProblem(out);
+  if (!problem.empty()) return source.error(node, what + " " + problem);
+  orientCounterClockwise(out);
   return Status::ok();
 }
 

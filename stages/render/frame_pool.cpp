@@ -152,6 +152,21 @@ void writeWorker(const FramePoolOptions& options, const FrameSink& sink, PoolSta
   state.addTimings(timings);
 }
 
+// A thread body that turns an exception (std::bad_alloc, an OpenCV error) into the pool's
+// failure, instead of std::terminate.
+template <typename Body>
+auto guarded(PoolState& state, Body body) {
+  return [&state, body] {
+    try {
+      body();
+    } catch (const std::exception& e) {
+      state.fail(Status::internal(std::string("render: ") + e.what()));
+    } catch (...) {
+      state.fail(Status::internal("render: an exception of unknown type"));
+    }
+  };
+}
+
 }  // namespace
 
 StatusOr<std::string> encodeFramePng(const cv::Mat& bgr, int level) {
@@ -178,11 +193,9 @@ Status renderFramePool(const Scene& scene, const RenderAssets& assets, const std
   std::mutex progressMutex;
   std::vector<std::thread> renderers, writers;
   for (int i = 0; i < renderThreads; ++i)
-    renderers.emplace_back(renderWorker, std::cref(scene), std::cref(assets), std::cref(frames), std::cref(todo),
-                           std::cref(options), std::ref(state));
+    renderers.emplace_back(guarded(state, [&] { renderWorker(scene, assets, frames, todo, options, state); }));
   for (int i = 0; i < jobs; ++i)
-    writers.emplace_back(writeWorker, std::cref(options), std::cref(sink), std::ref(state), progress,
-                         std::ref(progressMutex));
+    writers.emplace_back(guarded(state, [&] { writeWorker(options, sink, state, progress, progressMutex); }));
   for (auto& t : renderers) t.join();
   state.renderersFinished();
   for (auto& t : writers) t.join();

@@ -75,6 +75,22 @@ class RenderStage : public Stage {
     return posesFromMotion(scene, motion->actor, motion->frames);
   }
 
+  // Refuses to start when the frames to write would not fit in the free space of the output
+  // folder: a PNG frame is estimated at half its raw RGB size (the shipped scenes' frames take
+  // a fifth to a quarter), the full raw size at png_compression 0.
+  static Status checkDiskSpace(StageContext& ctx, const Scene& scene, size_t frameCount) {
+    auto free = ctx.fs.freeSpace(ctx.outPath("frames"));
+    if (!free.isOk()) return Status::ok();  // nothing to compare with: the writes will say if the disk fills
+    double raw = 3.0 * scene.screen.width * scene.screen.height;
+    double need = static_cast<double>(frameCount) * (scene.render.pngCompression == 0 ? raw : raw / 2);
+    if (need <= static_cast<double>(*free)) return Status::ok();
+    return Status::failed(ctx.sceneFile + ": error: the film's " + std::to_string(frameCount) + " frames to render at " +
+                          std::to_string(scene.screen.width) + " x " + std::to_string(scene.screen.height) +
+                          " need about " + formatBytes(static_cast<std::uint64_t>(need)) + ", but '" + ctx.outDir +
+                          "' has " + formatBytes(*free) +
+                          " free; free some space, lower screen.resolution or choose another --out");
+  }
+
   // Renders the frames whose key changed, writes frames.json.
   Status renderFrames(StageContext& ctx, const Scene& scene, const RenderAssets& assets, const std::string& dir,
                       const std::vector<FramePoses>& frames) {
@@ -95,6 +111,8 @@ class RenderStage : public Stage {
       if (number > static_cast<long>(frames.size()) || number <= 0)
         SP_RETURN_IF_ERROR(ctx.fs.removeFile(ctx.outPath("frames/" + name)));
     }
+
+    SP_RETURN_IF_ERROR(checkDiskSpace(ctx, scene, todo.size()));
 
     // Called from several writer threads: each frame has its own file and its own record.
     FrameSink sink = [&](long index, const std::string& png) -> Status {

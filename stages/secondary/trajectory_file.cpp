@@ -1,6 +1,9 @@
 #include "stages/secondary/trajectory_file.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
+
+#include "pipeline/input_limits.h"
 
 namespace sp {
 
@@ -32,17 +35,28 @@ std::string trajectoryToJson(const Trajectory& t) {
 StatusOr<Trajectory> trajectoryFromJson(const std::string& text) {
   json j = json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return Status::ioError("trajectory: not JSON");
-  if (j.value("format", "") != kTrajectoryFormat)
-    return Status::ioError(std::string("trajectory: format is not ") + kTrajectoryFormat);
-  try {
+  try {  // every type mismatch (a number where a string belongs) lands here
+    if (!j.contains("format") || j.at("format") != kTrajectoryFormat)
+      return Status::ioError(std::string("trajectory: format is not ") + kTrajectoryFormat);
     Trajectory t;
     t.actor = j.at("actor").get<std::string>();
     t.fps = j.at("fps").get<double>();
+    if (!std::isfinite(t.fps) || t.fps <= 0) return Status::ioError("trajectory: fps is not a positive number");
     t.groups = j.at("groups").get<std::vector<std::string>>();
-    for (auto& f : j.at("frames")) {
+    const json& frames = j.at("frames");
+    if (!frames.is_array()) return Status::ioError("trajectory: frames is not a list");
+    if (frames.size() > kMaxFilmFrames)
+      return Status::ioError("trajectory: " + std::to_string(frames.size()) + " frames; the limit is " +
+                             std::to_string(kMaxFilmFrames));
+    for (auto& f : frames) {
       TrajectoryFrame frame;
       frame.t = f.at("t").get<double>();
-      frame.q = f.at("q").get<Configuration>();
+      const json& q = f.at("q");
+      if (!q.is_array() || q.size() != frame.q.size()) return Status::ioError("trajectory: a frame's q does not have 12 values");
+      frame.q = q.get<Configuration>();
+      bool finite = std::isfinite(frame.t);
+      for (double v : frame.q) finite = finite && std::isfinite(v);
+      if (!finite) return Status::ioError("trajectory: a frame holds a number that is not finite");
       frame.swing = f.at("swing").get<std::vector<std::string>>();
       frame.followed = f.at("followed").get<bool>();
       if (frame.swing.size() != t.groups.size()) return Status::ioError("trajectory: a frame's swing has the wrong size");

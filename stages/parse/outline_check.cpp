@@ -104,6 +104,15 @@ std::string outlineProblem(const std::vector<Eigen::Vector2d>& points) {
     }
   }
   if (allOnOneLine(points)) return "has no area (its points are on a line)";
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d& before = points[(i + points.size() - 1) % points.size()];
+    const Eigen::Vector2d& after = points[(i + 1) % points.size()];
+    Eigen::Vector2d in = points[i] - before, out = after - points[i];
+    double cross = in.x() * out.y() - in.y() * out.x();
+    if (in.dot(out) < 0 && std::abs(cross) <= 1e-12 * in.norm() * out.norm())
+      return "folds back on itself at point " + std::to_string(i) + " " + pointText(points[i]) +
+             ": the edges on either side of it run along each other";
+  }
   // The ring type follows the outline's own winding, so that Boost.Geometry's edge numbers
   // are the file's.
   return signedDoubleArea(points) >= 0 ? crossingProblem<CcwRing>(points) : crossingProblem<CwRing>(points);

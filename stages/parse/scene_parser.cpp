@@ -121,18 +121,25 @@ Status parseObjects(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps&
     int shapes = m.has("polygon") + m.has("polygons") + m.has("mesh");
     if (shapes != 1)
       return src.error(m.self(), "object '" + o.name + "' needs exactly one of 'polygon', 'polygons' or 'mesh'");
-    if (m.has("polygon")) {
+    // Reads one outline, counting the scene's outline points against their limit.
+    auto addOutline = [&](const YAML::Node& node, const std::string& what) -> Status {
+      if (node.IsSequence() && outlinePoints + node.size() > kMaxOutlinePoints)
+        return src.error(node, what + " brings the scene's outlines to " + std::to_string(outlinePoints + node.size()) +
+                                   " points; the limit is " + std::to_string(kMaxOutlinePoints) +
+                                   " (see docs/scene-format.md, Limits)");
       Polygon p;
-      SP_RETURN_IF_ERROR(readPolygon(m.node("polygon"), src, m.pathOf("polygon"), p));
+      SP_RETURN_IF_ERROR(readPolygon(node, src, what, p));
+      outlinePoints += p.size();
       o.outlines.push_back(p);
+      return Status::ok();
+    };
+    if (m.has("polygon")) {
+      SP_RETURN_IF_ERROR(addOutline(m.node("polygon"), m.pathOf("polygon")));
     } else if (m.has("polygons")) {
       YAML::Node ps = m.node("polygons");
       if (!ps.IsSequence() || ps.size() == 0) return src.error(ps, m.pathOf("polygons") + " must be a list of polygons");
-      for (size_t k = 0; k < ps.size(); ++k) {
-        Polygon p;
-        SP_RETURN_IF_ERROR(readPolygon(ps[k], src, m.pathOf("polygons") + "[" + std::to_string(k) + "]", p));
-        o.outlines.push_back(p);
-      }
+      for (size_t k = 0; k < ps.size(); ++k)
+        SP_RETURN_IF_ERROR(addOutline(ps[k], m.pathOf("polygons") + "[" + std::to_string(k) + "]"));
     } else {
       std::string relative;
       SP_RETURN_IF_ERROR(m.string("mesh", relative));
@@ -172,11 +179,6 @@ Status parseObjects(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps&
     long order = 0;
     SP_RETURN_IF_ERROR(m.integer("draw_order", order, Range{-1000, 1000, ""}, 0L));
     o.drawOrder = static_cast<int>(order);
-    for (const Polygon& outline : o.outlines) outlinePoints += outline.size();
-    if (outlinePoints > kMaxOutlinePoints)
-      return src.error(m.self(), "object '" + o.name + "' brings the scene's outlines to " +
-                                     std::to_string(outlinePoints) + " points; the limit is " +
-                                     std::to_string(kMaxOutlinePoints) + " (see docs/scene-format.md, Limits)");
     scene.objects.push_back(o);
   }
   return Status::ok();

@@ -117,6 +117,9 @@ StatusOr<YAML::Node> YamlSource::load() const {
     SourceLocation where{file, e.mark.line + 1, e.mark.column + 1};
     if (e.mark.line < 0) where = {file, 0, 0};
     return Status::badInput(formatDiagnostic(where, "malformed YAML: " + e.msg, text));
+  } catch (const std::bad_alloc&) {  // the size limit should make this unreachable
+    return Status::badInput(file + ": error: ran out of memory reading the YAML (" + std::to_string(text.size()) +
+                            " bytes)");
   }
 }
 

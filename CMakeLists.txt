@@ -92,4 +92,10 @@ if(SHADOWPLAY_FUZZ)
   add_executable(parse_fuzzer tests/fuzz/parse_fuzzer.cpp)
   target_link_libraries(parse_fuzzer PRIVATE sp_stages)
   target_link_options(parse_fuzzer PRIVATE -fsanitize=fuzzer)
+  # The readers of trajectory.json and motion.json, built from their own sources (the fuzz
+  # build configures no stage past parse).
+  add_executable(stage_files_fuzzer tests/fuzz/stage_files_fuzzer.cpp stages/legs/motion_file.cpp
+                 stages/secondary/trajectory_file.cpp)
+  target_link_libraries(stage_files_fuzzer PRIVATE sp_pipeline)
+  target_link_options(stage_files_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()

@@ -33,16 +33,22 @@ test-sanitize: setup
 	@cmake --build build-asan -j $(JOBS)
 	cd build-asan && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS)
 
-# Fuzz the scene and puppet parsers with libFuzzer for FUZZ_SECONDS (clang, ASan, UBSan).
+# Fuzz with libFuzzer (clang, ASan, UBSan) for FUZZ_SECONDS in all: two thirds on the scene and
+# puppet parsers (parse_fuzzer: the first input byte picks the scene or the puppet file), one
+# third on the readers of trajectory.json and motion.json (stage_files_fuzzer).
 FUZZ_SECONDS ?= 60
 FUZZ_FLAGS ?= -seed=1
 fuzz: setup
 	@cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DSHADOWPLAY_FUZZ=ON \
 	  -DSHADOWPLAY_STAGES="" > /dev/null
-	@cmake --build build-fuzz -j $(JOBS) --target parse_fuzzer
-	mkdir -p build-fuzz/corpus && cp -n tests/fuzz/corpus/* build-fuzz/corpus/
-	SHADOWPLAY_SOURCE_DIR=$(CURDIR) build-fuzz/parse_fuzzer $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) -max_len=16384 \
-	  -print_final_stats=1 build-fuzz/corpus
+	@cmake --build build-fuzz -j $(JOBS) --target parse_fuzzer stage_files_fuzzer
+	mkdir -p build-fuzz/corpus build-fuzz/corpus-stage-files
+	cp -n tests/fuzz/corpus/* build-fuzz/corpus/
+	cp -n tests/fuzz/corpus-stage-files/* build-fuzz/corpus-stage-files/
+	SHADOWPLAY_SOURCE_DIR=$(CURDIR) build-fuzz/parse_fuzzer $(FUZZ_FLAGS) \
+	  -max_total_time=$$(( $(FUZZ_SECONDS) * 2 / 3 > 0 ? $(FUZZ_SECONDS) * 2 / 3 : 1 )) -max_len=16384 -print_final_stats=1 build-fuzz/corpus
+	build-fuzz/stage_files_fuzzer $(FUZZ_FLAGS) -max_total_time=$$(( $(FUZZ_SECONDS) - $(FUZZ_SECONDS) * 2 / 3 > 0 ? $(FUZZ_SECONDS) - $(FUZZ_SECONDS) * 2 / 3 : 1 )) \
+	  -max_len=16384 -print_final_stats=1 build-fuzz/corpus-stage-files
 
 clean:
 	rm -rf $(BUILD) build-asan build-fuzz out

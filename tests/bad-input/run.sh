@@ -93,12 +93,12 @@ expect texture-huge ':36:[0-9]+: error: texture file .*huge\.png.* cannot be rea
 # Too many outline points: in one outline, and in the scene's outlines together.
 ring() {  # ring N CX: N points on a circle about (CX, 1.2)
   awk -v n="$1" -v cx="$2" 'BEGIN { printf "["; for (i = 0; i < n; i++) { a = 6.283185307179586 * i / n;
-    printf "%s[%.9f, %.9f]", (i ? ", " : ""), cx + 0.2 * cos(a), 1.2 + 0.2 * sin(a) } printf "]" }'
+    printf "%s[%.6f, %.6f]", (i ? ", " : ""), cx + 0.2 * cos(a), 1.2 + 0.2 * sin(a) } printf "]" }'
 }
 with_object outline-too-many-points "polygon: $(ring 100001 0.5)"
-expect outline-too-many-points ':36:42: error: objects\[3\]\.polygon brings the scene.s outlines to 100040 points; the limit is 100000 '
-with_object outlines-too-many-together "polygons: [$(ring 60000 0.5), $(ring 60000 1.5)]"
-expect outlines-too-many-together ':36:[0-9]+: error: objects\[3\]\.polygons\[1\] brings the scene.s outlines to 120039 points; the limit is 100000 '
+expect outline-too-many-points ':36:42: error: objects\[3\]\.polygon brings the scene.s outlines to 100029 points; the limit is 100000 '
+with_object outlines-too-many-together "polygons: [$(ring 50000 0.5), $(ring 50001 1.5)]"
+expect outlines-too-many-together ':36:[0-9]+: error: objects\[3\]\.polygons\[1\] brings the scene.s outlines to 100029 points; the limit is 100000 '
 
 # A mesh of more triangles than the limit (one triangle repeated: 14 MB of OBJ).
 { printf 'v 0 0 0\nv 0.01 0 0\nv 0 0.01 0\n'; yes 'f 1 2 3' | head -n 1000001; } > "$hostile/many.obj"

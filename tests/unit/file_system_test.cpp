@@ -1,6 +1,7 @@
 #include "pipeline/file_system.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -73,6 +74,63 @@ TEST(UnitCache, FreshOnlyWithSameKeyAndIntactOutput) {
   EXPECT_FALSE(cache.fresh("00001", "k2", "frames/00001.png"));
   fs.files["out/s/frames/00001.png"] = "pixe";  // truncated by hand
   EXPECT_FALSE(cache.fresh("00001", "k1", "frames/00001.png"));
+}
+
+// ---- hostile input (issue 19): only regular files of a bounded size are read ----
+
+TEST_F(RealFileSystemTest, RefusesFoldersDevicesAndFifosWithoutReading) {
+  ASSERT_TRUE(fs_.makeDirs(dir_ + "/folder").isOk());
+  auto folder = fs_.readFile(dir_ + "/folder");
+  ASSERT_FALSE(folder.isOk());
+  EXPECT_EQ(folder.status().message(), "cannot read '" + dir_ + "/folder': it is a folder, not a regular file");
+  auto device = fs_.readFile("/dev/zero");
+  ASSERT_FALSE(device.isOk());
+  EXPECT_EQ(device.status().message(), "cannot read '/dev/zero': it is a character device, not a regular file");
+  std::string fifo = dir_ + "/pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto pipe = fs_.readFile(fifo);  // no writer: this must not wait
+  ASSERT_FALSE(pipe.isOk());
+  EXPECT_EQ(pipe.status().message(), "cannot read '" + fifo + "': it is a FIFO (named pipe), not a regular file");
+}
+
+TEST_F(RealFileSystemTest, RefusesAFileOverTheLimitByItsSize) {
+  std::string path = dir_ + "/big";
+  ASSERT_TRUE(fs_.writeFileAtomic(path, std::string(5000, 'x')).isOk());
+  EXPECT_EQ(fs_.readFile(path, 5000)->size(), 5000u);
+  auto big = fs_.readFile(path, 4999);
+  ASSERT_FALSE(big.isOk());
+  EXPECT_EQ(big.status().message(), "cannot read '" + path + "': it is 5.0 kB; the limit for this file is 5.0 kB");
+  EXPECT_EQ(readErrorReason(big.status(), path), "it is 5.0 kB; the limit for this file is 5.0 kB");
+}
+
+TEST_F(RealFileSystemTest, ReadsFilesThatReportNoSize) {
+  auto status = fs_.readFile("/proc/self/status");  // size 0 in stat, yet has text
+  ASSERT_TRUE(status.isOk()) << status.status().message();
+  EXPECT_NE(status->find("Name:"), std::string::npos);
+}
+
+TEST_F(RealFileSystemTest, FreeSpaceOfAFolder) {
+  auto free = fs_.freeSpace(dir_);
+  ASSERT_TRUE(free.isOk());
+  EXPECT_GT(*free, 0u);
+  EXPECT_FALSE(fs_.freeSpace(dir_ + "/missing").isOk());
+}
+
+TEST(FakeFileSystemTest, SpecialFilesFoldersAndLimits) {
+  FakeFileSystem fs;
+  fs.files["a/b.txt"] = "hello";
+  fs.specialFiles["dev/zero"] = "a character device";
+  EXPECT_EQ(fs.readFile("dev/zero").status().message(), "cannot read 'dev/zero': it is a character device, not a regular file");
+  EXPECT_EQ(fs.readFile("a").status().message(), "cannot read 'a': it is a folder, not a regular file");
+  EXPECT_FALSE(fs.readFile("a/b.txt", 4).isOk());
+  EXPECT_EQ(*fs.readFile("a/b.txt", 5), "hello");
+}
+
+TEST(FormatBytes, SaysSizesInWords) {
+  EXPECT_EQ(formatBytes(12), "12 bytes");
+  EXPECT_EQ(formatBytes(5000), "5.0 kB");
+  EXPECT_EQ(formatBytes(64'000'000), "64 MB");
+  EXPECT_EQ(formatBytes(1'500'000'000), "1.5 GB");
 }
 
 }  // namespace sp

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <regex>
 
+#include "pipeline/input_limits.h"
 #include "stages/parse/scene_parser.h"
 
 namespace sp {
@@ -231,6 +232,100 @@ TEST_F(ParseTest, ChoiceSuggests) {
   std::string message = errorOf(base + "timing:\n  easing: eaze\n");
   EXPECT_EQ(message.substr(0, message.find('\n')),
             "scenes/t.yaml:54:11: error: timing.easing must be one of ease, linear; got 'eaze'; did you mean 'ease'?");
+}
+
+// ---- hostile input (issue 19) ----
+
+std::string firstLine(const std::string& message) { return message.substr(0, message.find('\n')); }
+
+TEST_F(ParseTest, PuppetThatIsNotARegularFileIsLocatedAtItsLine) {
+  fs.specialFiles["puppets/scholar/puppet.yaml"] = "a character device";
+  EXPECT_EQ(firstLine(errorOf(base)),
+            "scenes/t.yaml:38:13: error: puppet file '../puppets/scholar/puppet.yaml' cannot be read: it is a "
+            "character device, not a regular file");
+}
+
+TEST_F(ParseTest, OversizedPuppetMeshAndTextureAreRefusedBeforeParsing) {
+  fs.files["puppets/scholar/puppet.yaml"] = std::string(kMaxYamlFileBytes + 1, '#');
+  EXPECT_EQ(firstLine(errorOf(base)),
+            "scenes/t.yaml:38:13: error: puppet file '../puppets/scholar/puppet.yaml' cannot be read: it is 3.0 MB; "
+            "the limit for this file is 3.0 MB");
+  SetUp();
+  fs.files["puppets/scholar/meshes/skirt.obj"] = std::string(kMaxMeshFileBytes + 1, ' ');
+  EXPECT_EQ(firstLine(errorOf(base)),
+            "puppets/scholar/puppet.yaml:17:13: error: mesh file 'meshes/skirt.obj' cannot be read: it is 32 MB; "
+            "the limit for this file is 32 MB");
+  SetUp();
+  fs.specialFiles["puppets/scholar/textures/skirt.png"] = "a FIFO (named pipe)";
+  EXPECT_EQ(firstLine(errorOf(base)),
+            "puppets/scholar/puppet.yaml:18:16: error: texture file 'textures/skirt.png' cannot be read: it is a "
+            "FIFO (named pipe), not a regular file");
+}
+
+TEST_F(ParseTest, SceneFileThatIsAFolderNamesTheFile) {
+  fs.files["scenes/dir.yaml/inside"] = "x";
+  ParseDeps deps;
+  auto scene = parseSceneFile(fs, "scenes/dir.yaml", deps);
+  ASSERT_FALSE(scene.isOk());
+  EXPECT_EQ(scene.status().message(), "scenes/dir.yaml: error: cannot read the scene file: it is a folder, not a regular file");
+}
+
+TEST_F(ParseTest, FilmLongerThanTheLimitsIsRefusedAtItsKeyFrame) {
+  EXPECT_EQ(firstLine(errorOf(edit("{t: 9, x: 2.7", "{t: 14401, x: 2.7"))),
+            "scenes/t.yaml:42:13: error: key frame 2 (t = 14401 s) makes the film 4.00028 hours long; the limit is 4 "
+            "hours (see docs/scene-format.md, Limits)");
+  std::string fast = edit("fps: 25", "fps: 120");
+  EXPECT_EQ(firstLine(errorOf(edit("{t: 9, x: 2.7", "{t: 3001, x: 2.7", &fast))),
+            "scenes/t.yaml:42:13: error: key frame 2 (t = 3001 s) makes the film 360120 frames long at 120 frames/s; "
+            "the limit is 360000 frames (see docs/scene-format.md, Limits)");
+  EXPECT_EQ(errorOf(edit("{t: 9, x: 2.7", "{t: 3000, x: 2.7", &fast)), "");  // exactly at the limit
+}
+
+TEST_F(ParseTest, OutlineFaultsAreNamed) {
+  const std::string moon = "[[2.6, 1.45], [2.68, 1.52], [2.7, 1.6], [2.66, 1.68], [2.58, 1.72], [2.63, 1.62], [2.63, 1.52]]";
+  auto problem = [&](const std::string& outline) { return firstLine(errorOf(edit(moon, outline))); };
+  EXPECT_EQ(problem("[[0, 0], [1, 1], [1, 0], [0, 1]]"),
+            "scenes/t.yaml:20:14: error: objects[0].polygon crosses itself: edge 0-1 meets edge 2-3 at (0.5, 0.5)");
+  EXPECT_EQ(problem("[[0, 0], [1, 0], [1, 0], [0, 1]]"),
+            "scenes/t.yaml:20:14: error: objects[0].polygon repeats a point: points 1 and 2 are both (1, 0)");
+  EXPECT_EQ(problem("[[0, 0], [1, 0], [2, 0]]"),
+            "scenes/t.yaml:20:14: error: objects[0].polygon has no area (its points are on a line)");
+  EXPECT_EQ(problem("[[0, 0], [2, 0], [1, 0], [1, 1]]"),
+            "scenes/t.yaml:20:14: error: objects[0].polygon folds back on itself at point 1 (2, 0): the edges on "
+            "either side of it run along each other");
+}
+
+TEST_F(ParseTest, ClockwiseOutlineIsTurnedCounterClockwise) {
+  const std::string moon = "[[2.6, 1.45], [2.68, 1.52], [2.7, 1.6], [2.66, 1.68], [2.58, 1.72], [2.63, 1.62], [2.63, 1.52]]";
+  fs.files["scenes/t.yaml"] = edit(moon, "[[0, 0], [0, 1], [1, 1], [1, 0]]");
+  ParseDeps deps;
+  auto scene = parseSceneFile(fs, "scenes/t.yaml", deps);
+  ASSERT_TRUE(scene.isOk()) << scene.status().message();
+  const Polygon& outline = scene->objects[0].outlines[0];
+  ASSERT_EQ(outline.size(), 4u);
+  double area = 0;
+  for (size_t i = 0; i < outline.size(); ++i) {
+    const auto& a = outline[i];
+    const auto& b = outline[(i + 1) % outline.size()];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  EXPECT_GT(area, 0);  // counter-clockwise, the same four corners
+  EXPECT_EQ(outline[0], Eigen::Vector2d(1, 0));
+}
+
+TEST_F(ParseTest, TooManyOutlinePointsInTheSceneIsRefusedBeforeReadingThem) {
+  std::string points;
+  for (std::uint64_t i = 0; i < kMaxOutlinePoints / 2 + 1; ++i)
+    points += (i ? ", [" : "[[") + std::to_string(1.0 + std::cos(2 * M_PI * i / (kMaxOutlinePoints / 2 + 1))) + ", " +
+              std::to_string(1.0 + std::sin(2 * M_PI * i / (kMaxOutlinePoints / 2 + 1))) + "]";
+  points += "]";
+  const std::string rocks = "      - [[0.95, 0.23], [1.0, 0.28], [1.07, 0.3], [1.13, 0.27], [1.16, 0.235]]";
+  std::string text = edit(rocks, "      - " + points + "\n      - " + points);
+  std::string message = firstLine(errorOf(text));
+  EXPECT_NE(message.find("error: objects[2].polygons[1] brings the scene's outlines to 100021 points; the limit is "
+                         "100000"),
+            std::string::npos)
+      << message.substr(0, 300);
 }
 
 }  // namespace sp

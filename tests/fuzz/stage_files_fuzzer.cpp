@@ -1,0 +1,25 @@
+// libFuzzer target for the readers of the stage files a later stage reads back: the first byte
+// picks the reader (even -> trajectory.json, odd -> motion.json), the rest is the file. A
+// reader must return a Status for anything (never throw or crash), and a trajectory it accepts
+// must survive a round trip through its writer.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "stages/legs/motion_file.h"
+#include "stages/secondary/trajectory_file.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size < 1) return 0;
+  std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
+  if (data[0] % 2 == 0) {
+    auto trajectory = sp::trajectoryFromJson(text);
+    if (!trajectory.isOk()) return 0;
+    auto again = sp::trajectoryFromJson(sp::trajectoryToJson(*trajectory));
+    if (!again.isOk() || again->frames.size() != trajectory->frames.size()) __builtin_trap();
+  } else {
+    auto motion = sp::motionFileFromJson(text);
+    if (motion.isOk() && (motion->fps <= 0 || motion->frames.size() > sp::kMaxFilmFrames)) __builtin_trap();
+  }
+  return 0;
+}

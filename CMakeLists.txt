@@ -40,6 +40,7 @@ add_library(sp_pipeline STATIC
   pipeline/diagnostic.cpp
   pipeline/file_system.cpp
   pipeline/hash.cpp
+  pipeline/image_header.cpp
   pipeline/interrupt.cpp
   pipeline/kinematics.cpp
   pipeline/progress.cpp
@@ -48,7 +49,7 @@ add_library(sp_pipeline STATIC
   pipeline/stage_engine.cpp
   pipeline/unit_cache.cpp)
 target_include_directories(sp_pipeline PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads)
+target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads PNG::PNG)
 
 # The stages, one folder each.
 add_library(sp_stages STATIC
@@ -59,7 +60,7 @@ add_library(sp_stages STATIC
   stages/parse/puppet_parser.cpp
   stages/parse/scene_parser.cpp
   stages/parse/yaml_reader.cpp)
-target_link_libraries(sp_stages PUBLIC sp_pipeline yaml-cpp assimp::assimp ${OpenCV_LIBS} PNG::PNG Boost::headers)
+target_link_libraries(sp_stages PUBLIC sp_pipeline yaml-cpp assimp::assimp ${OpenCV_LIBS} Boost::headers)
 target_include_directories(sp_stages PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 enable_testing()

@@ -8,6 +8,10 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/quality.hpp>
 
+#include "pipeline/file_system.h"
+#include "pipeline/image_header.h"
+#include "pipeline/input_limits.h"
+
 namespace sp {
 
 StatusOr<ImageDiff> compareImages(const cv::Mat& a, const cv::Mat& b, const CompareTolerance& tolerance,
@@ -49,8 +53,19 @@ bool isDir(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
+// Through the FileSystem (a regular file of a bounded size) and the pixel limit, then decoded.
 StatusOr<cv::Mat> readImage(const std::string& path) {
-  cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
+  RealFileSystem fs;
+  auto bytes = fs.readFile(path, kMaxImageFileBytes);
+  if (!bytes.isOk()) return Status::badInput(path + ": error: " + readErrorReason(bytes.status(), path));
+  Status pixels = checkImagePixels(*bytes, "the image");
+  if (!pixels.isOk()) return Status::badInput(path + ": error: " + pixels.message());
+  cv::Mat image;
+  try {
+    image = cv::imdecode(std::vector<unsigned char>(bytes->begin(), bytes->end()), cv::IMREAD_COLOR);
+  } catch (const std::exception&) {  // cv::Exception, or std::bad_alloc for a huge image
+    image.release();
+  }
   if (image.empty()) return Status::badInput(path + ": error: not a readable image");
   return image;
 }

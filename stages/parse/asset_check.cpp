@@ -3,12 +3,11 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include <png.h>
-
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
+#include "pipeline/image_header.h"
 #include "pipeline/input_limits.h"
 #include "pipeline/quiet_stderr.h"
 
@@ -24,19 +23,6 @@ StatusOr<std::string> readInputFile(FileSystem& fs, const std::string& kind, con
 }
 
 namespace {
-
-// Width and height from a PNG's header (libpng's simplified API reads only the header here);
-// false when the bytes are not a PNG.
-bool pngSize(const std::string& bytes, std::uint64_t& width, std::uint64_t& height) {
-  if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0) return false;
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size())) return false;
-  width = image.width;
-  height = image.height;
-  png_image_free(&image);
-  return true;
-}
 
 std::string pixelsText(std::uint64_t width, std::uint64_t height) {
   return std::to_string(width) + " x " + std::to_string(height) + " pixels";
@@ -95,10 +81,7 @@ StatusOr<std::vector<std::vector<Eigen::Vector2d>>> loadMeshTriangles(const std:
 
 
 Status checkTexture(const std::string& bytes, const std::string& path, bool needAlpha) {
-  std::uint64_t width = 0, height = 0;
-  if (pngSize(bytes, width, height) && width * height > kMaxImagePixels)
-    return Status::badInput("texture file '" + path + "' is " + pixelsText(width, height) + "; the limit is " +
-                            std::to_string(kMaxImagePixels / 1'000'000) + " million pixels (see docs/scene-format.md, Limits)");
+  SP_RETURN_IF_ERROR(checkImagePixels(bytes, "texture file '" + path + "'"));
   std::vector<unsigned char> buffer(bytes.begin(), bytes.end());
   cv::Mat image;
   if (!buffer.empty()) {

@@ -115,6 +115,15 @@ msg=$("$bin" build scenes/bridge.yaml --until rendr --out "$out" 2>&1); code=$?
 [ $code = 2 ] && [[ "$msg" == *"unknown stage 'rendr'; did you mean 'render'?"* ]] && check ok ||
   check no "--until rendr: exit $code, '$msg'"
 
+# `compare` reads images through the same checks (its bad input exits 2).
+msg=$(timeout $limit_s "$bin" compare /dev/zero /dev/zero 2>&1); code=$?
+[ $code = 2 ] && [ "$msg" = "/dev/zero: error: it is a character device, not a regular file" ] && check ok ||
+  check no "compare /dev/zero: exit $code, '$msg'"
+bomb=tests/bad-input/assets/bomb-20000x20000.png
+msg=$(timeout $limit_s "$bin" compare $bomb $bomb 2>&1); code=$?
+[ $code = 2 ] && [[ "$msg" == "$bomb: error: the image is 20000 x 20000 pixels; the limit is 67 million pixels"* ]] &&
+  check ok || check no "compare a decompression bomb: exit $code, '$msg'"
+
 # A bad edit after a good build: refused, and the good outputs stay as they were.
 cp scenes/terrain.yaml "$out/good.yaml"
 sed -i 's|\.\./puppets|'"$PWD"'/puppets|' "$out/good.yaml"
@@ -124,6 +133,17 @@ sed -i 's/  fps: 25/  fps: -3/' "$out/good.yaml"
 "$bin" build "$out/good.yaml" --out "$out" --until parse >/dev/null 2>&1; code=$?
 after=$(sha256sum "$out/good/scene.json" "$out/good/.stamps/parse.json")
 [ $code = 1 ] && [ "$before" = "$after" ] && check ok || check no "bad edit: exit $code, outputs changed: $before vs $after"
+
+# A hostile edit after a good build (the puppet becomes a device, an outline a bow tie): refused,
+# and the good outputs stay as they were.
+cp "$out/good.yaml" "$out/good.yaml.keep"
+for edit in 's|puppet: .*|puppet: /dev/zero|' 's|polygon: \[\[2.6, 1.45\].*|polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]|'; do
+  sed "$edit; s/  fps: -3/  fps: 25/" "$out/good.yaml.keep" > "$out/good.yaml"
+  "$bin" build "$out/good.yaml" --out "$out" --until parse >/dev/null 2>&1; code=$?
+  after=$(sha256sum "$out/good/scene.json" "$out/good/.stamps/parse.json")
+  [ $code = 1 ] && [ "$before" = "$after" ] && check ok || check no "hostile edit '$edit': exit $code, outputs changed"
+done
+mv "$out/good.yaml.keep" "$out/good.yaml"
 
 # An output folder that cannot be made.
 msg=$("$bin" build scenes/bridge.yaml --out /etc/hostname/out 2>&1); code=$?

@@ -108,5 +108,41 @@ TEST_F(RenderStageTest, CachesFramesAndRendersOnlyWhatChanged) {
   EXPECT_NE(note(repaired).find("rendered 1 of 16 frames"), std::string::npos) << note(repaired);
 }
 
+// A file system whose disk is nearly full (the real one, with freeSpace() lying).
+class NearlyFullDisk : public RealFileSystem {
+ public:
+  explicit NearlyFullDisk(std::uint64_t free) : free_(free) {}
+  StatusOr<std::uint64_t> freeSpace(const std::string&) override { return free_; }
+
+ private:
+  std::uint64_t free_;
+};
+
+TEST_F(RenderStageTest, RefusesToStartWhenTheFramesWouldNotFitOnTheDisk) {
+  writeScene(base_);
+  // 11 frames of 192 x 108: about 31 kB each at half their raw size, 342 kB in all.
+  NearlyFullDisk fs(300'000);
+  SilentProgress progress;
+  StageEngine engine(fs, progress);
+  ASSERT_TRUE(engine.add(makeParseStage()).isOk());
+  ASSERT_TRUE(engine.add(makeRenderStage(RenderPoseSource::kKeyFrames)).isOk());
+  BuildOptions options;
+  std::vector<StageOutcome> outcomes;
+  Status s = engine.build(dir_ + "/small.yaml", dir_ + "/out/small", options, "", outcomes);
+  ASSERT_FALSE(s.isOk());
+  EXPECT_EQ(s.message(), dir_ + "/small.yaml: error: the film's 11 frames to render at 192 x 108 need about 342 kB, but '" +
+                             dir_ + "/out/small' has 300 kB free; free some space, lower screen.resolution or choose "
+                             "another --out");
+  EXPECT_TRUE(frameBytes(1).empty()) << "nothing rendered";
+
+  NearlyFullDisk roomy(400'000);  // enough: it renders
+  StageEngine again(roomy, progress);
+  ASSERT_TRUE(again.add(makeParseStage()).isOk());
+  ASSERT_TRUE(again.add(makeRenderStage(RenderPoseSource::kKeyFrames)).isOk());
+  outcomes.clear();
+  EXPECT_TRUE(again.build(dir_ + "/small.yaml", dir_ + "/out/small", options, "", outcomes).isOk());
+  EXPECT_FALSE(frameBytes(11).empty());
+}
+
 }  // namespace
 }  // namespace sp

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "pipeline/input_limits.h"
 #include "stages/legs/motion_file.h"
 #include "stages/secondary/trajectory_file.h"
 

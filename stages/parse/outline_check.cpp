@@ -53,7 +53,7 @@ bool allOnOneLine(const std::vector<Eigen::Vector2d>& points) {
   return true;
 }
 
-// "edge 0-1 crosses edge 2-3 at (0.5, 0.5)" from Boost.Geometry's validity message.
+// "crosses itself: edge 0-1 meets edge 2-3 at (0.5, 0.5)" from Boost.Geometry's validity message.
 std::string describeSelfIntersection(const std::string& message, size_t count) {
   std::smatch at, ids;
   std::string where;

@@ -118,8 +118,4 @@ std::string outlineProblem(const std::vector<Eigen::Vector2d>& points) {
   return signedDoubleArea(points) >= 0 ? crossingProblem<CcwRing>(points) : crossingProblem<CwRing>(points);
 }
 
-void orientCounterClockwise(std::vector<Eigen::Vector2d>& points) {
-  if (signedDoubleArea(points) < 0) std::reverse(points.begin(), points.end());
-}
-
 }  // namespace sp

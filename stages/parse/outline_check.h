@@ -12,8 +12,7 @@ namespace sp {
 // it), and no edge crossing or touching another. Otherwise the problem, naming the points
 // ("repeats a point: points 3 and 4 are both (1, 2)", "crosses itself: edge 1-2 meets edge 4-5
 // at (0.5, 0.5)"); points are numbered from 0, as in the file.
+// Either winding is usable (the triangulation orients each outline itself).
 std::string outlineProblem(const std::vector<Eigen::Vector2d>& points);
-// Makes the outline counter-clockwise (the winding every stage expects); a usable outline only.
-void orientCounterClockwise(std::vector<Eigen::Vector2d>& points);
 
 }  // namespace sp

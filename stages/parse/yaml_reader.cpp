@@ -167,8 +167,7 @@ Status readPolygon(const YAML::Node& node, const YamlSource& source, const std::
   }
   std::string problem = outlineProblem(out);
   if (!problem.empty()) return source.error(node, what + " " + problem);
-  orientCounterClockwise(out);
-  return Status::ok();
+  return Status::ok();  // either winding, kept as written: the point numbers stay the file's
 }
 
 YamlMap::YamlMap(const YAML::Node& node, const YamlSource& source, std::string path,

@@ -295,7 +295,7 @@ TEST_F(ParseTest, OutlineFaultsAreNamed) {
             "either side of it run along each other");
 }
 
-TEST_F(ParseTest, ClockwiseOutlineIsTurnedCounterClockwise) {
+TEST_F(ParseTest, ClockwiseOutlineIsAcceptedAsWritten) {
   const std::string moon = "[[2.6, 1.45], [2.68, 1.52], [2.7, 1.6], [2.66, 1.68], [2.58, 1.72], [2.63, 1.62], [2.63, 1.52]]";
   fs.files["scenes/t.yaml"] = edit(moon, "[[0, 0], [0, 1], [1, 1], [1, 0]]");
   ParseDeps deps;
@@ -309,8 +309,8 @@ TEST_F(ParseTest, ClockwiseOutlineIsTurnedCounterClockwise) {
     const auto& b = outline[(i + 1) % outline.size()];
     area += a.x() * b.y() - b.x() * a.y();
   }
-  EXPECT_GT(area, 0);  // counter-clockwise, the same four corners
-  EXPECT_EQ(outline[0], Eigen::Vector2d(1, 0));
+  EXPECT_LT(area, 0);  // still clockwise: point numbers stay those of the file
+  EXPECT_EQ(outline[1], Eigen::Vector2d(0, 1));
 }
 
 TEST_F(ParseTest, TooManyOutlinePointsInTheSceneIsRefusedBeforeReadingThem) {

@@ -27,6 +27,8 @@ find_package(OpenSSL REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PNG REQUIRED)
+find_package(Boost REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -39,6 +41,7 @@ add_library(sp_pipeline STATIC
   pipeline/file_system.cpp
   pipeline/hash.cpp
   pipeline/hash_cache.cpp
+  pipeline/image_header.cpp
   pipeline/interrupt.cpp
   pipeline/kinematics.cpp
   pipeline/progress.cpp
@@ -47,7 +50,7 @@ add_library(sp_pipeline STATIC
   pipeline/stage_engine.cpp
   pipeline/unit_cache.cpp)
 target_include_directories(sp_pipeline PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads)
+target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads PNG::PNG)
 
 # Below the stages, shared by several of them (docs/architecture.md): the motion model and the
 # files that pass between stages.
@@ -95,4 +98,9 @@ if(SHADOWPLAY_FUZZ)
   add_executable(parse_fuzzer tests/fuzz/parse_fuzzer.cpp)
   target_link_libraries(parse_fuzzer PRIVATE sp_stage_parse)
   target_link_options(parse_fuzzer PRIVATE -fsanitize=fuzzer)
+  # The readers of trajectory.json and motion.json (sp_formats; the fuzz build configures no
+  # stage past parse).
+  add_executable(stage_files_fuzzer tests/fuzz/stage_files_fuzzer.cpp)
+  target_link_libraries(stage_files_fuzzer PRIVATE sp_formats)
+  target_link_options(stage_files_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "pipeline/input_limits.h"
+#include "stages/parse/outline_check.h"
+
 namespace sp {
 
 namespace {
@@ -114,6 +117,9 @@ StatusOr<YAML::Node> YamlSource::load() const {
     SourceLocation where{file, e.mark.line + 1, e.mark.column + 1};
     if (e.mark.line < 0) where = {file, 0, 0};
     return Status::badInput(formatDiagnostic(where, "malformed YAML: " + e.msg, text));
+  } catch (const std::bad_alloc&) {  // the size limit should make this unreachable
+    return Status::badInput(file + ": error: ran out of memory reading the YAML (" + std::to_string(text.size()) +
+                            " bytes)");
   }
 }
 
@@ -149,20 +155,19 @@ Status readPolygon(const YAML::Node& node, const YamlSource& source, const std::
                    std::vector<Eigen::Vector2d>& out) {
   if (!node.IsSequence() || node.size() < 3)
     return source.error(node, what + " must be a list of at least three points [[x, y], ...]");
+  if (node.size() > kMaxOutlinePoints)
+    return source.error(node, what + " has " + std::to_string(node.size()) + " points; the limit is " +
+                                  std::to_string(kMaxOutlinePoints) + " (see docs/scene-format.md, Limits)");
   out.clear();
+  out.reserve(node.size());
   for (size_t i = 0; i < node.size(); ++i) {
     Eigen::Vector2d p;
-    SP_RETURN_IF_ERROR(readVec2(node[i], source, what + "[" + std::to_string(i) + "]", Range{}, p));
+    SP_RETURN_IF_ERROR(readVec2(node[i], source, what + "[" + std::to_string(i) + "]", Range{-1e6, 1e6, "m"}, p));
     out.push_back(p);
   }
-  double area = 0;
-  for (size_t i = 0; i < out.size(); ++i) {
-    const auto& a = out[i];
-    const auto& b = out[(i + 1) % out.size()];
-    area += a.x() * b.y() - b.x() * a.y();
-  }
-  if (std::abs(area) * 0.5 < 1e-8) return source.error(node, what + " has no area (its points are on a line)");
-  return Status::ok();
+  std::string problem = outlineProblem(out);
+  if (!problem.empty()) return source.error(node, what + " " + problem);
+  return Status::ok();  // either winding, kept as written: the point numbers stay the file's
 }
 
 YamlMap::YamlMap(const YAML::Node& node, const YamlSource& source, std::string path,

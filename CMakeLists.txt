@@ -29,6 +29,8 @@ find_package(assimp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 
 add_compile_options(-Wall -Wextra)
 
@@ -50,21 +52,26 @@ target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_j
 
 # The stages, one folder each.
 add_library(sp_stages STATIC
+  formats/audio_file.cpp
   stages/registry.cpp
   stages/parse/asset_check.cpp
   stages/parse/parse_stage.cpp
   stages/parse/puppet_parser.cpp
   stages/parse/scene_parser.cpp
   stages/parse/yaml_reader.cpp)
-target_link_libraries(sp_stages PUBLIC sp_pipeline yaml-cpp assimp::assimp ${OpenCV_LIBS})
+target_link_libraries(sp_stages PUBLIC sp_pipeline yaml-cpp assimp::assimp ${OpenCV_LIBS} PkgConfig::SNDFILE)
 target_include_directories(sp_stages PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 enable_testing()
 include(GoogleTest)
 
 # Each later stage adds its sources, libraries and tests from its own folder.
-set(SHADOWPLAY_STAGES "primary;secondary;legs;render;encode;report" CACHE STRING
+set(SHADOWPLAY_STAGES "primary;secondary;legs;render;mix;encode;report" CACHE STRING
     "Stage folders whose stage.cmake is included (all by default)")
+# Build folders configured before the mix stage existed hold the old list in their cache.
+if("encode" IN_LIST SHADOWPLAY_STAGES AND NOT "mix" IN_LIST SHADOWPLAY_STAGES)
+  list(INSERT SHADOWPLAY_STAGES 0 mix)
+endif()
 foreach(stage ${SHADOWPLAY_STAGES})
   include(${CMAKE_SOURCE_DIR}/stages/${stage}/stage.cmake OPTIONAL)
 endforeach()
@@ -82,6 +89,10 @@ target_compile_definitions(shadowplay PRIVATE SHADOWPLAY_VERSION="${PROJECT_VERS
 # Asset generator for the shipped puppet's meshes and textures (tools/).
 add_executable(make_puppet_assets tools/make_puppet_assets.cpp)
 target_link_libraries(make_puppet_assets PRIVATE sp_stages)
+
+# Synthesiser of the bridge scene's soundtrack clips (tools/, scenes/sound/).
+add_executable(make_bridge_sound tools/make_bridge_sound.cpp)
+target_link_libraries(make_bridge_sound PRIVATE PkgConfig::SNDFILE)
 
 add_subdirectory(tests)
 

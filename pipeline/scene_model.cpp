@@ -173,7 +173,15 @@ json sceneJsonValue(const Scene& s) {
   j["timing"] = {{"easing", s.timing.easing}};
   j["render"] = {{"rods", s.render.rods}, {"weave", s.render.weave},
                  {"vignette", s.render.vignette}, {"png_compression", s.render.pngCompression}};
-  j["video"] = {{"quality", s.video.quality}, {"format", s.video.format}};
+  j["video"] = {{"quality", s.video.quality}, {"format", s.video.format}, {"captions", s.video.captions}};
+  json audio = json::array();
+  for (auto& c : s.audio)
+    audio.push_back({{"file", c.file}, {"file_sha256", c.fileHash}, {"start", c.start}, {"gain", c.gain},
+                     {"fade_in", c.fadeIn}, {"fade_out", c.fadeOut}});
+  j["audio"] = audio;
+  json captions = json::array();
+  for (auto& c : s.captions) captions.push_back({{"t", c.start}, {"until", c.end}, {"text", c.text}});
+  j["captions"] = captions;
   return j;
 }
 
@@ -223,6 +231,11 @@ StatusOr<Scene> sceneFromJson(const std::string& text) {
     s.render.pngCompression = r.at("png_compression");
     s.video.quality = j.at("video").at("quality");
     s.video.format = j.at("video").at("format");
+    s.video.captions = j.at("video").value("captions", std::string("track"));
+    for (auto& c : j.value("audio", json::array()))
+      s.audio.push_back({c.at("file"), c.at("file_sha256"), c.at("start"), c.at("gain"), c.at("fade_in"),
+                         c.at("fade_out")});
+    for (auto& c : j.value("captions", json::array())) s.captions.push_back({c.at("t"), c.at("until"), c.at("text")});
     return s;
   } catch (const json::exception& e) {
     return Status::ioError(std::string("scene.json is damaged: ") + e.what());

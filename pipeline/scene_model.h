@@ -153,6 +153,23 @@ struct RenderSettings {
 struct VideoSettings {
   int quality = 90;          // 1..100
   std::string format = "mp4";  // mp4 | png
+  std::string captions = "track";  // track (a subtitle track and a .vtt) | burn (drawn into the frames) | none
+};
+
+// One sound clip of the soundtrack, placed on the film's time line.
+struct AudioClip {
+  std::string file;      // WAV, FLAC, Ogg Vorbis/Opus or MP3
+  std::string fileHash;  // SHA-256 of the file
+  double start = 0;      // s, where the clip's first sample plays
+  double gain = 0;       // dB
+  double fadeIn = 0;     // s, linear fade from silence at the clip's start
+  double fadeOut = 0;    // s, linear fade to silence at the clip's end
+};
+
+// One caption line, shown from `start` until `end`.
+struct Caption {
+  double start = 0, end = 0;  // s
+  std::string text;           // UTF-8
 };
 
 struct Scene {
@@ -168,6 +185,8 @@ struct Scene {
   TimingSettings timing;
   RenderSettings render;
   VideoSettings video;
+  std::vector<AudioClip> audio;     // mixed by the mix stage
+  std::vector<Caption> captions;    // in time order, never overlapping
 
   const Layer* findLayer(const std::string& name) const;
 };

@@ -68,3 +68,16 @@ planner:
   step: 0.05
   iterations: 40000
   restarts: 4
+# The soundtrack: clips synthesised by tools/make_bridge_sound.cpp (build/make_bridge_sound
+# scenes/sound rewrites them): a gong to open, woodblock strokes as the scholar sets off, a
+# plucked line while he crosses, and a second gong whose ring the film's end fades out.
+audio:
+  - {file: sound/gong.flac, start: 0.0, gain: -2, fade_out: 1.5}
+  - {file: sound/woodblock.wav, start: 1.2, gain: -6}
+  - {file: sound/woodblock.wav, start: 1.6, gain: -8}
+  - {file: sound/woodblock.wav, start: 2.0, gain: -6}
+  - {file: sound/pluck.ogg, start: 2.4, gain: -1, fade_in: 0.05, fade_out: 0.8}
+  - {file: sound/gong.flac, start: 8.6, gain: -5}
+captions:
+  - {t: 1.0, until: 4.0, text: "书生过桥"}
+  - {t: 5.0, until: 8.5, text: "小桥流水，缓步而行"}

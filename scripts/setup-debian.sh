@@ -8,6 +8,8 @@ packages=(
   libopencv-dev libopencv-contrib-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libssl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-plugins-ugly
+  gstreamer1.0-libav libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev
+  libsndfile1-dev libsamplerate0-dev libpango1.0-dev libcairo2-dev fonts-noto-cjk
   libgtest-dev googletest libbenchmark-dev ffmpeg clang libclang-rt-14-dev python3 chromium
 )
 missing=()

@@ -2,6 +2,7 @@
 
 #include "stages/encode/encode_stage.h"
 #include "stages/legs/legs_stage.h"
+#include "stages/mix/mix_stage.h"
 #include "stages/parse/parse_stage.h"
 #include "stages/render/render_stage.h"
 #include "stages/primary/primary_stage.h"
@@ -12,7 +13,7 @@ namespace sp {
 
 const std::vector<std::string>& pipelineStageNames() {
   static const std::vector<std::string> names{"parse", "primary", "secondary", "legs",
-                                              "render", "encode", "report"};
+                                              "render", "mix", "encode", "report"};
   return names;
 }
 
@@ -22,6 +23,7 @@ Status registerStages(StageEngine& engine) {
   SP_RETURN_IF_ERROR(engine.add(makeSecondaryStage()));
   SP_RETURN_IF_ERROR(engine.add(makeLegsStage()));
   SP_RETURN_IF_ERROR(engine.add(makeRenderStage()));
+  SP_RETURN_IF_ERROR(engine.add(makeMixStage()));
   SP_RETURN_IF_ERROR(engine.add(makeEncodeStage()));
   SP_RETURN_IF_ERROR(engine.add(makeReportStage()));
   return Status::ok();

@@ -1,11 +1,25 @@
-# The encode stage: frames -> <scene>.mp4 and preview.mp4 (OpenCV VideoWriter: GStreamer x264enc, else FFmpeg).
+# The encode stage: frames (+ mix.wav, captions) -> <scene>.mp4 and preview.mp4 (OpenCV VideoWriter:
+# GStreamer x264enc, else FFmpeg; then GStreamer mp4mux with avenc_aac and a mov_text track), <scene>.vtt.
 find_package(OpenCV REQUIRED COMPONENTS videoio)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SP_GST REQUIRED IMPORTED_TARGET gstreamer-1.0 gstreamer-app-1.0)
+pkg_check_modules(SP_PANGO REQUIRED IMPORTED_TARGET pangocairo)
 target_sources(sp_stages PRIVATE ${CMAKE_SOURCE_DIR}/stages/encode/video_writer.cpp
+  ${CMAKE_SOURCE_DIR}/stages/encode/av_mux.cpp
+  ${CMAKE_SOURCE_DIR}/stages/encode/caption_burn.cpp
   ${CMAKE_SOURCE_DIR}/stages/encode/mp4_times.cpp
+  ${CMAKE_SOURCE_DIR}/stages/encode/webvtt.cpp
   ${CMAKE_SOURCE_DIR}/stages/encode/encode_stage.cpp)
-target_link_libraries(sp_stages PUBLIC opencv_videoio)
+target_link_libraries(sp_stages PUBLIC opencv_videoio PkgConfig::SP_GST PkgConfig::SP_PANGO)
 
 add_executable(encode_tests ${CMAKE_SOURCE_DIR}/tests/encode/video_writer_test.cpp
-  ${CMAKE_SOURCE_DIR}/tests/encode/mp4_times_test.cpp)
+  ${CMAKE_SOURCE_DIR}/tests/encode/mp4_times_test.cpp
+  ${CMAKE_SOURCE_DIR}/tests/encode/webvtt_test.cpp
+  ${CMAKE_SOURCE_DIR}/tests/encode/av_mux_test.cpp
+  ${CMAKE_SOURCE_DIR}/tests/encode/caption_burn_test.cpp)
 target_link_libraries(encode_tests PRIVATE sp_stages GTest::gtest_main)
 gtest_discover_tests(encode_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# Checks a built film's sound and captions with ffprobe and FFmpeg (run by tests/golden/build_scenes.sh).
+add_executable(sound_check ${CMAKE_SOURCE_DIR}/tests/encode/sound_check.cpp)
+target_link_libraries(sound_check PRIVATE sp_stages)

@@ -19,26 +19,6 @@ namespace sp {
 
 namespace {
 
-// Frames the file really holds, counted by decoding it.
-int countFrames(const std::string& path) {
-  cv::VideoCapture capture(path, cv::CAP_FFMPEG);
-  if (!capture.isOpened()) return 0;
-  int n = 0;
-  cv::Mat frame;
-  while (capture.read(frame)) ++n;
-  return n;
-}
-
-// A path as a quoted GStreamer property value.
-std::string gstreamerQuoted(const std::string& path) {
-  std::string out = "\"";
-  for (char c : path) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 // The GStreamer pipeline behind OpenCV's appsrc: x264 at a constant rate factor, High
 // profile, yuv420p, the index at the front so browsers can start playing before the whole
 // file has arrived. Reproducible bytes need one encoder thread and no macroblock tree: with
@@ -94,8 +74,27 @@ bool openFirst(cv::VideoWriter& writer, const std::string& temp, const cv::Size&
   return false;
 }
 
+// One target being written.
+struct OpenVideo {
+  EncodeResult result;
+  std::string temp;
+  cv::Size size;
+  cv::VideoWriter writer;
+};
+
+}  // namespace
+
+int countFrames(const std::string& path) {
+  cv::VideoCapture capture(path, cv::CAP_FFMPEG);
+  if (!capture.isOpened()) return 0;
+  int n = 0;
+  cv::Mat frame;
+  while (capture.read(frame)) ++n;
+  return n;
+}
+
 // Clears the muxer's wall-clock times in the file, so equal frames give equal bytes.
-Status clearTimesInFile(const std::string& path) {
+Status clearMp4TimesInFile(const std::string& path) {
   std::string bytes;
   {
     std::ifstream in(path, std::ios::binary);
@@ -113,15 +112,14 @@ Status clearTimesInFile(const std::string& path) {
   return Status::ok();
 }
 
-// One target being written.
-struct OpenVideo {
-  EncodeResult result;
-  std::string temp;
-  cv::Size size;
-  cv::VideoWriter writer;
-};
-
-}  // namespace
+std::string gstreamerQuoted(const std::string& path) {
+  std::string out = "\"";
+  for (char c : path) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
 
 int crfForQuality(int quality) {
   int q = quality < 1 ? 1 : (quality > 100 ? 100 : quality);
@@ -168,6 +166,7 @@ StatusOr<std::vector<EncodeResult>> encodeVideos(const std::vector<std::string>&
     if (frame.empty()) return abandon(Status::ioError("cannot read frame " + framePath));
     if (frame.size() != first.size())
       return abandon(Status::failed("frame " + framePath + " has a different size from the first frame"));
+    if (settings.overlay) settings.overlay(done, frame);
     for (auto& v : videos) {
       if (frame.size() == v->size) {
         v->writer.write(frame);
@@ -191,7 +190,7 @@ StatusOr<std::vector<EncodeResult>> encodeVideos(const std::vector<std::string>&
     if (v->result.frames != static_cast<int>(framePaths.size()))
       return abandon(Status::failed("the encoder wrote " + std::to_string(v->result.frames) + " of " +
                                     std::to_string(framePaths.size()) + " frames to " + v->result.path));
-    Status cleared = clearTimesInFile(v->temp);
+    Status cleared = clearMp4TimesInFile(v->temp);
     if (!cleared.isOk()) return abandon(cleared);
   }
   for (auto& v : videos) {

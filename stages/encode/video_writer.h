@@ -12,6 +12,10 @@
 
 #include "pipeline/status.h"
 
+namespace cv {
+class Mat;
+}
+
 namespace sp {
 
 // One way of writing the video, in the order they are tried.
@@ -35,6 +39,8 @@ struct EncodeSettings {
   int quality = 90;  // 1..100, the scene's video.quality
   std::vector<VideoBackend> backends{VideoBackend::kGstreamerX264, VideoBackend::kFfmpegH264,
                                      VideoBackend::kFfmpegMpeg4};
+  // When set, draws on each frame (index from 0, BGR at the frames' size) before it is encoded.
+  std::function<void(int, cv::Mat&)> overlay;
 };
 
 // How one video's encode went.
@@ -52,6 +58,14 @@ struct EncodeResult {
 // x264's constant rate factor for a quality of 1..100: 100 -> 10 (visually lossless), 90 -> 14,
 // 50 -> 30, 1 -> 50 (x264enc's coarsest).
 int crfForQuality(int quality);
+
+// Frames the video file really holds, counted by decoding it (0 when it does not open).
+int countFrames(const std::string& path);
+// Clears the muxer's wall-clock times in the MP4 file (see mp4_times.h), so equal inputs give
+// equal bytes.
+Status clearMp4TimesInFile(const std::string& path);
+// A path as a quoted GStreamer property value.
+std::string gstreamerQuoted(const std::string& path);
 
 // Encodes the PNG frames (all the same size) into every target at once, reading each frame
 // once. Each video is written to a temporary name, its header times are cleared (see

@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "formats/audio_file.h"
 #include "pipeline/hash.h"
 #include "stages/parse/asset_check.h"
 #include "stages/parse/yaml_reader.h"
@@ -350,12 +351,83 @@ Status parseSettings(const YamlMap& top, Scene& scene) {
     scene.render.pngCompression = static_cast<int>(level);
   }
   if (top.has("video")) {
-    YamlMap m(top.node("video"), src, "video", {"quality", "format"});
+    YamlMap m(top.node("video"), src, "video", {"quality", "format", "captions"});
     SP_RETURN_IF_ERROR(m.status());
     long quality = 90;
     SP_RETURN_IF_ERROR(m.integer("quality", quality, Range{1, 100, ""}, 90L));
     scene.video.quality = static_cast<int>(quality);
     SP_RETURN_IF_ERROR(m.choice("format", scene.video.format, {"mp4", "png"}, std::string("mp4")));
+    SP_RETURN_IF_ERROR(m.choice("captions", scene.video.captions, {"track", "burn", "none"}, std::string("track")));
+  }
+  return Status::ok();
+}
+
+Status parseAudio(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps& deps) {
+  if (!top.has("audio")) return Status::ok();
+  YAML::Node list = top.node("audio");
+  const YamlSource& src = top.source();
+  if (!list.IsSequence()) return src.error(list, "'audio' must be a list of clips {file, start, gain, fade_in, fade_out}");
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap m(list[i], src, "audio[" + std::to_string(i) + "]", {"file", "start", "gain", "fade_in", "fade_out"});
+    SP_RETURN_IF_ERROR(m.status());
+    AudioClip clip;
+    std::string relative;
+    SP_RETURN_IF_ERROR(m.string("file", relative));
+    clip.file = resolveRelative(src.file, relative);
+    if (!isKnownAudioExtension(relative))
+      return src.error(m.node("file"), "audio file '" + relative +
+                                           "' is of an unknown format (shadowplay reads .wav, .flac, .ogg, .opus and .mp3)");
+    auto bytes = fs.readFile(clip.file);
+    if (!bytes.isOk())
+      return src.error(m.node("file"), "audio file '" + relative + "' not found (looked for " + clip.file + ")");
+    auto decoded = decodeAudio(*bytes);
+    if (!decoded.isOk())
+      return src.error(m.node("file"), "audio file '" + relative + "' cannot be used: " + decoded.status().message());
+    deps.files.push_back(clip.file);
+    clip.fileHash = sha256Hex(*bytes);
+    SP_RETURN_IF_ERROR(m.number("start", clip.start, Range{0, 1e6, "s"}, 0.0));
+    SP_RETURN_IF_ERROR(m.number("gain", clip.gain, Range{-120, 24, "dB"}, 0.0));
+    SP_RETURN_IF_ERROR(m.number("fade_in", clip.fadeIn, Range{0, 1e6, "s"}, 0.0));
+    SP_RETURN_IF_ERROR(m.number("fade_out", clip.fadeOut, Range{0, 1e6, "s"}, 0.0));
+    double length = static_cast<double>(decoded->frames()) / decoded->rate;
+    if (clip.fadeIn + clip.fadeOut > length + 1e-9)
+      return src.error(m.node(m.has("fade_out") ? "fade_out" : "fade_in"),
+                       "the fades (" + num(clip.fadeIn) + " s in + " + num(clip.fadeOut) + " s out) are longer than '" +
+                           relative + "' (" + num(length) + " s)");
+    scene.audio.push_back(clip);
+  }
+  return Status::ok();
+}
+
+Status parseCaptions(const YamlMap& top, Scene& scene) {
+  if (!top.has("captions")) return Status::ok();
+  YAML::Node list = top.node("captions");
+  const YamlSource& src = top.source();
+  if (!list.IsSequence()) return src.error(list, "'captions' must be a list of lines {t, until, text}");
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap m(list[i], src, "captions[" + std::to_string(i) + "]", {"t", "until", "text"});
+    SP_RETURN_IF_ERROR(m.status());
+    Caption c;
+    SP_RETURN_IF_ERROR(m.number("t", c.start, Range{0, 1e6, "s"}));
+    SP_RETURN_IF_ERROR(m.number("until", c.end, Range{0, 1e6, "s"}));
+    SP_RETURN_IF_ERROR(m.string("text", c.text));
+    std::string label = "caption " + std::to_string(i + 1) + " (t = " + num(c.start) + " s)";
+    if (c.end <= c.start)
+      return src.error(m.node("until"), label + " must end after it starts (until = " + num(c.end) + " s)");
+    if (c.text.find_first_not_of(" \t\r\n") == std::string::npos)
+      return src.error(m.node("text"), label + " has no text");
+    if (c.text.find("\n\n") != std::string::npos)
+      return src.error(m.node("text"), label + ": the text may not hold an empty line (it ends a WebVTT cue)");
+    if (c.text.find("-->") != std::string::npos)
+      return src.error(m.node("text"), label + ": the text may not hold '-->' (it ends a WebVTT cue's timing)");
+    if (!scene.captions.empty()) {
+      const Caption& before = scene.captions.back();
+      if (c.start < before.start)
+        return src.error(m.node("t"), label + " must come after the caption before it (t = " + num(before.start) + " s)");
+      if (c.start < before.end)
+        return src.error(m.node("t"), label + " overlaps the caption before it, shown until " + num(before.end) + " s");
+    }
+    scene.captions.push_back(c);
   }
   return Status::ok();
 }
@@ -369,7 +441,8 @@ StatusOr<Scene> parseSceneFile(FileSystem& fs, const std::string& path, ParseDep
   auto root = src.load();
   if (!root.isOk()) return root.status();
   YamlMap top(*root, src, "",
-              {"screen", "lantern", "layers", "objects", "actors", "pattern", "planner", "timing", "render", "video"});
+              {"screen", "lantern", "layers", "objects", "actors", "pattern", "planner", "timing", "render", "video",
+               "audio", "captions"});
   SP_RETURN_IF_ERROR(top.status());
   Scene scene;
   scene.name = fileStem(path);
@@ -381,6 +454,8 @@ StatusOr<Scene> parseSceneFile(FileSystem& fs, const std::string& path, ParseDep
   SP_RETURN_IF_ERROR(parseActors(top, scene, fs, deps));
   SP_RETURN_IF_ERROR(parsePattern(top, scene));
   SP_RETURN_IF_ERROR(parseSettings(top, scene));
+  SP_RETURN_IF_ERROR(parseAudio(top, scene, fs, deps));
+  SP_RETURN_IF_ERROR(parseCaptions(top, scene));
   return scene;
 }
 

@@ -70,8 +70,8 @@ class PrimaryStage : public Stage {
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {
     auto text = ctx.fs.readFile(ctx.outPath(kSceneJson));
     if (!text.isOk()) return text.status();
-    // The whole scene but the render and video settings, which planning never reads.
-    return KeyParts{{"scene.json", sha256Hex(sceneJsonWithout(*text, {"render", "video"}))},
+    // The whole scene but the render and video settings and the sound, which planning never reads.
+    return KeyParts{{"scene.json", sha256Hex(sceneJsonWithout(*text, {"render", "video", "audio", "captions"}))},
                     {"--planner", ctx.options.planner}};
   }
 

@@ -33,7 +33,7 @@ class RenderStage : public Stage {
     std::string dir = shaderDirectory(ctx.fs);
     auto shaders = loadShaderSources(ctx.fs, dir);
     if (!shaders.isOk()) return shaders.status();
-    KeyParts parts{{"scene.json", sceneJsonWithout(*sceneText, {"video"})}};  // the video is encode's
+    KeyParts parts{{"scene.json", sceneJsonWithout(*sceneText, {"video", "audio", "captions"})}};  // video and sound are encode's and mix's
     for (auto& [file, text] : *shaders) parts["shader " + file] = text;
     if (source_ == RenderPoseSource::kMotionFile) {
       auto motion = ctx.fs.readFile(ctx.outPath(kMotionJson));

@@ -83,6 +83,20 @@ void plannerSection(std::ostringstream& h, const ReportInputs& in) {
 
 }  // namespace
 
+// The captions, as the film shows them.
+static void captionsSection(std::ostringstream& h, const ReportInputs& in) {
+  const Scene& scene = in.scene;
+  if (scene.captions.empty()) return;
+  h << "<section><h2>Captions</h2>\n<p>" << scene.captions.size() << " line(s), video.captions: <code>"
+    << escapeXml(scene.video.captions) << "</code>";
+  if (in.captionsFile) h << "; also in <a href=\"" << escapeXml(*in.captionsFile) << "\">" << escapeXml(*in.captionsFile) << "</a>";
+  h << ".</p>\n<table id=\"captions\"><thead><tr><th>from (s)</th><th>until (s)</th><th>text</th></tr></thead><tbody>\n";
+  for (auto& c : scene.captions)
+    h << "<tr><td>" << fixed(c.start, 2) << "</td><td>" << fixed(c.end, 2) << "</td><td lang=\"zh\">" << escapeXml(c.text)
+      << "</td></tr>\n";
+  h << "</tbody></table></section>\n";
+}
+
 std::string reportHtml(const ReportInputs& in, const std::string& contactSheet) {
   std::ostringstream h;
   const Scene& scene = in.scene;
@@ -111,7 +125,17 @@ std::string reportHtml(const ReportInputs& in, const std::string& contactSheet) 
       << jointPlotSvg(scene, *in.motion, 5);
   else
     h << "<p class=\"note\">No per-frame motion yet (secondary and legs stages have not run).</p>\n";
-  h << "</section>\n<section><h2>Pelvis path</h2>\n<p>The actor's pelvis track over the scene; circles: key frames.</p>\n"
+  if (in.sound && !in.sound->peaks.empty()) {
+    double t0 = 0, t1 = in.sound->seconds;
+    if (in.motion && !in.motion->frames.empty()) t0 = in.motion->frames.front().t, t1 = in.motion->frames.back().t;
+    h << "<p>Soundtrack (<code>mix.wav</code>, " << in.sound->clips << " clip(s)), on the same time axis: peak "
+      << fixed(in.sound->peakDbfs, 1) << " dBFS after the limiter (" << fixed(in.sound->peakBeforeLimiterDbfs, 1)
+      << " dBFS before); shaded: captions.</p>\n"
+      << waveformSvg(in.sound->peaks, in.sound->seconds, t0, t1, scene.captions);
+  }
+  h << "</section>\n";
+  captionsSection(h, in);
+  h << "<section><h2>Pelvis path</h2>\n<p>The actor's pelvis track over the scene; circles: key frames.</p>\n"
     << pelvisPathSvg(scene, in.motion ? &*in.motion : nullptr) << "</section>\n";
 
   plannerSection(h, in);

@@ -18,6 +18,22 @@ StatusOr<nlohmann::json> readJson(FileSystem& fs, const std::string& path) {
 
 }  // namespace
 
+StatusOr<std::optional<SoundSummary>> readSoundSummary(FileSystem& fs, const std::string& outDir) {
+  std::string path = joinPath(outDir, "mix.json");
+  if (!fs.exists(path)) return std::optional<SoundSummary>();
+  auto mix = readJson(fs, path);
+  if (!mix.isOk()) return mix.status();
+  if (!mix->contains("waveform") || !(*mix)["waveform"].is_array()) return std::optional<SoundSummary>();
+  SoundSummary sound;
+  sound.seconds = mix->value("seconds", 0.0);
+  for (auto& v : (*mix)["waveform"])
+    if (v.is_number()) sound.peaks.push_back(v.get<double>());
+  sound.peakDbfs = mix->value("peak_dbfs", -200.0);
+  sound.peakBeforeLimiterDbfs = mix->value("peak_before_limiter_dbfs", -200.0);
+  sound.clips = static_cast<int>(mix->value("clips", nlohmann::json::array()).size());
+  return std::optional<SoundSummary>(sound);
+}
+
 StatusOr<std::vector<PhaseStats>> readPhaseStats(FileSystem& fs, const std::string& outDir) {
   std::vector<PhaseStats> phases;
   std::string planPath = joinPath(outDir, "primary/plan.json");

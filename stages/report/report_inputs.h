@@ -45,6 +45,15 @@ struct ActorMotion {
   std::vector<TimedPose> frames;
 };
 
+// The soundtrack as the mix stage described it (mix.json).
+struct SoundSummary {
+  double seconds = 0;          // the film's length the mix was made for
+  std::vector<double> peaks;   // the waveform: largest magnitude per equal slice of `seconds`
+  double peakDbfs = -200;      // after the limiter
+  double peakBeforeLimiterDbfs = -200;
+  int clips = 0;
+};
+
 struct ReportInputs {
   Scene scene;
   std::vector<StageRecord> stages;     // in pipeline order, the report itself left out
@@ -52,12 +61,16 @@ struct ReportInputs {
   std::optional<ActorMotion> motion;
   std::vector<std::string> frames;     // frame files, relative to the out folder, in order
   std::optional<std::string> video;    // <scene>.mp4 when encode wrote it
+  std::optional<SoundSummary> sound;   // when the mix stage mixed clips
+  std::optional<std::string> captionsFile;  // <scene>.vtt when encode wrote it
 };
 
 // Reads the phase files that primary/plan.json lists.
 StatusOr<std::vector<PhaseStats>> readPhaseStats(FileSystem& fs, const std::string& outDir);
 // Reads motion.json, else trajectory.json; nullopt when neither exists.
 StatusOr<std::optional<ActorMotion>> readActorMotion(FileSystem& fs, const std::string& outDir);
+// Reads mix.json; nullopt when it does not exist or the film is silent.
+StatusOr<std::optional<SoundSummary>> readSoundSummary(FileSystem& fs, const std::string& outDir);
 // The stamps of the given stages; `previous` maps stage -> stamp hash as the last report saw it.
 std::vector<StageRecord> readStageRecords(FileSystem& fs, const std::string& outDir,
                                           const std::vector<std::string>& stages,

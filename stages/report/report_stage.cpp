@@ -56,7 +56,7 @@ std::map<std::string, std::string> previousStamps(FileSystem& fs, const std::str
 class ReportStage : public Stage {
  public:
   std::string name() const override { return "report"; }
-  std::string codeVersion() const override { return "report-1"; }
+  std::string codeVersion() const override { return "report-2"; }
   // Only parse is required; the others are read when their records exist.
   std::vector<std::string> dependsOn() const override { return {"parse"}; }
 
@@ -95,6 +95,10 @@ class ReportStage : public Stage {
     in.motion = *motion;
     in.frames = renderedFrames(ctx.fs, ctx.outDir);
     in.video = encodedVideo(ctx.fs, ctx.outDir, scene->name);
+    auto sound = readSoundSummary(ctx.fs, ctx.outDir);
+    if (!sound.isOk()) return sound.status();
+    in.sound = *sound;
+    if (ctx.fs.exists(ctx.outPath(scene->name + ".vtt"))) in.captionsFile = scene->name + ".vtt";
 
     std::string sheet;
     if (!in.frames.empty()) {

@@ -63,6 +63,44 @@ std::vector<int> armJoints(const Scene& scene) {
   return joints;
 }
 
+std::string waveformSvg(const std::vector<double>& peaks, double seconds, double t0, double t1,
+                        const std::vector<Caption>& captions) {
+  const double width = 760, height = 110, left = 56, right = 110, top = 8, bottom = 24;  // as jointPlotSvg
+  const double plotW = width - left - right, plotH = height - top - bottom, mid = top + plotH / 2;
+  if (t1 <= t0) t1 = t0 + 1;
+  auto x = [&](double t) { return left + (std::clamp(t, t0, t1) - t0) / (t1 - t0) * plotW; };
+  std::ostringstream s;
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"chart waveform\" viewBox=\"0 0 " << width << " " << height
+    << "\" width=\"" << width << "\" height=\"" << height << "\" role=\"img\" aria-label=\"soundtrack waveform\">\n";
+  s << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << plotW << "\" height=\"" << plotH
+    << "\" fill=\"#fffdf8\" stroke=\"#999\"/>\n";
+  for (auto& c : captions)
+    s << "<rect class=\"caption-span\" x=\"" << num(x(c.start)) << "\" y=\"" << top << "\" width=\""
+      << num(x(c.end) - x(c.start)) << "\" height=\"" << plotH << "\" fill=\"#f3e3b5\" opacity=\"0.7\"><title>"
+      << escapeXml(c.text) << "</title></rect>\n";
+  s << "<line x1=\"" << left << "\" x2=\"" << num(left + plotW) << "\" y1=\"" << num(mid) << "\" y2=\"" << num(mid)
+    << "\" stroke=\"#ccc\"/>\n";
+  // One closed outline: the peaks above the middle line, mirrored below it.
+  s << "<path class=\"wave\" fill=\"#4a6fa5\" stroke=\"none\" d=\"";
+  const size_t n = peaks.size();
+  for (size_t i = 0; i < n; ++i) {
+    double t = seconds * (static_cast<double>(i) + 0.5) / static_cast<double>(n);
+    s << (i ? "L" : "M") << num(x(t)) << "," << num(mid - std::min(1.0, peaks[i]) * plotH / 2) << " ";
+  }
+  for (size_t i = n; i-- > 0;) {
+    double t = seconds * (static_cast<double>(i) + 0.5) / static_cast<double>(n);
+    s << "L" << num(x(t)) << "," << num(mid + std::min(1.0, peaks[i]) * plotH / 2) << " ";
+  }
+  s << "Z\"/>\n";
+  double tick = (t1 - t0) > 20 ? 5 : 1;
+  for (double t = std::ceil(t0 / tick) * tick; t <= t1 + 1e-9; t += tick)
+    s << "<text x=\"" << num(x(t)) << "\" y=\"" << num(top + plotH + 16) << "\" text-anchor=\"middle\" font-size=\"11\">"
+      << num(t).substr(0, num(t).size() - 3) << "</text>\n";
+  s << "<text x=\"" << num(left + plotW + 8) << "\" y=\"" << num(mid + 4) << "\" font-size=\"11\">sound</text>\n";
+  s << "</svg>\n";
+  return s.str();
+}
+
 std::string jointPlotSvg(const Scene& scene, const ActorMotion& motion, int highlight) {
   const double width = 760, height = 300, left = 56, right = 110, top = 16, bottom = 40;
   const double plotW = width - left - right, plotH = height - top - bottom;

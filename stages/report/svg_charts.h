@@ -20,6 +20,12 @@ std::string jointPlotSvg(const Scene& scene, const ActorMotion& motion, int high
 // the first actor's key frames as numbered circles.
 std::string pelvisPathSvg(const Scene& scene, const ActorMotion* motion);
 
+// The soundtrack's waveform (`peaks` over `seconds`) on the same time axis as jointPlotSvg for a
+// motion from t0 to t1 (same width and margins, so it lines up under the arm plot), with the
+// captions as shaded spans.
+std::string waveformSvg(const std::vector<double>& peaks, double seconds, double t0, double t1,
+                        const std::vector<Caption>& captions);
+
 // Escapes text for HTML and SVG (&, <, >, ", ').
 std::string escapeXml(const std::string& text);
 

@@ -49,3 +49,11 @@ planner:
   step: 0.05
   iterations: 40000
   restarts: 4
+# Sound and captions, so that the determinism test covers the mix, the AAC track and the
+# subtitle track too.
+audio:
+  - {file: ../../scenes/sound/gong.flac, start: 0.0, gain: -3, fade_out: 1.0}
+  - {file: ../../scenes/sound/pluck.ogg, start: 1.5, gain: -2}
+captions:
+  - {t: 0.5, until: 3.0, text: "书生过桥"}
+  - {t: 4.0, until: 6.0, text: "second line"}

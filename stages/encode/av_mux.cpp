@@ -1,0 +1,155 @@
+#include "stages/encode/av_mux.h"
+
+#include <gst/app/gstappsrc.h>
+#include <gst/gst.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "stages/encode/video_writer.h"
+
+namespace sp {
+
+namespace {
+
+// GStreamer, started once per process.
+Status initGstreamer() {
+  static Status status = [] {
+    GError* error = nullptr;
+    if (gst_init_check(nullptr, nullptr, &error)) return Status::ok();
+    std::string message = error ? error->message : "unknown error";
+    if (error) g_error_free(error);
+    return Status::failed("GStreamer could not start: " + message);
+  }();
+  return status;
+}
+
+GstClockTime toClock(double seconds) { return static_cast<GstClockTime>(std::llround(seconds * GST_SECOND)); }
+
+// A pipeline owned for one mux.
+struct Pipeline {
+  GstElement* element = nullptr;
+  ~Pipeline() {
+    if (!element) return;
+    gst_element_set_state(element, GST_STATE_NULL);
+    gst_object_unref(element);
+  }
+};
+
+// Pushes one buffer of bytes with its time and duration.
+bool pushBuffer(GstElement* src, const void* data, size_t size, GstClockTime pts, GstClockTime duration) {
+  GstBuffer* buffer = gst_buffer_new_allocate(nullptr, size, nullptr);
+  if (size > 0) gst_buffer_fill(buffer, 0, data, size);
+  GST_BUFFER_PTS(buffer) = pts;
+  GST_BUFFER_DTS(buffer) = pts;
+  GST_BUFFER_DURATION(buffer) = duration;
+  return gst_app_src_push_buffer(GST_APP_SRC(src), buffer) == GST_FLOW_OK;  // takes the buffer
+}
+
+}  // namespace
+
+std::pair<long, long> aacSampleSpan(double seconds, long available) {
+  const long want = std::lround(seconds * 48000.0);
+  const long frames = std::max(1L, std::lround(static_cast<double>(want) / kAacFrameSamples));
+  const long from = std::min<long>(kAacFrameSamples, available);
+  const long to = std::min(available, from + (frames - 1) * kAacFrameSamples);
+  return {from, std::max(from, to)};
+}
+
+Status checkMuxElements() {
+  SP_RETURN_IF_ERROR(initGstreamer());
+  for (const char* name : {"avenc_aac", "qtdemux", "mp4mux", "appsrc", "audioconvert", "aacparse"}) {
+    GstElementFactory* factory = gst_element_factory_find(name);
+    if (!factory)
+      return Status::failed(std::string("GStreamer has no '") + name +
+                            "' element (Debian: gstreamer1.0-libav for avenc_aac, gstreamer1.0-plugins-good "
+                            "for qtdemux, mp4mux and aacparse, gstreamer1.0-plugins-base for the rest)");
+    gst_object_unref(factory);
+  }
+  return Status::ok();
+}
+
+StatusOr<MuxResult> muxFilm(const MuxInput& input, const std::string& outPath, const std::function<bool()>& stop) {
+  SP_RETURN_IF_ERROR(checkMuxElements());
+  if (input.audio && (input.audio->rate != 48000 || input.audio->channels != 2))
+    return Status::internal("muxFilm takes 48 kHz stereo sound");
+  std::string description = "filesrc location=" + gstreamerQuoted(input.videoPath) +
+                            " ! qtdemux name=demux demux.video_0 ! queue ! mux.video_0 "
+                            "mp4mux name=mux faststart=true ! filesink location=" + gstreamerQuoted(outPath);
+  if (input.audio)
+    description += " appsrc name=sound format=time max-bytes=0 caps=audio/x-raw,format=F32LE,layout=interleaved,"
+                   "rate=48000,channels=2,channel-mask=(bitmask)0x3 ! audioconvert ! avenc_aac bitrate=" +
+                   std::to_string(input.audioBitrate) + " ! aacparse ! queue ! mux.audio_0";
+  if (!input.captions.empty())
+    description += " appsrc name=captions format=time max-bytes=0 caps=text/x-raw,format=utf8 ! queue ! mux.subtitle_0";
+  GError* error = nullptr;
+  Pipeline pipeline{gst_parse_launch(description.c_str(), &error)};
+  if (error) {
+    std::string message = error->message;
+    g_error_free(error);
+    return Status::failed("cannot build the muxing pipeline: " + message);
+  }
+  MuxResult result;
+  if (input.audio) {
+    GstElement* sound = gst_bin_get_by_name(GST_BIN(pipeline.element), "sound");
+    auto [from, to] = aacSampleSpan(input.seconds, input.audio->frames());
+    const long block = 4096;
+    bool ok = true;
+    for (long f = from; f < to && ok; f += block) {
+      long n = std::min(block, to - f);
+      ok = pushBuffer(sound, &input.audio->samples[static_cast<size_t>(f * 2)], static_cast<size_t>(n) * 2 * sizeof(float),
+                      gst_util_uint64_scale(static_cast<guint64>(f - from), GST_SECOND, 48000),
+                      gst_util_uint64_scale(static_cast<guint64>(n), GST_SECOND, 48000));
+    }
+    gst_app_src_end_of_stream(GST_APP_SRC(sound));
+    gst_object_unref(sound);
+    if (!ok) return Status::failed("the sound could not be handed to the encoder");
+    result.audioCodec = "aac";
+    result.audioEncoder = "avenc_aac (GStreamer)";
+    result.audioSamplesEncoded = to - from;
+  }
+  if (!input.captions.empty()) {
+    GstElement* captions = gst_bin_get_by_name(GST_BIN(pipeline.element), "captions");
+    bool ok = true;
+    for (auto& c : input.captions) {
+      double end = std::min(c.end, input.seconds);
+      if (c.start >= end) continue;
+      ok = ok && pushBuffer(captions, c.text.data(), c.text.size(), toClock(c.start), toClock(end) - toClock(c.start));
+    }
+    gst_app_src_end_of_stream(GST_APP_SRC(captions));
+    gst_object_unref(captions);
+    if (!ok) return Status::failed("the captions could not be handed to the muxer");
+    result.subtitleCodec = "mov_text";
+  }
+  if (gst_element_set_state(pipeline.element, GST_STATE_PLAYING) == GST_STATE_CHANGE_FAILURE)
+    return Status::failed("the muxing pipeline would not start");
+  GstBus* bus = gst_element_get_bus(pipeline.element);
+  Status status = Status::ok();
+  for (;;) {
+    GstMessage* message = gst_bus_timed_pop_filtered(bus, 100 * GST_MSECOND,
+                                                     static_cast<GstMessageType>(GST_MESSAGE_EOS | GST_MESSAGE_ERROR));
+    if (!message) {
+      if (stop && stop()) {
+        status = Status::interrupted("encode: interrupted");
+        break;
+      }
+      continue;
+    }
+    if (GST_MESSAGE_TYPE(message) == GST_MESSAGE_ERROR) {
+      GError* err = nullptr;
+      gchar* debug = nullptr;
+      gst_message_parse_error(message, &err, &debug);
+      status = Status::failed(std::string("muxing failed: ") + (err ? err->message : "unknown error"));
+      if (err) g_error_free(err);
+      g_free(debug);
+    }
+    gst_message_unref(message);
+    break;
+  }
+  gst_object_unref(bus);
+  if (!status.isOk()) return status;
+  return result;
+}
+
+}  // namespace sp

@@ -1,0 +1,50 @@
+// Puts the soundtrack and the captions beside the encoded video in one MP4, with GStreamer:
+// the H.264 track is copied as it is (qtdemux -> mp4mux), the sound is encoded as AAC-LC by
+// avenc_aac (gstreamer1.0-libav), and the captions become a mov_text (tx3g) subtitle track.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "formats/audio_file.h"
+#include "pipeline/scene_model.h"
+#include "pipeline/status.h"
+
+namespace sp {
+
+// Samples per channel in one AAC frame; the encoder also puts one frame of priming first.
+inline constexpr int kAacFrameSamples = 1024;
+
+// What goes into the film.
+struct MuxInput {
+  std::string videoPath;               // an MP4 holding one H.264 video track
+  double seconds = 0;                  // the video's length
+  const DecodedAudio* audio = nullptr; // 48 kHz stereo at least `seconds` long, or null for no sound
+  std::vector<Caption> captions;       // cues for the subtitle track; empty for none
+  int audioBitrate = 160000;           // bits/s
+};
+
+// How the mux went.
+struct MuxResult {
+  std::string audioCodec;    // "aac" (LC) or empty
+  std::string audioEncoder;  // "avenc_aac (GStreamer)" or empty
+  std::string subtitleCodec; // "mov_text" or empty
+  long audioSamplesEncoded = 0;  // per channel, priming excluded
+};
+
+// The samples of `audio` handed to the encoder so that the AAC track lasts the video's length
+// to within half an AAC frame and plays in step with it: the encoder's priming frame stands in
+// for the mix's first 1024 samples, and the stream ends at a whole frame. Returned as [from, to).
+std::pair<long, long> aacSampleSpan(double seconds, long available);
+
+// Writes `outPath` (the video, the AAC track and the subtitle track). Fails with GStreamer's
+// message when an element is missing or the pipeline stops with an error; `stop()` returning
+// true ends it as interrupted.
+StatusOr<MuxResult> muxFilm(const MuxInput& input, const std::string& outPath,
+                            const std::function<bool()>& stop = nullptr);
+
+// Whether GStreamer can make every element muxFilm needs (avenc_aac, qtdemux, mp4mux, appsrc).
+Status checkMuxElements();
+
+}  // namespace sp

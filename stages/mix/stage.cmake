@@ -1,0 +1,18 @@
+# The mix stage (issue 16): the soundtrack, decoded by libsndfile (formats/audio_file.cpp),
+# resampled by libsamplerate, mixed and limited.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SP_SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
+target_sources(sp_stages PRIVATE
+  ${CMAKE_SOURCE_DIR}/stages/mix/limiter.cpp
+  ${CMAKE_SOURCE_DIR}/stages/mix/mixer.cpp
+  ${CMAKE_SOURCE_DIR}/stages/mix/mix_stage.cpp)
+target_link_libraries(sp_stages PUBLIC PkgConfig::SP_SAMPLERATE)
+
+include(GoogleTest)
+add_executable(mix_tests
+  ${CMAKE_SOURCE_DIR}/tests/mix/limiter_test.cpp
+  ${CMAKE_SOURCE_DIR}/tests/mix/mixer_test.cpp
+  ${CMAKE_SOURCE_DIR}/tests/mix/audio_file_test.cpp)
+target_link_libraries(mix_tests PRIVATE sp_stages GTest::gtest_main)
+target_compile_definitions(mix_tests PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(mix_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

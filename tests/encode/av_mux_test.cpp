@@ -1,0 +1,149 @@
+#include "stages/encode/av_mux.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "pipeline/file_system.h"
+#include "stages/encode/video_writer.h"
+#include "tests/encode/audio_compare.h"
+#include "tests/test_support.h"
+
+namespace sp {
+
+namespace {
+
+// 50 frames at 25 frames/s (2 s) of a moving disc, encoded once for every test.
+class AvMuxTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir = testing::makeTempDir();
+    std::vector<std::string> frames;
+    for (int i = 0; i < 50; ++i) {
+      cv::Mat frame(180, 320, CV_8UC3, cv::Scalar(40, 90, 160));
+      cv::circle(frame, {20 + i * 5, 90}, 25, cv::Scalar(20, 20, 20), -1);
+      frames.push_back(dir + "/" + std::to_string(1000 + i) + ".png");
+      cv::imwrite(frames.back(), frame);
+    }
+    EncodeSettings settings;
+    auto videos = encodeVideos(frames, {{dir + "/video.mp4", 0}}, settings);
+    ASSERT_TRUE(videos.isOk()) << videos.status().message();
+  }
+  static void TearDownTestSuite() {
+    RealFileSystem fs;
+    (void)fs.removeTree(dir);
+  }
+
+  // 2 s of 48 kHz stereo: chords with a beat and some deterministic noise, so that a wrong
+  // alignment does not correlate.
+  static DecodedAudio music() {
+    DecodedAudio a;
+    a.rate = 48000;
+    a.channels = 2;
+    uint32_t state = 12345;
+    for (int f = 0; f < 96000; ++f) {
+      double t = f / 48000.0;
+      state = state * 1664525u + 1013904223u;
+      double noise = (state >> 8) / 16777216.0 - 0.5;
+      double beat = std::exp(-std::fmod(t, 0.25) * 20);
+      double l = 0.3 * std::sin(6.2832 * 330 * t) + 0.2 * std::sin(6.2832 * 495 * t) + 0.2 * beat * noise;
+      double r = 0.3 * std::sin(6.2832 * 220 * t) + 0.2 * std::sin(6.2832 * 660 * t) + 0.2 * beat * noise;
+      a.samples.push_back(static_cast<float>(l));
+      a.samples.push_back(static_cast<float>(r));
+    }
+    return a;
+  }
+
+  static std::string dir;
+};
+std::string AvMuxTest::dir;
+
+}  // namespace
+
+TEST(AacSampleSpan, SkipsThePrimingFrameAndEndsOnAWholeFrame) {
+  auto [from, to] = aacSampleSpan(2.0, 96000);
+  EXPECT_EQ(from, 1024);
+  EXPECT_EQ((to - from) % 1024, 0);
+  // Encoded with its priming frame, the track holds round(96000 / 1024) = 94 frames.
+  EXPECT_EQ((to - from) / 1024 + 1, 94);
+  auto [a, b] = aacSampleSpan(2.0, 500);  // less sound than asked: what there is
+  EXPECT_EQ(a, 500);
+  EXPECT_EQ(b, 500);
+}
+
+TEST_F(AvMuxTest, MuxesAacLc48kStereoOfTheVideosLengthThatPlaysTheMix) {
+  DecodedAudio sound = music();
+  MuxInput input;
+  input.videoPath = dir + "/video.mp4";
+  input.seconds = 2.0;
+  input.audio = &sound;
+  auto result = muxFilm(input, dir + "/film.mp4");
+  ASSERT_TRUE(result.isOk()) << result.status().message();
+  EXPECT_EQ(result->audioCodec, "aac");
+  std::string audio = testing::probeStream(dir + "/film.mp4", "audio");
+  std::string video = testing::probeStream(dir + "/film.mp4", "video");
+  EXPECT_EQ(testing::probeValue(audio, "codec_name"), "aac") << audio;
+  EXPECT_EQ(testing::probeValue(audio, "profile"), "LC") << audio;
+  EXPECT_EQ(testing::probeValue(audio, "sample_rate"), "48000") << audio;
+  EXPECT_EQ(testing::probeValue(audio, "channels"), "2") << audio;
+  EXPECT_EQ(testing::probeValue(video, "codec_name"), "h264") << video;
+  double audioSeconds = std::stod(testing::probeValue(audio, "duration"));
+  double videoSeconds = std::stod(testing::probeValue(video, "duration"));
+  EXPECT_NEAR(audioSeconds, videoSeconds, 1.0 / 25) << audio << " / " << video;
+  EXPECT_EQ(countFrames(dir + "/film.mp4"), 50);
+
+  std::vector<float> decoded = testing::decodeWithFfmpeg(dir + "/film.mp4");
+  ASSERT_FALSE(decoded.empty());
+  int lag = 0;
+  double r = testing::alignedCorrelation(sound.samples, decoded, 2048, &lag);
+  std::printf("decoded %zu frames; correlation with the mix %.5f at a lag of %d samples\n", decoded.size() / 2, r, lag);
+  EXPECT_GE(r, 0.99);
+  EXPECT_LE(std::abs(lag), 48) << "the sound plays in step with the picture (within 1 ms)";
+}
+
+TEST_F(AvMuxTest, AddsTheCaptionsAsAMovTextTrack) {
+  MuxInput input;
+  input.videoPath = dir + "/video.mp4";
+  input.seconds = 2.0;
+  input.captions = {{0.2, 0.9, "书生过桥"}, {1.2, 1.8, "second & last"}};
+  auto result = muxFilm(input, dir + "/captioned.mp4");
+  ASSERT_TRUE(result.isOk()) << result.status().message();
+  EXPECT_EQ(result->subtitleCodec, "mov_text");
+  std::string subtitle = testing::probeStream(dir + "/captioned.mp4", "subtitle");
+  EXPECT_EQ(testing::probeValue(subtitle, "codec_name"), "mov_text") << subtitle;
+  EXPECT_EQ(testing::probeStream(dir + "/captioned.mp4", "audio"), "");
+  // FFmpeg reads the cues back with their times.
+  std::string cues = testing::commandOutput("ffmpeg -v error -i '" + dir + "/captioned.mp4' -map 0:s:0 -f webvtt - 2>&1");
+  EXPECT_NE(cues.find("00:00.200 --> 00:00.900\n书生过桥"), std::string::npos) << cues;
+  EXPECT_NE(cues.find("00:01.200 --> 00:01.800\nsecond & last"), std::string::npos) << cues;
+}
+
+TEST_F(AvMuxTest, TheSameInputsGiveTheSameBytes) {
+  DecodedAudio sound = music();
+  MuxInput input;
+  input.videoPath = dir + "/video.mp4";
+  input.seconds = 2.0;
+  input.audio = &sound;
+  input.captions = {{0.5, 1.5, "一"}};
+  for (const char* name : {"/one.mp4", "/two.mp4"}) {
+    ASSERT_TRUE(muxFilm(input, dir + name).isOk());
+    ASSERT_TRUE(clearMp4TimesInFile(dir + name).isOk());
+  }
+  std::string one = testing::readAll(dir + "/one.mp4"), two = testing::readAll(dir + "/two.mp4");
+  EXPECT_GT(one.size(), 1000u);
+  EXPECT_TRUE(one == two);
+}
+
+TEST_F(AvMuxTest, FailsWhenTheVideoIsNotAnMp4) {
+  RealFileSystem fs;
+  ASSERT_TRUE(fs.writeFileAtomic(dir + "/not.mp4", "not a video").isOk());
+  MuxInput input;
+  input.videoPath = dir + "/not.mp4";
+  input.seconds = 2.0;
+  input.captions = {{0.5, 1.5, "x"}};
+  auto result = muxFilm(input, dir + "/bad.mp4");
+  EXPECT_FALSE(result.isOk());
+}
+
+}  // namespace sp

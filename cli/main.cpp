@@ -158,7 +158,7 @@ Status cleanOne(const std::string& scene, const std::string& out) {
 
 int main(int argc, char** argv) {
   CLI::App app{"shadowplay: turns a shadow-play scene (puppets, layered scenery, a few key frames) into a film.\n"
-               "Stages: parse -> primary -> secondary -> legs -> render -> encode -> report; each caches its\n"
+               "Stages: parse -> primary -> secondary -> legs -> render -> mix -> encode -> report; each caches its\n"
                "output under <out>/<scene>/ and reruns only when its inputs changed.",
                "shadowplay"};
   app.set_version_flag("--version", std::string("shadowplay ") + SHADOWPLAY_VERSION);
@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
   build->add_option("-j,--jobs", options.jobs, "Parallel jobs for stages that parallelise")
       ->check(CLI::Range(1, 256))->capture_default_str();
   build->add_flag("--explain", explain, "Print one line per stage that ran, saying why");
-  build->add_option("--until", until, "Stop after this stage (parse, primary, secondary, legs, render, encode, report)");
+  build->add_option("--until", until, "Stop after this stage (parse, primary, secondary, legs, render, mix, encode, report)");
   build->add_option("--planner", options.planner, "Primary planner: biased (the paper's) or plain (OMPL RRTConnect)")
       ->check(CLI::IsMember({"biased", "plain"}))->capture_default_str();
   build->add_option("--gl", options.gl, "GL backend for rendering")

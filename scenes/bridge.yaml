@@ -76,7 +76,7 @@ audio:
   - {file: sound/woodblock.wav, start: 1.2, gain: -6}
   - {file: sound/woodblock.wav, start: 1.6, gain: -8}
   - {file: sound/woodblock.wav, start: 2.0, gain: -6}
-  - {file: sound/pluck.ogg, start: 2.4, gain: -1, fade_in: 0.05, fade_out: 0.8}
+  - {file: sound/pluck.mp3, start: 2.4, gain: -1, fade_in: 0.05, fade_out: 0.8}
   - {file: sound/gong.flac, start: 8.6, gain: -5}
 captions:
   - {t: 1.0, until: 4.0, text: "书生过桥"}

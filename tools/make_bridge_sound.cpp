@@ -6,7 +6,8 @@
 // Writes three clips in three of the formats a scene may use:
 //   gong.flac      a large gong (luo): inharmonic partials falling slightly in pitch, 4 s, mono 44.1 kHz
 //   woodblock.wav  one stroke of a woodblock (bangzi): two short resonances and a click, 0.3 s, mono 44.1 kHz
-//   pluck.ogg      a plucked line (pipa-like, Karplus-Strong) on the pentatonic scale, 7 s, stereo 32 kHz
+//   pluck.mp3      a plucked line (pipa-like, Karplus-Strong) on the pentatonic scale, 7 s, stereo 32 kHz
+// (Not Ogg: libsndfile gives each Ogg stream a random serial number, so the bytes would differ.)
 #include <sndfile.h>
 
 #include <cmath>
@@ -125,6 +126,6 @@ int main(int argc, char** argv) {
   const std::string dir = argv[1];
   bool ok = write(dir + "/gong.flac", gong(44100), 44100, 1, SF_FORMAT_FLAC | SF_FORMAT_PCM_16);
   ok = write(dir + "/woodblock.wav", woodblock(44100), 44100, 1, SF_FORMAT_WAV | SF_FORMAT_PCM_16) && ok;
-  ok = write(dir + "/pluck.ogg", pluckedLine(32000), 32000, 2, SF_FORMAT_OGG | SF_FORMAT_VORBIS) && ok;
+  ok = write(dir + "/pluck.mp3", pluckedLine(32000), 32000, 2, SF_FORMAT_MPEG | SF_FORMAT_MPEG_LAYER_III) && ok;
   return ok ? 0 : 1;
 }

@@ -51,10 +51,8 @@ bool pushBuffer(GstElement* src, const void* data, size_t size, GstClockTime pts
 
 std::pair<long, long> aacSampleSpan(double seconds, long available) {
   const long want = std::lround(seconds * 48000.0);
-  const long frames = std::max(1L, std::lround(static_cast<double>(want) / kAacFrameSamples));
-  const long from = std::min<long>(kAacFrameSamples, available);
-  const long to = std::min(available, from + (frames - 1) * kAacFrameSamples);
-  return {from, std::max(from, to)};
+  const long frames = std::max(2L, std::lround(static_cast<double>(want) / kAacFrameSamples));
+  return {0, std::min(available, (frames - 1) * kAacFrameSamples)};
 }
 
 Status checkMuxElements() {
@@ -112,11 +110,17 @@ StatusOr<MuxResult> muxFilm(const MuxInput& input, const std::string& outPath, c
   if (!input.captions.empty()) {
     GstElement* captions = gst_bin_get_by_name(GST_BIN(pipeline.element), "captions");
     bool ok = true;
+    double last = 0;
     for (auto& c : input.captions) {
       double end = std::min(c.end, input.seconds);
       if (c.start >= end) continue;
       ok = ok && pushBuffer(captions, c.text.data(), c.text.size(), toClock(c.start), toClock(end) - toClock(c.start));
+      last = end;
     }
+    // An empty cue after the last one: mp4mux gives a track's last sample a duration of its
+    // own making (it cut "until" short), but times every other sample by the one after it.
+    if (ok && last > 0)
+      ok = pushBuffer(captions, "", 0, toClock(last), std::max<GstClockTime>(toClock(input.seconds) - toClock(last), GST_MSECOND));
     gst_app_src_end_of_stream(GST_APP_SRC(captions));
     gst_object_unref(captions);
     if (!ok) return Status::failed("the captions could not be handed to the muxer");

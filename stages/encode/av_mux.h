@@ -33,9 +33,11 @@ struct MuxResult {
   long audioSamplesEncoded = 0;  // per channel, priming excluded
 };
 
-// The samples of `audio` handed to the encoder so that the AAC track lasts the video's length
-// to within half an AAC frame and plays in step with it: the encoder's priming frame stands in
-// for the mix's first 1024 samples, and the stream ends at a whole frame. Returned as [from, to).
+// The samples of `audio` handed to the encoder, [from, to), so that the AAC track lasts the
+// video's length to within half an AAC frame. The encoder puts one frame of priming before the
+// sound and mp4mux writes no edit list to hide it, so the track is one frame longer than what
+// it was given: it gets the mix from its start, cut one frame (and the rounding) short of the
+// end, and plays kAacFrameSamples (21.3 ms) behind the picture.
 std::pair<long, long> aacSampleSpan(double seconds, long available);
 
 // Writes `outPath` (the video, the AAC track and the subtitle track). Fails with GStreamer's

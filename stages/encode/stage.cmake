@@ -18,6 +18,7 @@ add_executable(encode_tests ${CMAKE_SOURCE_DIR}/tests/encode/video_writer_test.c
   ${CMAKE_SOURCE_DIR}/tests/encode/av_mux_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/encode/caption_burn_test.cpp)
 target_link_libraries(encode_tests PRIVATE sp_stages GTest::gtest_main)
+target_compile_definitions(encode_tests PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(encode_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # Checks a built film's sound and captions with ffprobe and FFmpeg (run by tests/golden/build_scenes.sh).

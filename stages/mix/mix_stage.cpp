@@ -84,7 +84,7 @@ class MixStage : public Stage {
     if (scene->audio.empty()) {
       report["file"] = nullptr;
       report["clips"] = json::array();
-      ctx.fs.removeFile(ctx.outPath(kMixWav));
+      SP_RETURN_IF_ERROR(ctx.fs.removeFile(ctx.outPath(kMixWav)));
       ctx.notes.push_back("no audio clips: the film is silent");
       return ctx.fs.writeFileAtomic(ctx.outPath(kMixJson), report.dump(1) + "\n");
     }

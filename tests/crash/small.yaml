@@ -53,7 +53,7 @@ planner:
 # subtitle track too.
 audio:
   - {file: ../../scenes/sound/gong.flac, start: 0.0, gain: -3, fade_out: 1.0}
-  - {file: ../../scenes/sound/pluck.ogg, start: 1.5, gain: -2}
+  - {file: ../../scenes/sound/pluck.mp3, start: 1.5, gain: -2}
 captions:
   - {t: 0.5, until: 3.0, text: "书生过桥"}
   - {t: 4.0, until: 6.0, text: "second line"}

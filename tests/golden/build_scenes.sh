@@ -22,6 +22,12 @@ for scene in "${scenes[@]}"; do
   [[ "$log" == *"$stem: nothing to do;"* ]] && ! [[ "$log" == *" ran: "* ]] && check ok ||
     check no "$scene: second build did work: $log"
 
+  # The sound and the captions, checked from outside with ffprobe and FFmpeg (tests/encode/sound_check.cpp).
+  if grep -q '^audio:' "$scene"; then
+    report=$("$(dirname "$bin")/sound_check" "$out/$stem" 2>&1) && check ok || check no "$scene: sound_check: $report"
+    printf '%s\n' "$report" | grep -E 'correlation|difference|peak' | sed "s|^|$stem: |"
+  fi
+
   st=$("$bin" status "$scene" --out "$out" 2>&1)
   ! grep -q 'stale' <<<"$st" && check ok || check no "$scene: status after a build: $st"
 
@@ -30,7 +36,8 @@ for scene in "${scenes[@]}"; do
   mkdir -p "$out/edited"
   { echo "# a comment the puppeteer added"
     sed 's|\.\./puppets|'"$PWD"'/puppets|; s|textures/wood.png|'"$PWD"'/scenes/textures/wood.png|;
-         s|resolution: \[1280, 720\]|resolution: [320, 180]|' "$scene"; } > "$out/edited/$stem.yaml"
+         s|resolution: \[1280, 720\]|resolution: [320, 180]|; s|file: sound/|file: '"$PWD"'/scenes/sound/|' "$scene"; } \
+    > "$out/edited/$stem.yaml"
   "$bin" build "$out/edited/$stem.yaml" --out "$out/e" >/dev/null 2>&1
   echo "# and another" >> "$out/edited/$stem.yaml"
   log=$("$bin" build "$out/edited/$stem.yaml" --out "$out/e" --explain 2>&1)
@@ -47,6 +54,24 @@ for scene in "${scenes[@]}"; do
   [ "$ran" = "parse encode report " ] && check ok || check no "$scene: a quality edit should rerun parse, encode and report only: $log"
   [ "$(cksum < "$out/e/$stem/$stem.mp4")" != "$before" ] && check ok || check no "$scene: the video did not change with its quality"
   grep -q '"crf": 34' "$out/e/$stem/encode.json" && check ok || check no "$scene: encode.json: $(cat "$out/e/$stem/encode.json")"
+
+  # A clip's gain edit re-mixes and re-muxes, and renders nothing; so does a caption's text.
+  if grep -q '^audio:' "$scene"; then
+    before=$(cksum < "$out/e/$stem/mix.wav")
+    sed -i '0,/gain: -\([0-9]*\)/s//gain: -1\1/' "$out/edited/$stem.yaml"
+    log=$("$bin" build "$out/edited/$stem.yaml" --out "$out/e" --explain 2>&1)
+    ran=$(grep ' ran: ' <<<"$log" | sed 's/^[^:]*: \([a-z]*\) ran:.*/\1/' | tr '\n' ' ')
+    [ "$ran" = "parse mix encode report " ] && check ok || check no "$scene: a gain edit should rerun parse, mix, encode and report only: $log"
+    [ "$(cksum < "$out/e/$stem/mix.wav")" != "$before" ] && check ok || check no "$scene: mix.wav did not change with the gain"
+    grep -q '"audio_codec": "aac"' "$out/e/$stem/encode.json" && check ok || check no "$scene: encode.json: $(cat "$out/e/$stem/encode.json")"
+  fi
+  if grep -q '^captions:' "$scene"; then
+    sed -i '0,/text: "/s//text: "新/' "$out/edited/$stem.yaml"
+    log=$("$bin" build "$out/edited/$stem.yaml" --out "$out/e" --explain 2>&1)
+    ran=$(grep ' ran: ' <<<"$log" | sed 's/^[^:]*: \([a-z]*\) ran:.*/\1/' | tr '\n' ' ')
+    [ "$ran" = "parse encode report " ] && check ok || check no "$scene: a caption edit should rerun parse, encode and report only: $log"
+    grep -q '新' "$out/e/$stem/$stem.vtt" && check ok || check no "$scene: the .vtt lacks the edited caption"
+  fi
 done
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -69,7 +69,8 @@ TEST(Mixer, FadesInAndOutLinearly) {
   EXPECT_EQ(at(0), 0.0f);
   EXPECT_NEAR(at(12000), 0.25f, 1e-4);  // half way through the fade-in
   EXPECT_NEAR(at(30000), 0.5f, 1e-6);
-  EXPECT_NEAR(at(48000 - 6000), 0.125f, 1e-3);  // half way through the fade-out
+  EXPECT_NEAR(at(48000 - 6000), 0.25f, 1e-3);  // half way through the 12000-sample fade-out
+  EXPECT_NEAR(at(48000 - 3000), 0.125f, 1e-3);  // three quarters through it
   EXPECT_NEAR(at(47999), 0.0f, 1e-6);
 }
 

@@ -234,3 +234,32 @@ TEST_F(ParseTest, ChoiceSuggests) {
 }
 
 }  // namespace sp
+
+namespace sp {
+
+// The bridge's soundtrack and captions: every clip decoded and hashed, the captions in order,
+// and both kept through scene.json.
+TEST(ShippedScenes, BridgeHasItsSoundtrackAndCaptions) {
+  RealFileSystem fs;
+  ParseDeps deps;
+  auto scene = parseSceneFile(fs, "scenes/bridge.yaml", deps);
+  ASSERT_TRUE(scene.isOk()) << scene.status().message();
+  ASSERT_EQ(scene->audio.size(), 6u);
+  EXPECT_EQ(scene->audio[0].file, "scenes/sound/gong.flac");
+  EXPECT_EQ(scene->audio[0].fileHash.size(), 64u);
+  EXPECT_EQ(scene->audio[4].fadeIn, 0.05);
+  EXPECT_EQ(scene->audio[4].gain, -1);
+  ASSERT_EQ(scene->captions.size(), 2u);
+  EXPECT_EQ(scene->captions[0].text, "书生过桥");
+  EXPECT_EQ(scene->video.captions, "track");
+  bool discovered = false;
+  for (auto& f : deps.files) discovered = discovered || f == "scenes/sound/pluck.mp3";
+  EXPECT_TRUE(discovered) << "a clip edit must rerun parse";
+  auto again = sceneFromJson(sceneToJson(*scene));
+  ASSERT_TRUE(again.isOk());
+  EXPECT_EQ(sceneToJson(*again), sceneToJson(*scene));
+  EXPECT_EQ(again->audio[5].start, 8.6);
+  EXPECT_EQ(again->captions[1].end, 8.5);
+}
+
+}  // namespace sp

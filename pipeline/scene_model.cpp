@@ -232,10 +232,23 @@ StatusOr<Scene> sceneFromJson(const std::string& text) {
     s.video.quality = j.at("video").at("quality");
     s.video.format = j.at("video").at("format");
     s.video.captions = j.at("video").value("captions", std::string("track"));
-    for (auto& c : j.value("audio", json::array()))
-      s.audio.push_back({c.at("file"), c.at("file_sha256"), c.at("start"), c.at("gain"), c.at("fade_in"),
-                         c.at("fade_out")});
-    for (auto& c : j.value("captions", json::array())) s.captions.push_back({c.at("t"), c.at("until"), c.at("text")});
+    for (auto& c : j.value("audio", json::array())) {
+      AudioClip clip;
+      clip.file = c.at("file").get<std::string>();
+      clip.fileHash = c.at("file_sha256").get<std::string>();
+      clip.start = c.at("start").get<double>();
+      clip.gain = c.at("gain").get<double>();
+      clip.fadeIn = c.at("fade_in").get<double>();
+      clip.fadeOut = c.at("fade_out").get<double>();
+      s.audio.push_back(clip);
+    }
+    for (auto& c : j.value("captions", json::array())) {
+      Caption caption;
+      caption.start = c.at("t").get<double>();
+      caption.end = c.at("until").get<double>();
+      caption.text = c.at("text").get<std::string>();
+      s.captions.push_back(caption);
+    }
     return s;
   } catch (const json::exception& e) {
     return Status::ioError(std::string("scene.json is damaged: ") + e.what());

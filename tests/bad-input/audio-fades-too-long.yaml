@@ -1,5 +1,5 @@
 # expect-exit: 1
-# expect: TODO
+# expect: tests/bad-input/audio-fades-too-long.yaml:56:53: error: the fades (0.5 s in + 0.5 s out) are longer than 'sound/click.wav' (0.00208333 s)
 # Figure 9(c) of the paper: uneven ground, rocks and a step. The legs swing as pendulums
 # and must comply: knees bend on the step and over the rocks, feet never sink in.
 # Units: metres, degrees, seconds. See docs/scene-format.md.

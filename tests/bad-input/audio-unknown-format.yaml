@@ -1,5 +1,5 @@
 # expect-exit: 1
-# expect: TODO
+# expect: tests/bad-input/audio-unknown-format.yaml:56:12: error: audio file 'sound/song.m4a' is of an unknown format (shadowplay reads .wav, .flac, .ogg, .opus and .mp3)
 # Figure 9(c) of the paper: uneven ground, rocks and a step. The legs swing as pendulums
 # and must comply: knees bend on the step and over the rocks, feet never sink in.
 # Units: metres, degrees, seconds. See docs/scene-format.md.

@@ -1,5 +1,5 @@
 # expect-exit: 1
-# expect: TODO
+# expect: tests/bad-input/captions-bad-mode.yaml:56:13: error: video.captions must be one of track, burn, none; got 'subtitles'
 # Figure 9(c) of the paper: uneven ground, rocks and a step. The legs swing as pendulums
 # and must comply: knees bend on the step and over the rocks, feet never sink in.
 # Units: metres, degrees, seconds. See docs/scene-format.md.

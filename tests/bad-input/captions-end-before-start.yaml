@@ -1,5 +1,5 @@
 # expect-exit: 1
-# expect: TODO
+# expect: tests/bad-input/captions-end-before-start.yaml:56:21: error: caption 1 (t = 2 s) must end after it starts (until = 1.5 s)
 # Figure 9(c) of the paper: uneven ground, rocks and a step. The legs swing as pendulums
 # and must comply: knees bend on the step and over the rocks, feet never sink in.
 # Units: metres, degrees, seconds. See docs/scene-format.md.

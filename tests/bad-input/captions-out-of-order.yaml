@@ -1,5 +1,5 @@
 # expect-exit: 1
-# expect: TODO
+# expect: tests/bad-input/captions-out-of-order.yaml:57:9: error: caption 2 (t = 1 s) must come after the caption before it (t = 3 s)
 # Figure 9(c) of the paper: uneven ground, rocks and a step. The legs swing as pendulums
 # and must comply: knees bend on the step and over the rocks, feet never sink in.
 # Units: metres, degrees, seconds. See docs/scene-format.md.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "stages/encode/video_writer.h"
 
@@ -55,9 +56,11 @@ std::pair<long, long> aacSampleSpan(double seconds, long available) {
   return {0, std::min(available, (frames - 1) * kAacFrameSamples)};
 }
 
-Status checkMuxElements() {
+Status checkMuxElements(bool withSound) {
   SP_RETURN_IF_ERROR(initGstreamer());
-  for (const char* name : {"avenc_aac", "qtdemux", "mp4mux", "appsrc", "audioconvert", "aacparse"}) {
+  std::vector<const char*> names{"qtdemux", "mp4mux", "appsrc"};
+  if (withSound) names.insert(names.end(), {"avenc_aac", "audioconvert", "aacparse"});
+  for (const char* name : names) {
     GstElementFactory* factory = gst_element_factory_find(name);
     if (!factory)
       return Status::failed(std::string("GStreamer has no '") + name +
@@ -69,7 +72,7 @@ Status checkMuxElements() {
 }
 
 StatusOr<MuxResult> muxFilm(const MuxInput& input, const std::string& outPath, const std::function<bool()>& stop) {
-  SP_RETURN_IF_ERROR(checkMuxElements());
+  SP_RETURN_IF_ERROR(checkMuxElements(input.audio != nullptr));
   if (input.audio && (input.audio->rate != 48000 || input.audio->channels != 2))
     return Status::internal("muxFilm takes 48 kHz stereo sound");
   std::string description = "filesrc location=" + gstreamerQuoted(input.videoPath) +

@@ -46,7 +46,8 @@ std::pair<long, long> aacSampleSpan(double seconds, long available);
 StatusOr<MuxResult> muxFilm(const MuxInput& input, const std::string& outPath,
                             const std::function<bool()>& stop = nullptr);
 
-// Whether GStreamer can make every element muxFilm needs (avenc_aac, qtdemux, mp4mux, appsrc).
-Status checkMuxElements();
+// Whether GStreamer can make every element muxFilm needs: qtdemux, mp4mux and appsrc, and with
+// sound avenc_aac, audioconvert and aacparse. The message names the Debian package to install.
+Status checkMuxElements(bool withSound);
 
 }  // namespace sp

@@ -86,7 +86,7 @@ class EncodeStage : public Stage {
         auto decoded = decodeAudio(*bytes);
         if (!decoded.isOk()) return Status::failed("encode: " + std::string(kMixWav) + ": " + decoded.status().message());
         sound = std::move(*decoded);
-        SP_RETURN_IF_ERROR(checkMuxElements());
+        SP_RETURN_IF_ERROR(checkMuxElements(true));
       }
       MuxInput mux;
       mux.seconds = seconds;

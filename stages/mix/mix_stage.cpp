@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/hash.h"
@@ -118,9 +119,10 @@ class MixStage : public Stage {
     report["faded_at_end"] = mix->fadedAtEnd;
     report["waveform"] = waveform(mix->audio);
     SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kMixWav), *wav));
-    ctx.notes.push_back("mixed " + std::to_string(clips.size()) + " clips into " + std::to_string(length->seconds()) +
-                        " s, peak " + std::to_string(decibels(mix->peak)).substr(0, 5) + " dBFS" +
-                        (mix->limiter.limitedFrames ? " (limited)" : ""));
+    char note[160];
+    std::snprintf(note, sizeof note, "mixed %zu clips into %.2f s, peak %.1f dBFS%s", clips.size(), length->seconds(),
+                  decibels(mix->peak), mix->limiter.limitedFrames ? " (limited)" : "");
+    ctx.notes.push_back(note);
     return ctx.fs.writeFileAtomic(ctx.outPath(kMixJson), report.dump(1) + "\n");
   }
 };

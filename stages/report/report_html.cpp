@@ -92,7 +92,7 @@ static void captionsSection(std::ostringstream& h, const ReportInputs& in) {
   if (in.captionsFile) h << "; also in <a href=\"" << escapeXml(*in.captionsFile) << "\">" << escapeXml(*in.captionsFile) << "</a>";
   h << ".</p>\n<table id=\"captions\"><thead><tr><th>from (s)</th><th>until (s)</th><th>text</th></tr></thead><tbody>\n";
   for (auto& c : scene.captions)
-    h << "<tr><td>" << fixed(c.start, 2) << "</td><td>" << fixed(c.end, 2) << "</td><td lang=\"zh\">" << escapeXml(c.text)
+    h << "<tr><td>" << fixed(c.start, 2) << "</td><td>" << fixed(c.end, 2) << "</td><td lang=\"zh\" style=\"text-align:left\">" << escapeXml(c.text)
       << "</td></tr>\n";
   h << "</tbody></table></section>\n";
 }

@@ -30,6 +30,8 @@ class RenderStageTest : public ::testing::Test {
     replace("textures/wood.png", src + "/scenes/textures/wood.png");
     replace("resolution: [1280, 720]", "resolution: [192, 108]");
     replace("{t: 10, x: 2.85, y: 0.6}", "{t: 0.4, x: 0.45, y: 0.6}");
+    for (size_t at = 0; (at = base_.find("file: sound/", at)) != std::string::npos; at += 6)
+      base_.replace(at, 6, "file: " + src + "/scenes/");  // the soundtrack's clips
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 

@@ -31,6 +31,8 @@ find_package(PNG REQUIRED)
 find_package(Boost REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 
 add_compile_options(-Wall -Wextra)
 
@@ -65,8 +67,13 @@ include(GoogleTest)
 add_library(sp_stages STATIC stages/registry.cpp)
 include(stages/parse/stage.cmake)
 target_link_libraries(sp_stages PUBLIC sp_stage_parse)
-set(SHADOWPLAY_STAGES "primary;secondary;legs;render;encode;report" CACHE STRING
+set(SHADOWPLAY_STAGES "primary;secondary;legs;render;mix;encode;report" CACHE STRING
     "Stage folders after parse whose stage.cmake is included (all by default)")
+# Build folders configured before the mix stage existed hold the old list in their cache.
+if("encode" IN_LIST SHADOWPLAY_STAGES AND NOT "mix" IN_LIST SHADOWPLAY_STAGES)
+  list(FIND SHADOWPLAY_STAGES encode SP_ENCODE_AT)
+  list(INSERT SHADOWPLAY_STAGES ${SP_ENCODE_AT} mix)
+endif()
 foreach(stage ${SHADOWPLAY_STAGES})
   include(${CMAKE_SOURCE_DIR}/stages/${stage}/stage.cmake)
   target_link_libraries(sp_stages PUBLIC sp_stage_${stage})
@@ -91,6 +98,10 @@ if(TARGET sp_stage_report)
   add_executable(noop_bench tests/bench/noop_bench.cpp)
   target_link_libraries(noop_bench PRIVATE sp_stages)
 endif()
+
+# Synthesiser of the bridge scene's soundtrack clips (tools/, scenes/sound/).
+add_executable(make_bridge_sound tools/make_bridge_sound.cpp)
+target_link_libraries(make_bridge_sound PRIVATE PkgConfig::SNDFILE)
 
 add_subdirectory(tests)
 

@@ -2,12 +2,23 @@
 
 #include <nlohmann/json.hpp>
 
+#include "formats/mix_file.h"
 #include "formats/motion_file.h"
 #include "formats/phase_file.h"
 #include "formats/trajectory_file.h"
 #include "pipeline/hash.h"
 
 namespace sp {
+
+StatusOr<std::optional<SoundSummary>> readSoundSummary(FileSystem& fs, const std::string& outDir) {
+  const std::string path = joinPath(outDir, kMixJson);
+  if (!fs.exists(path)) return std::optional<SoundSummary>();
+  auto text = fs.readFile(path);
+  if (!text.isOk()) return text.status();
+  auto sound = mixSummaryFromJson(*text);
+  if (!sound.isOk()) return Status::failed("report: " + sound.status().message());
+  return *sound;
+}
 
 StatusOr<std::vector<PhaseStats>> readPhaseStats(FileSystem& fs, const std::string& outDir) {
   std::vector<PhaseStats> phases;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/mix_file.h"
 #include "pipeline/scene_model.h"
 #include "pipeline/stage_engine.h"
 
@@ -45,6 +46,10 @@ struct ActorMotion {
   std::vector<TimedPose> frames;
 };
 
+// The soundtrack as the mix stage described it (mix.json).
+// The soundtrack as mix.json describes it.
+using SoundSummary = MixSummary;
+
 struct ReportInputs {
   Scene scene;
   std::vector<StageRecord> stages;     // in pipeline order, the report itself left out
@@ -52,12 +57,16 @@ struct ReportInputs {
   std::optional<ActorMotion> motion;
   std::vector<std::string> frames;     // frame files, relative to the out folder, in order
   std::optional<std::string> video;    // <scene>.mp4 when encode wrote it
+  std::optional<SoundSummary> sound;   // when the mix stage mixed clips
+  std::optional<std::string> captionsFile;  // <scene>.vtt when encode wrote it
 };
 
 // Reads the phase files that primary/plan.json lists.
 StatusOr<std::vector<PhaseStats>> readPhaseStats(FileSystem& fs, const std::string& outDir);
 // Reads motion.json, else trajectory.json; nullopt when neither exists.
 StatusOr<std::optional<ActorMotion>> readActorMotion(FileSystem& fs, const std::string& outDir);
+// Reads mix.json; nullopt when it does not exist or the film is silent.
+StatusOr<std::optional<SoundSummary>> readSoundSummary(FileSystem& fs, const std::string& outDir);
 // The stamps of the given stages; `previous` maps stage -> stamp hash as the last report saw it.
 std::vector<StageRecord> readStageRecords(FileSystem& fs, const std::string& outDir,
                                           const std::vector<std::string>& stages,

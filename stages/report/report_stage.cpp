@@ -46,7 +46,7 @@ class ReportStage : public Stage {
  public:
   explicit ReportStage(std::vector<std::string> upstream) : upstream_(std::move(upstream)) {}
   std::string name() const override { return "report"; }
-  std::string codeVersion() const override { return "report-1"; }
+  std::string codeVersion() const override { return "report-2"; }
   // Only parse is required; the others are read when their records exist.
   std::vector<std::string> dependsOn() const override { return {"parse"}; }
 
@@ -85,6 +85,10 @@ class ReportStage : public Stage {
     in.motion = *motion;
     in.frames = renderedFrames(ctx.fs, ctx.outDir);
     in.video = encodedVideo(ctx.fs, ctx.outDir, scene->name);
+    auto sound = readSoundSummary(ctx.fs, ctx.outDir);
+    if (!sound.isOk()) return sound.status();
+    in.sound = *sound;
+    if (ctx.fs.exists(ctx.outPath(scene->name + ".vtt"))) in.captionsFile = scene->name + ".vtt";
 
     std::string sheet;
     if (!in.frames.empty()) {

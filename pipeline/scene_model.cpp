@@ -80,14 +80,24 @@ static void from_json(const json& j, Rod& r) {
   r.attach = j.at("attach").get<Eigen::Vector2d>();
 }
 
+static void to_json(json& j, const FootContact& c) {
+  j = {{"friction", c.friction}, {"min_swing", c.minSwing}, {"landing", c.landing}};
+}
+static void from_json(const json& j, FootContact& c) {
+  c.friction = j.at("friction");
+  c.minSwing = j.at("min_swing");
+  c.landing = j.at("landing");
+}
+
 static void to_json(json& j, const Puppet& p) {
-  j = {{"name", p.name}, {"file", p.file}, {"joints", p.joints}, {"rods", p.rods}};
+  j = {{"name", p.name}, {"file", p.file}, {"joints", p.joints}, {"rods", p.rods}, {"contact", p.contact}};
 }
 static void from_json(const json& j, Puppet& p) {
   p.name = j.at("name");
   p.file = j.at("file");
   p.joints = j.at("joints").get<std::vector<Joint>>();
   p.rods = j.at("rods").get<std::vector<Rod>>();
+  p.contact = j.at("contact").get<FootContact>();
 }
 
 static void to_json(json& j, const KeyFrame& k) {

@@ -32,6 +32,13 @@ struct Pendulum {
   double damping = 0;  // 1/s
 };
 
+// How a foot holds the ground (issue 13): the parameters of the legs stage's contact model.
+struct FootContact {
+  double friction = 0.35;   // static friction coefficient: a planted foot holds while its leg leans at most atan(friction)
+  double minSwing = 0.2;   // s: a lifted foot swings at least this long before it may land again
+  double landing = 0.12;   // s: how long a landing foot takes to settle onto the surface (soft contact)
+};
+
 // The visible and colliding body attached to a joint.
 struct Part {
   std::string name;
@@ -66,6 +73,7 @@ struct Puppet {
   std::string file;
   std::vector<Joint> joints;  // sorted by id, ids 1..10
   std::vector<Rod> rods;
+  FootContact contact;
 
   const Joint& joint(int id) const { return joints.at(static_cast<size_t>(id - 1)); }
 };

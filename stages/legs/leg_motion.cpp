@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "pipeline/kinematics.h"
+#include "stages/legs/foot_contact.h"
+#include "stages/legs/ground_surface.h"
 
 namespace sp {
 
@@ -14,6 +17,22 @@ namespace {
 struct LegState {
   PendulumState thigh, shin;
 };
+
+// Whether a foot holds the surface, and where; a lifted foot's step towards its next hold.
+struct FootState {
+  bool planted = false;
+  bool stepping = false;            // lifted and carried by the swing towards `to`
+  Eigen::Vector2d anchor{0, 0};     // planted: the world point under the sole's middle (x held by friction)
+  Eigen::Vector2d from{0, 0}, to{0, 0};  // stepping: the sole's middle at lift-off and where it lands
+  double liftTime = 0, swingTime = 0;    // stepping: when it lifted and how long the swing takes, s
+  double clearance = 0;             // stepping: how high the sole's middle rises over the straight line, m
+};
+
+constexpr double kFootGap = 0.002;  // m: a planted sole rests this far above the surface
+constexpr double kStepClearance = 0.03;  // m: a stepping foot lifts its sole this far over the surface
+
+// Wraps an angle near `reference` (within pi).
+double near(double angle, double reference) { return reference + std::remainder(angle - reference, 2 * M_PI); }
 
 // Relative joint angles (thigh to pelvis, shin to thigh) of a leg state under pelvis angle theta.
 std::pair<double, double> relativeAngles(const LegState& s, double theta) {
@@ -53,9 +72,13 @@ struct SearchTally {
 class LegSimulation {
  public:
   LegSimulation(const Puppet& puppet, const std::vector<Leg>& legs, const NamedPolygons& obstacles,
-                const std::vector<TimedConfiguration>& trajectory, const LegMotionSettings& settings)
-      : puppet_(puppet), kinematics_(puppet), legs_(legs), sampler_(trajectory), settings_(settings) {
+                const std::vector<TimedConfiguration>& trajectory, const LegMotionSettings& settings,
+                const std::vector<KeyFrame>& keys)
+      : puppet_(puppet), kinematics_(puppet), legs_(legs), sampler_(trajectory), settings_(settings),
+        surface_(settings.footContact ? obstacles : NamedPolygons{}), keys_(keys) {
     for (const Leg& leg : legs_) checkers_.push_back(std::make_unique<LegCollisionChecker>(obstacles, puppet, leg));
+    for (const Leg& leg : legs_) soles_.push_back(soleOfShin(puppet.joint(leg.shin)));
+    feet_.assign(legs_.size(), FootState{});
     const double h = settings_.internalStep;
     steps_ = static_cast<long>(std::ceil((sampler_.endTime() - sampler_.startTime()) / h - 1e-9));
     steps_ = std::max(steps_, 0L);
@@ -68,20 +91,15 @@ class LegSimulation {
 
   // Runs every internal step.
   void run() {
-    for (size_t l = 0; l < legs_.size(); ++l) {
-      const Leg& leg = legs_[l];
-      const double theta = baseAt(0)[2];
-      const double thigh = clampToLimits(puppet_.joint(leg.thigh), -theta);  // hanging straight down
-      const double shin = clampToLimits(puppet_.joint(leg.shin), -(theta + thigh));
-      history_[l][0] = legAt(theta, 0, thigh, shin);
-      previousTick_.push_back({thigh, shin});
-    }
+    for (size_t l = 0; l < legs_.size(); ++l) startLeg(l);
     correctAtTick(0);
     for (long k = 0; k < steps_; ++k) {
-      for (size_t l = 0; l < legs_.size(); ++l) history_[l][static_cast<size_t>(k + 1)] = stepLeg(l, k);
+      for (size_t l = 0; l < legs_.size(); ++l) history_[l][static_cast<size_t>(k + 1)] = advanceLeg(l, k);
       if ((k + 1) % settings_.contactEvery == 0) correctAtTick(k + 1);
     }
   }
+  long footfalls() const { return footfalls_; }
+  long liftoffs() const { return liftoffs_; }
 
   // The legs at an output time, before any output correction: world angles interpolated
   // between the internal steps around t, as relative angles under the frame's pelvis angle.
@@ -102,6 +120,9 @@ class LegSimulation {
     return q;
   }
 
+  // The simulated legs at time t under the trajectory's own pelvis there.
+  Configuration legsAt(double t) const { return legsAtTime(t, sampler_.at(t)); }
+
   // The last internal step at or before time t.
   long stepAtTime(double t) const {
     const double u = (t - sampler_.startTime()) / settings_.internalStep;
@@ -115,6 +136,218 @@ class LegSimulation {
  private:
   double timeOfStep(long k) const { return sampler_.startTime() + static_cast<double>(k) * settings_.internalStep; }
   const Configuration& baseAt(long k) const { return base_[static_cast<size_t>(k + 1)]; }
+
+  const Joint& thighOf(size_t l) const { return puppet_.joint(legs_[l].thigh); }
+  const Joint& shinOf(size_t l) const { return puppet_.joint(legs_[l].shin); }
+  Eigen::Vector2d hipAt(long k, size_t l) const { return kinematics_.pivotWorld(baseAt(k), legs_[l].thigh); }
+  Eigen::Vector2d cornerOf(size_t l, bool toe) const { return toe ? soles_[l].toe : soles_[l].heel; }
+  // World position of a sole corner with the leg at world angles s, pelvis at step k.
+  Eigen::Vector2d cornerWorld(size_t l, long k, const LegState& s, bool toe) const {
+    return solePointWorld(hipAt(k, l), shinOf(l).pivot, cornerOf(l, toe), s.thigh.angle, s.shin.angle);
+  }
+  // How high a world point is above the surface under it (infinite when nothing is under it).
+  double heightAbove(const Eigen::Vector2d& p) const {
+    auto h = surface_.heightBelow(p.x(), p.y() + 0.05);
+    return h ? p.y() - *h : std::numeric_limits<double>::infinity();
+  }
+
+  // The leg at step 0: a key frame's leg angles where the first one names them (else hanging
+  // straight down), planted where a sole corner then rests on the surface, or standing on it
+  // with the heel under the hip when the surface is within the leg's reach.
+  void startLeg(size_t l) {
+    const Leg& leg = legs_[l];
+    const Configuration& q0 = baseAt(0);
+    const double theta = q0[2];
+    double thigh = clampToLimits(thighOf(l), -theta);
+    double shin = clampToLimits(shinOf(l), -(theta + thigh));
+    bool keyed = false;
+    if (!keys_.empty() && std::fabs(keys_.front().time - sampler_.startTime()) < 1e-9) {
+      const auto& kq = keys_.front().q;
+      if (kq[static_cast<size_t>(configIndexOfJoint(leg.thigh))]) thigh = *kq[static_cast<size_t>(configIndexOfJoint(leg.thigh))], keyed = true;
+      if (kq[static_cast<size_t>(configIndexOfJoint(leg.shin))]) shin = *kq[static_cast<size_t>(configIndexOfJoint(leg.shin))], keyed = true;
+    }
+    LegState s = legAt(theta, 0, thigh, shin);
+    FootState& foot = feet_[l];
+    if (settings_.footContact && !surface_.empty()) {
+      const Eigen::Vector2d hip = hipAt(0, l);
+      auto ground = surface_.heightBelow(hip.x(), hip.y() - 0.05);
+      const double lowest = std::min(heightAbove(cornerWorld(l, 0, s, false)), heightAbove(cornerWorld(l, 0, s, true)));
+      if (keyed && lowest <= 0.01) {  // a key frame's legs whose foot is on the surface: it holds there
+        foot.planted = true;
+        foot.anchor = soleMiddleWorld(l, 0, s);
+        foot.anchor.y() = std::min(cornerWorld(l, 0, s, false).y(), cornerWorld(l, 0, s, true).y());
+      } else if (ground && (!keyed || lowest < 0)) {  // standing under the hip, if the leg reaches
+        LegState standing = s;
+        foot.anchor = {hip.x() + soleMiddle(l).x(), *ground + kFootGap};
+        if (plantedLeg(l, 0, foot, s, standing)) {
+          s = standing;
+          foot.planted = true;
+        }
+      }
+    }
+    history_[l][0] = s;
+    auto [rt, rs] = relativeAngles(s, theta);
+    previousTick_.push_back({rt, rs});
+  }
+
+  Eigen::Vector2d soleMiddle(size_t l) const { return 0.5 * (soles_[l].heel + soles_[l].toe); }
+  Eigen::Vector2d soleMiddleWorld(size_t l, long k, const LegState& s) const {
+    return solePointWorld(hipAt(k, l), shinOf(l).pivot, soleMiddle(l), s.thigh.angle, s.shin.angle);
+  }
+
+  // The leg at step k with the sole's middle over `x` at height `y` or, where the sole is
+  // tilted, raised until neither its heel nor its toe comes nearer than the foot gap to the
+  // surface (the rigid sole rocks like a curved one). False when the hip is out of reach.
+  bool legOnto(size_t l, long k, double x, double y, const LegState& previous, LegState& out) const {
+    const Eigen::Vector2d hip = hipAt(k, l);
+    const double surfaceY = y - kFootGap;
+    double lift = 0;
+    LegReach r;
+    for (int i = 0; i < 6; ++i) {
+      r = reachPoint(hip, shinOf(l).pivot, soleMiddle(l), {x, y + lift}, shinOf(l).maxAngle,
+                     previous.shin.angle - previous.thigh.angle);
+      LegState probe;
+      probe.thigh.angle = r.thigh, probe.shin.angle = r.shin;
+      const double low = std::min(cornerWorld(l, k, probe, false).y(), cornerWorld(l, k, probe, true).y()) - surfaceY;
+      const double deficit = kFootGap - low;
+      if (deficit <= 1e-5) break;
+      lift += deficit;
+    }
+    out.thigh.angle = near(r.thigh, previous.thigh.angle);
+    out.shin.angle = near(r.shin, previous.shin.angle);
+    return r.reached;
+  }
+
+  // The planted leg at step k: the sole's middle over its anchor (static friction holds x).
+  bool plantedLeg(size_t l, long k, const FootState& foot, const LegState& previous, LegState& out) const {
+    return legOnto(l, k, foot.anchor.x(), foot.anchor.y(), previous, out);
+  }
+
+  // The time a leg of this puppet takes to swing through: half the period of a pendulum as
+  // long as the leg (hip to sole), pi sqrt(L / g).
+  double swingDuration(size_t l) const {
+    const double length = shinOf(l).pivot.norm() + soleMiddle(l).norm();
+    return M_PI * std::sqrt(length / settings_.gravity.norm());
+  }
+
+  // One internal step of one leg with its foot. A planted foot holds (static friction) while the
+  // leg's push stays inside the friction cone, scaled by the share of the weight the foot
+  // carries (lever rule between the planted feet): once the other foot has taken the weight, or
+  // the body carries the leg out of reach, it lifts and steps, swinging through in a pendulum's
+  // half period to land ahead of where the hip will be, while the other foot holds.
+  LegState advanceLeg(size_t l, long k) {
+    const double h = settings_.internalStep;
+    FootState& foot = feet_[l];
+    const LegState& now = history_[l][static_cast<size_t>(k)];
+    const double t = timeOfStep(k + 1);
+    if (!foot.planted && !foot.stepping) {  // a free leg: the paper's pendulum
+      LegState next = stepLeg(l, k);
+      if (!settings_.footContact || surface_.empty()) return next;
+      const Eigen::Vector2d heel = cornerWorld(l, k + 1, next, false), toe = cornerWorld(l, k + 1, next, true);
+      if (std::min(heightAbove(heel), heightAbove(toe)) > kFootGap) return next;
+      foot.planted = true;  // it comes down on the surface and holds there
+      const Eigen::Vector2d middle = soleMiddleWorld(l, k + 1, next);
+      foot.anchor = {middle.x(), surface_.heightOr(middle.x(), middle.y() + 0.05, middle.y()) + kFootGap};
+      ++footfalls_;
+      LegState planted = next;
+      if (plantedLeg(l, k + 1, foot, now, planted)) next = planted;
+      return withVelocity(l, k, now, next);
+    }
+    LegState next = now;
+    if (foot.stepping) {
+      const double u = std::clamp((t - foot.liftTime) / foot.swingTime, 0.0, 1.0);
+      const double along = 0.5 * (1 - std::cos(M_PI * u));
+      const double x = foot.from.x() + along * (foot.to.x() - foot.from.x());
+      const double base = foot.from.y() + along * (foot.to.y() - foot.from.y());
+      const double ground = surface_.heightOr(x, std::max(base, foot.to.y()) + 0.2, base) + kFootGap;
+      const double y = std::max(base + foot.clearance * std::sin(M_PI * u), ground);
+      legOnto(l, k + 1, x, y, now, next);
+      if (u >= 1) {
+        foot.stepping = false;
+        foot.planted = true;
+        foot.anchor = foot.to;
+        ++footfalls_;
+      }
+      return withVelocity(l, k, now, next);
+    }
+    const bool reached = plantedLeg(l, k + 1, foot, now, next);
+    const size_t other = 1 - l;
+    const bool otherHolds = legs_.size() == 2 && feet_[other].planted;
+    const Eigen::Vector2d hip = hipAt(k + 1, l);
+    const double travel = baseAt(k + 1)[0] - baseAt(k)[0];
+    const double forwards = travel > 0 ? 1 : -1;
+    const double leanTangent = forwards * (hip.x() - foot.anchor.x()) / std::max(1e-6, hip.y() - foot.anchor.y());
+    double share = 1;
+    if (otherHolds) {
+      const double span = forwards * (feet_[other].anchor.x() - foot.anchor.x());
+      if (span > 1e-6) share = std::clamp(forwards * (feet_[other].anchor.x() - hip.x()) / span, 0.0, 1.0);
+    }
+    const bool moving = std::fabs(travel) > 0.02 * h;
+    if (otherHolds && moving && (leanTangent > puppet_.contact.friction * share || !reached)) {
+      // Lift-off: the step lands where the hip will be after the swing, ahead of it by the
+      // lean at which the friction cone is half used.
+      foot.planted = false;
+      foot.stepping = true;
+      foot.liftTime = timeOfStep(k);
+      foot.swingTime = std::max(puppet_.contact.minSwing, swingDuration(l));
+      foot.from = foot.anchor;
+      const long landStep = std::min(steps_ + 1, k + static_cast<long>(std::lround(foot.swingTime / h)));
+      const Eigen::Vector2d hipThen = hipAt(landStep, l);
+      const double reachAhead = std::tan(0.5 * std::atan(puppet_.contact.friction));
+      const double landX = hipThen.x() + soleMiddle(l).x() + forwards * reachAhead * (hipThen.y() - foot.anchor.y());
+      foot.to = {landX, surface_.heightOr(landX, hipThen.y() - 0.05, foot.anchor.y()) + kFootGap};
+      double highest = std::max(foot.from.y(), foot.to.y());
+      for (int i = 1; i < 8; ++i) {
+        const double xi = foot.from.x() + (foot.to.x() - foot.from.x()) * i / 8.0;
+        highest = std::max(highest, surface_.heightOr(xi, hipThen.y() - 0.05, highest));
+      }
+      foot.clearance = kStepClearance + highest - std::max(foot.from.y(), foot.to.y());
+      ++liftoffs_;
+    } else if (!reached && !otherHolds) {  // the only support is carried off: it slides after the body
+      const double reach = shinOf(l).pivot.norm() + soleMiddle(l).norm() - 1e-4;
+      const double dy = hip.y() - foot.anchor.y();
+      if (dy > reach + 0.02) {
+        foot.planted = false;  // lifted clear of the surface: a free pendulum again
+        ++liftoffs_;
+      } else if (std::fabs(dy) < reach) {
+        const double dx = std::sqrt(reach * reach - dy * dy);
+        if (std::fabs(hip.x() - foot.anchor.x()) > dx) {
+          foot.anchor.x() = hip.x() + (foot.anchor.x() < hip.x() ? -dx : dx);
+          plantedLeg(l, k + 1, foot, now, next);
+        }
+      }
+    }
+    return withVelocity(l, k, now, next);
+  }
+
+  // The leg's angles clamped into the joint limits, with the step's velocities.
+  LegState withVelocity(size_t l, long k, const LegState& now, LegState next) const {
+    const double h = settings_.internalStep;
+    const double theta = baseAt(k + 1)[2];
+    next.thigh.angle = theta + clampToLimits(thighOf(l), next.thigh.angle - theta);
+    next.shin.angle = next.thigh.angle + clampToLimits(shinOf(l), next.shin.angle - next.thigh.angle);
+    next.thigh.velocity = (next.thigh.angle - now.thigh.angle) / h;
+    next.shin.velocity = (next.shin.angle - now.shin.angle) / h;
+    return next;
+  }
+
+  // A soft joint limit: over the last `softZone` of the range a critically damped spring
+  // pushes the segment back (relative to its parent at `base`, moving at `baseVelocity`).
+  void softLimit(PendulumState& s, double base, double baseVelocity, const Joint& joint) const {
+    // The zone never reaches past half way to the hanging pose (0), so a leg at rest feels none.
+    const double h = settings_.internalStep;
+    const double zoneMax = std::min(settings_.softZone, 0.5 * std::max(0.0, joint.maxAngle));
+    const double zoneMin = std::min(settings_.softZone, 0.5 * std::max(0.0, -joint.minAngle));
+    const double rel = s.angle - base, relVelocity = s.velocity - baseVelocity;
+    double depth = 0;
+    if (rel > joint.maxAngle - zoneMax) depth = rel - (joint.maxAngle - zoneMax);
+    if (rel < joint.minAngle + zoneMin) depth = rel - (joint.minAngle + zoneMin);
+    if (depth == 0) return;
+    const double k = settings_.softStiffness, c = 2 * std::sqrt(k);
+    const double push = -k * depth - (depth * relVelocity > 0 ? c * relVelocity : 0.0);
+    s.velocity += push * h;
+    s.angle += push * h * h;
+  }
 
   // One internal step of one leg from step k to k + 1: the thigh swings from the hip, then the
   // shin from the knee, which the thigh's new angle has moved.
@@ -130,6 +363,7 @@ class LegSimulation {
     next.thigh = legPendulumStep(now.thigh, hipP - hip0, (hipP - hipM) / (2 * h), h,
                                  *puppet_.joint(leg.thigh).pendulum, settings_.gravity);
     const Joint& thighJoint = puppet_.joint(leg.thigh);
+    softLimit(next.thigh, qp[2], (qp[2] - q0[2]) / h, thighJoint);
     const double thighRelative = next.thigh.angle - qp[2];
     if (thighRelative < thighJoint.minAngle || thighRelative > thighJoint.maxAngle) {
       next.thigh.angle = qp[2] + clampToLimits(thighJoint, thighRelative);  // stopped by the hip's limit
@@ -147,6 +381,7 @@ class LegSimulation {
     next.shin = legPendulumStep(now.shin, kneeP - knee0, (kneeP - kneeM) / (2 * h), h,
                                 *puppet_.joint(leg.shin).pendulum, settings_.gravity);
     const Joint& shinJoint = puppet_.joint(leg.shin);
+    softLimit(next.shin, next.thigh.angle, next.thigh.velocity, shinJoint);
     const double shinRelative = next.shin.angle - next.thigh.angle;
     if (shinRelative < shinJoint.minAngle || shinRelative > shinJoint.maxAngle) {
       next.shin.angle = next.thigh.angle + clampToLimits(shinJoint, shinRelative);  // the knee's stop
@@ -193,6 +428,11 @@ class LegSimulation {
   std::vector<char> correctedAt_, unresolvedAt_;  // per step
   std::vector<std::pair<double, double>> previousTick_;
   SearchTally tally_;
+  GroundSurface surface_;
+  std::vector<KeyFrame> keys_;
+  std::vector<Sole> soles_;
+  std::vector<FootState> feet_;
+  long footfalls_ = 0, liftoffs_ = 0;
 };
 
 Status checkInputs(const Puppet& puppet, const std::vector<Leg>& legs,
@@ -215,26 +455,51 @@ Status checkInputs(const Puppet& puppet, const std::vector<Leg>& legs,
   return Status::ok();
 }
 
+// Where key frames name leg angles, the legs reach them at the key frame's time: the difference
+// to the simulated angle there is added, fading smoothly to nothing `blend` seconds either side.
+void honourKeyLegAngles(const std::vector<KeyFrame>& keys, const LegSimulation& sim, double blend, double t,
+                        Configuration& q) {
+  for (const KeyFrame& key : keys) {
+    const double u = std::fabs(t - key.time) / blend;
+    if (u >= 1) continue;
+    const double w = 1 - u * u * (3 - 2 * u);
+    Configuration simulated;
+    bool computed = false;
+    for (int joint = 7; joint <= 10; ++joint) {
+      const int d = configIndexOfJoint(joint);
+      const auto& angle = key.q[static_cast<size_t>(d)];
+      if (!angle) continue;
+      if (!computed) simulated = sim.legsAt(key.time), computed = true;
+      q[d] += w * (*angle - simulated[d]);
+    }
+  }
+}
+
 }  // namespace
 
 StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& obstacles,
-                                     const std::vector<TimedConfiguration>& trajectory,
-                                     const LegMotionSettings& settings) {
+                                     const std::vector<TimedConfiguration>& input,
+                                     const LegMotionSettings& settings, const std::vector<KeyFrame>& keys) {
   auto legs = legsOfPuppet(puppet);
   if (!legs.isOk()) return legs.status();
-  SP_RETURN_IF_ERROR(checkInputs(puppet, *legs, trajectory, settings));
-
-  LegSimulation sim(puppet, *legs, obstacles, trajectory, settings);
-  sim.run();
+  SP_RETURN_IF_ERROR(checkInputs(puppet, *legs, input, settings));
 
   LegMotion motion;
   LegMotionStats& stats = motion.stats;
+  const std::vector<TimedConfiguration> trajectory =
+      settings.footContact ? groundTrajectory(puppet, obstacles, input, keys, settings.stance, &stats.stance) : input;
+  LegSimulation sim(puppet, *legs, obstacles, trajectory, settings, keys);
+  sim.run();
+
   stats.frames = static_cast<long>(trajectory.size());
+  stats.footfalls = sim.footfalls();
+  stats.liftoffs = sim.liftoffs();
   long lastStep = -1;  // ticks up to here belong to earlier frames
   std::vector<std::pair<double, double>> previous;
   for (size_t i = 0; i < trajectory.size(); ++i) {
     const TimedConfiguration& in = trajectory[i];
     Configuration q = sim.legsAtTime(in.t, in.q);
+    honourKeyLegAngles(keys, sim, settings.keyBlend, in.t, q);
     const long step = sim.stepAtTime(in.t);
     bool corrected = false, unresolved = false;
     for (long k = lastStep + 1; k <= step; ++k) corrected |= sim.correctedAt(k), unresolved |= sim.unresolvedAt(k);

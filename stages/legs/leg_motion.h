@@ -6,9 +6,11 @@
 #include <vector>
 
 #include "pipeline/scene_model.h"
+#include "stages/legs/ground_stance.h"
 #include "stages/legs/leg_pendulum.h"
 #include "stages/legs/leg_search.h"
 #include "stages/legs/timed_path.h"
+#include "stages/legs/walk_metrics.h"
 
 namespace sp {
 
@@ -17,6 +19,11 @@ struct LegMotionSettings {
   int contactEvery = 10;       // internal steps between collision corrections (10 ms)
   LegSearchSettings search;
   Eigen::Vector2d gravity = kGravity;
+  bool footContact = true;             // feet plant on the same-layer surface (issue 13); off: free pendulums
+  double softZone = 12 * M_PI / 180;   // rad: a joint limit pushes back over this last part of the range
+  double softStiffness = 400;          // 1/s^2 per rad: the push of a soft limit (critically damped)
+  double keyBlend = 0.4;               // s: a key frame's leg angles are reached over this time around it
+  GroundStanceSettings stance;
 };
 
 struct LegMotionStats {
@@ -29,17 +36,22 @@ struct LegMotionStats {
   long collisionChecks = 0;     // leg poses tested by the searches
   std::vector<long> framesWithoutFreePose;  // output frames where a search gave up (planner legs kept)
   long framesWithLegContact = 0;  // output frames whose final legs still touch an obstacle (should be 0)
+  long footfalls = 0;             // times a swinging foot landed on the surface
+  long liftoffs = 0;              // times a planted foot left it
+  GroundStanceStats stance;
 };
 
 struct LegMotion {
   std::vector<TimedConfiguration> frames;  // the input frames with joints 7-10 rebuilt
   LegMotionStats stats;
+  WalkMetrics walk;  // the walking figures of the frames (filled by the legs stage)
 };
 
 // Rebuilds the legs of every frame of `trajectory` (times strictly increasing) for `puppet`
-// among `obstacles`. Deterministic.
+// among `obstacles`: the pelvis grounded (only y changes), feet that plant and lift, pendulum
+// swings between, the key frames' leg angles (`keys`) at their times. Deterministic.
 StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& obstacles,
                                      const std::vector<TimedConfiguration>& trajectory,
-                                     const LegMotionSettings& settings = {});
+                                     const LegMotionSettings& settings = {}, const std::vector<KeyFrame>& keys = {});
 
 }  // namespace sp

@@ -5,6 +5,7 @@
 
 #include "pipeline/hash.h"
 #include "stages/legs/motion_file.h"
+#include "stages/legs/walk_metrics.h"
 #include "stages/parse/parse_stage.h"
 #include "stages/secondary/trajectory_file.h"
 
@@ -22,7 +23,13 @@ std::string settingsText(const LegMotionSettings& s) {
               {"contact_every", s.contactEvery},
               {"grid_step", s.search.gridStep},
               {"max_depth", s.search.maxDepth},
-              {"gravity", {s.gravity.x(), s.gravity.y()}}}
+              {"gravity", {s.gravity.x(), s.gravity.y()}},
+              {"foot_contact", s.footContact},
+              {"soft_zone", s.softZone},
+              {"soft_stiffness", s.softStiffness},
+              {"key_blend", s.keyBlend},
+              {"stance", {s.stance.reachMargin, s.stance.reachBand, s.stance.footSpan, s.stance.keyBlend,
+                          s.stance.smoothTime}}}
       .dump();
 }
 
@@ -44,6 +51,8 @@ std::string statsNote(const std::string& actor, const LegMotionStats& s) {
     if (s.framesWithoutFreePose.size() > 10) note << " ...";
   }
   if (s.framesWithLegContact > 0) note << "; legs still touch an obstacle in " << s.framesWithLegContact << " frame(s)";
+  note << "; " << s.footfalls << " footfalls, " << s.stance.framesGrounded << " frames grounded";
+  if (s.stance.framesHeldByBody > 0) note << " (" << s.stance.framesHeldByBody << " held up by the body)";
   return note.str();
 }
 
@@ -91,6 +100,7 @@ class LegsStage : public Stage {
                     {"puppet", sha256Hex(sceneJson["actors"][a]["puppet"].dump())},
                     {"layer", layer},
                     {"obstacles", sha256Hex(obstacles.dump())},
+                    {"keyframes", sha256Hex(sceneJson["actors"][a]["keyframes"].dump())},
                     {"settings", settingsText(legsStageSettings())}};
   }
 
@@ -105,14 +115,16 @@ class LegsStage : public Stage {
     ctx.progress.start("legs " + actor.name, 1);
     std::vector<TimedConfiguration> frames;
     for (const TrajectoryFrame& frame : trajectory.frames) frames.push_back({frame.t, frame.q});
-    auto motion =
-        computeLegMotion(actor.puppet, sameLayerObstacles(scene, actor.layer), frames, legsStageSettings());
+    const NamedPolygons obstacles = sameLayerObstacles(scene, actor.layer);
+    auto motion = computeLegMotion(actor.puppet, obstacles, frames, legsStageSettings(), actor.keyframes);
     if (!motion.isOk()) return motion.status();
+    motion->walk = measureWalk(actor.puppet, obstacles, motion->frames);
     ctx.progress.update(1);
     ctx.progress.finish();
     SP_RETURN_IF_ERROR(
         ctx.fs.writeFileAtomic(ctx.outPath(kMotionJson), motionFileJson(scene, actor, trajectory.fps, *motion)));
     ctx.notes.push_back(statsNote(actor.name, motion->stats));
+    ctx.notes.push_back(actor.name + " " + walkMetricsLine(motion->walk));
     return Status::ok();
   }
 };

@@ -25,7 +25,23 @@ json statsJson(const LegMotionStats& s) {
           {"max_bfs_depth", s.maxBfsDepth},
           {"collision_checks", s.collisionChecks},
           {"frames_without_free_pose", s.framesWithoutFreePose},
-          {"frames_with_leg_contact", s.framesWithLegContact}};
+          {"frames_with_leg_contact", s.framesWithLegContact},
+          {"footfalls", s.footfalls},
+          {"liftoffs", s.liftoffs},
+          {"frames_grounded", s.stance.framesGrounded},
+          {"frames_held_by_body", s.stance.framesHeldByBody}};
+}
+
+json walkJson(const WalkMetrics& m) {
+  return {{"frames", m.frames},
+          {"moving_frames", m.movingFrames},
+          {"lower_foot_on_surface", m.lowerFootOnSurface},
+          {"lower_foot_clearance_p95", m.lowerFootClearanceP95},
+          {"planted_slip_p95", m.plantedSlipP95},
+          {"thigh_correlation", m.thighCorrelation},
+          {"near_thigh_range", m.nearThighRange},
+          {"leg_second_difference_p99", m.legSecondDifferenceP99},
+          {"pelvis_step_ratio_p99", m.pelvisStepRatioP99}};
 }
 
 }  // namespace
@@ -48,7 +64,7 @@ std::string motionFileJson(const Scene& scene, const Actor& actor, double fps, c
     obstacles.push_back({{"name", object.name}, {"outlines", outlines}});
   }
   json file = {{"format", kMotionFormat}, {"actor", actor.name}, {"layer", actor.layer}, {"fps", fps},
-               {"frames", frames},       {"obstacles", obstacles}, {"stats", statsJson(motion.stats)}};
+               {"frames", frames},       {"obstacles", obstacles}, {"stats", statsJson(motion.stats)}, {"walk", walkJson(motion.walk)}};
   return file.dump() + "\n";
 }
 

@@ -2,12 +2,16 @@
 # primary stage's collision world (FCL) and reads the secondary stage's trajectory.json, so
 # the primary and secondary folders must be built too.
 target_sources(sp_stages PRIVATE
+  ${CMAKE_SOURCE_DIR}/stages/legs/foot_contact.cpp
+  ${CMAKE_SOURCE_DIR}/stages/legs/ground_stance.cpp
+  ${CMAKE_SOURCE_DIR}/stages/legs/ground_surface.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/leg_motion.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/leg_pendulum.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/leg_search.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/legs_stage.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/motion_file.cpp
-  ${CMAKE_SOURCE_DIR}/stages/legs/timed_path.cpp)
+  ${CMAKE_SOURCE_DIR}/stages/legs/timed_path.cpp
+  ${CMAKE_SOURCE_DIR}/stages/legs/walk_metrics.cpp)
 
 # Unit and scene tests of the stage (GoogleTest, run by ctest).
 file(GLOB LEGS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/legs/*.cpp)

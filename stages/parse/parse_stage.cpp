@@ -11,7 +11,7 @@ namespace {
 class ParseStage : public Stage {
  public:
   std::string name() const override { return "parse"; }
-  std::string codeVersion() const override { return "parse-1"; }
+  std::string codeVersion() const override { return "parse-2"; }  // 2: puppets carry their foot contact
   std::vector<std::string> dependsOn() const override { return {}; }
 
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {

@@ -125,7 +125,7 @@ StatusOr<Puppet> parsePuppetFile(FileSystem& fs, const std::string& path, ParseD
   YamlSource src{path, *text};
   auto root = src.load();
   if (!root.isOk()) return root.status();
-  YamlMap top(*root, src, "", {"name", "joints", "rods"});
+  YamlMap top(*root, src, "", {"name", "joints", "rods", "contact"});
   SP_RETURN_IF_ERROR(top.status());
   Puppet puppet;
   puppet.file = path;
@@ -178,6 +178,14 @@ StatusOr<Puppet> parsePuppetFile(FileSystem& fs, const std::string& path, ParseD
       SP_RETURN_IF_ERROR(r.vec2("at", rod.attach, Range{-10, 10, "m"}));
       puppet.rods.push_back(rod);
     }
+  }
+  if (top.has("contact")) {
+    YamlMap c(top.node("contact"), src, "contact", {"friction", "min_swing", "landing"});
+    SP_RETURN_IF_ERROR(c.status());
+    const FootContact defaults;
+    SP_RETURN_IF_ERROR(c.number("friction", puppet.contact.friction, Range{0, 10, "", true}, defaults.friction));
+    SP_RETURN_IF_ERROR(c.number("min_swing", puppet.contact.minSwing, Range{0, 10, "s"}, defaults.minSwing));
+    SP_RETURN_IF_ERROR(c.number("landing", puppet.contact.landing, Range{0, 10, "s"}, defaults.landing));
   }
   return puppet;
 }

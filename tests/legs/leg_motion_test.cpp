@@ -100,8 +100,11 @@ TEST(LegMotion, TwentyFiveAndFiftyFpsAgreeWhileTheFeetTouchTheGround) {
   const Puppet& puppet = scene.actors[0].puppet;
   const NamedPolygons ground = sameLayerObstacles(scene, "stage");
   auto walk = [&](double t) { return walkAndStop(puppet, t, 0.54); };
-  auto at25 = computeLegMotion(puppet, ground, sampleTrajectory(25, 5.0, walk));
-  auto at50 = computeLegMotion(puppet, ground, sampleTrajectory(50, 5.0, walk));
+  LegMotionSettings pendulumsOnly;  // the paper's legs: free pendulums bent out of the ground
+  pendulumsOnly.footContact = false;
+  pendulumsOnly.softZone = 0;  // hard stops, as in the paper (soft limits are checked without contact above)
+  auto at25 = computeLegMotion(puppet, ground, sampleTrajectory(25, 5.0, walk), pendulumsOnly);
+  auto at50 = computeLegMotion(puppet, ground, sampleTrajectory(50, 5.0, walk), pendulumsOnly);
   ASSERT_TRUE(at25.isOk() && at50.isOk());
   EXPECT_GT(at25->stats.framesCorrected, 0);  // the feet do meet the ground
   EXPECT_EQ(at25->stats.framesWithLegContact, 0);

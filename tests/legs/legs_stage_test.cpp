@@ -76,8 +76,10 @@ TEST_P(ShippedSceneLegs, NoLegEverOverlapsASameLayerObstacle) {
   std::cout << GetParam() << ": " << stats.dump() << "\n";
   for (auto& o : outcomes)
     if (o.stage == "legs") {
-      ASSERT_EQ(o.notes.size(), 1u);
+      ASSERT_EQ(o.notes.size(), 2u);
       EXPECT_NE(o.notes[0].find("mean BFS depth"), std::string::npos) << o.notes[0];
+      EXPECT_NE(o.notes[1].find("walk: lower foot within 1 cm"), std::string::npos) << o.notes[1];
+      std::cout << GetParam() << ": " << o.notes[1] << "\n";
     }
 }
 

@@ -1,0 +1,166 @@
+#include "stages/legs/ground_stance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "pipeline/kinematics.h"
+#include "stages/legs/foot_contact.h"
+#include "stages/legs/ground_surface.h"
+#include "stages/primary/collision_world.h"
+
+namespace sp {
+
+namespace {
+
+constexpr double kFootGap = 0.002;  // m: a grounded foot rests this far above the surface (touching is a collision)
+
+double smoothStep01(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * (3 - 2 * u);
+}
+
+// A copy of the puppet with outlines only above the legs.
+Puppet bodyOnlyPuppet(const Puppet& puppet) {
+  Puppet copy = puppet;
+  for (Joint& joint : copy.joints)
+    if (joint.pendulum) joint.part.outline.clear();
+  return copy;
+}
+
+// How far below the pelvis the lowest sole point of the legs at q lies.
+double soleDepth(const Puppet& puppet, const Configuration& q) {
+  const Kinematics kinematics(puppet);
+  const std::vector<Polygon> outlines = kinematics.worldOutlines(q);
+  double lowest = q[1];
+  for (const Joint& joint : puppet.joints)
+    if (joint.pendulum)
+      for (const Eigen::Vector2d& p : outlines[static_cast<size_t>(joint.id - 1)]) lowest = std::min(lowest, p.y());
+  return q[1] - lowest;
+}
+
+// Box average of `values` with radius r (ends use what is there).
+std::vector<double> boxAverage(const std::vector<double>& values, int r) {
+  const long n = static_cast<long>(values.size());
+  std::vector<double> out(values.size());
+  for (long i = 0; i < n; ++i) {
+    double sum = 0;
+    long count = 0;
+    for (long j = std::max(0L, i - r); j <= std::min(n - 1, i + r); ++j) sum += values[static_cast<size_t>(j)], ++count;
+    out[static_cast<size_t>(i)] = sum / static_cast<double>(count);
+  }
+  return out;
+}
+
+// Running minimum of `values` with radius r.
+std::vector<double> erode(const std::vector<double>& values, int r) {
+  const long n = static_cast<long>(values.size());
+  std::vector<double> out(values.size());
+  for (long i = 0; i < n; ++i) {
+    double m = values[static_cast<size_t>(i)];
+    for (long j = std::max(0L, i - r); j <= std::min(n - 1, i + r); ++j) m = std::min(m, values[static_cast<size_t>(j)]);
+    out[static_cast<size_t>(i)] = m;
+  }
+  return out;
+}
+
+}  // namespace
+
+double walkingPelvisHeight(const Puppet& puppet) {
+  double height = 0;
+  for (const Joint& thigh : puppet.joints) {
+    if (!thigh.pendulum || thigh.parent != 1) continue;
+    for (const Joint& shin : puppet.joints) {
+      if (!shin.pendulum || shin.parent != thigh.id) continue;
+      const Sole sole = soleOfShin(shin);
+      const double reach = shin.pivot.norm() + (0.5 * (sole.heel + sole.toe)).norm();
+      height = std::max(height, -thigh.pivot.y() + reach);
+    }
+  }
+  return height;
+}
+
+std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const NamedPolygons& obstacles,
+                                                 const std::vector<TimedConfiguration>& frames,
+                                                 const std::vector<KeyFrame>& keys,
+                                                 const GroundStanceSettings& settings, GroundStanceStats* stats) {
+  std::vector<TimedConfiguration> out = frames;
+  const GroundSurface surface(obstacles);
+  if (frames.empty() || surface.empty()) return out;
+  const size_t n = frames.size();
+  const double walking = walkingPelvisHeight(puppet);
+  const double frameTime = n > 1 ? (frames.back().t - frames.front().t) / static_cast<double>(n - 1) : 1.0;
+  const int radius = std::max(1, static_cast<int>(std::lround(settings.smoothTime / frameTime)));
+
+  // The key frames' own heights: where one names leg angles, the depth of its soles.
+  struct KeyHeight {
+    double t, height;
+  };
+  std::vector<KeyHeight> keyHeights;
+  for (const KeyFrame& key : keys) {
+    bool namesLegs = false;
+    Configuration q = restConfiguration(puppet, 0, 0);
+    for (int joint = 7; joint <= 10; ++joint) {
+      const auto& angle = key.q[static_cast<size_t>(configIndexOfJoint(joint))];
+      if (angle) q[configIndexOfJoint(joint)] = *angle, namesLegs = true;
+    }
+    if (key.q[2]) q[2] = *key.q[2];
+    if (namesLegs) keyHeights.push_back({key.time, soleDepth(puppet, q) + kFootGap});
+  }
+  auto stanceHeight = [&](double t) {
+    double h = walking;
+    for (const KeyHeight& k : keyHeights) {
+      const double w = 1 - smoothStep01(std::fabs(t - k.t) / settings.keyBlend);
+      h += w * (k.height - h);
+    }
+    return h;
+  };
+
+  // The grounded height of every frame and how much of it to take.
+  std::vector<double> groundY(n), weight(n, 0.0);
+  std::vector<char> hasSurface(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    const Configuration& q = frames[i].q;
+    const double below = q[1] - 0.05;
+    if (!surface.heightBelow(q[0], below)) {
+      groundY[i] = q[1] - walking;  // neutral for the smoothing; never taken
+      continue;
+    }
+    hasSurface[i] = 1;
+    groundY[i] = surface.meanHeight(q[0], settings.footSpan, below, 0.0);
+  }
+  groundY = boxAverage(boxAverage(groundY, radius), radius);
+  for (size_t i = 0; i < n; ++i) {
+    if (!hasSurface[i]) continue;
+    groundY[i] += stanceHeight(frames[i].t);
+    const double hang = frames[i].q[1] - groundY[i];
+    weight[i] = 1 - smoothStep01((hang - settings.reachMargin) / settings.reachBand);
+  }
+
+  // The body above the legs must stay free: take less of the grounding where it would touch.
+  const CollisionWorld body(obstacles, bodyOnlyPuppet(puppet));
+  auto yAt = [&](size_t i, double w) { return frames[i].q[1] + w * (groundY[i] - frames[i].q[1]); };
+  auto freeAt = [&](size_t i, double w) {
+    Configuration q = frames[i].q;
+    q[1] = yAt(i, w);
+    return !body.touches(q);
+  };
+  for (size_t i = 0; i < n; ++i) {
+    if (weight[i] <= 0) continue;
+    double w = weight[i];
+    while (w > 0 && !freeAt(i, w)) w = std::max(0.0, w - 0.125);
+    if (w < weight[i] && stats) ++stats->framesHeldByBody;
+    weight[i] = w;
+  }
+  // Smooth the weight without raising it anywhere: a running minimum, then an average.
+  weight = boxAverage(erode(weight, radius), radius);
+  for (size_t i = 0; i < n; ++i) {
+    if (weight[i] <= 0) continue;
+    if (!freeAt(i, weight[i])) continue;  // keep the planner's height (never seen on the shipped scenes)
+    out[i].q[1] = yAt(i, weight[i]);
+    if (stats) ++stats->framesGrounded;
+  }
+  return out;
+}
+
+}  // namespace sp

@@ -1,0 +1,39 @@
+// Ground stance (issue 13): the pelvis height of an actor whose feet can reach a same-layer
+// surface follows that surface, so that the supporting foot rests on it. Only y changes; key
+// frames keep their t, x and joints. A pose held clearly higher than its feet reach (a climb,
+// a leap) stays as the planner wrote it, and the body above the legs stays collision-free.
+#pragma once
+
+#include <vector>
+
+#include "pipeline/scene_model.h"
+#include "stages/legs/leg_search.h"
+#include "stages/legs/timed_path.h"
+
+namespace sp {
+
+struct GroundStanceSettings {
+  double reachMargin = 0.12;  // m: feet hanging up to this above the surface are grounded
+  double reachBand = 0.06;    // m: over this much more the grounding fades out (above: free)
+  double footSpan = 0.12;     // m: the surface is averaged over the pelvis x +- this (where the feet land)
+  double keyBlend = 0.6;      // s: a key frame's own leg pose sets the height this long around it
+  double smoothTime = 0.16;   // s: the radius of the smoothing of the grounding
+};
+
+struct GroundStanceStats {
+  long framesGrounded = 0;     // frames lowered or raised onto the surface (fully or partly)
+  long framesHeldByBody = 0;   // frames where the body above the legs kept the pelvis off the surface
+};
+
+// The height of the pelvis above the surface at which a straight leg stands on it: hip to the
+// middle of the sole (the legs have no ankle; the sole rocks from heel to toe).
+double walkingPelvisHeight(const Puppet& puppet);
+
+// The trajectory with the pelvis height grounded. `keys` are the actor's key frames (their leg
+// angles set the stance height at their times).
+std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const NamedPolygons& obstacles,
+                                                 const std::vector<TimedConfiguration>& frames,
+                                                 const std::vector<KeyFrame>& keys,
+                                                 const GroundStanceSettings& settings, GroundStanceStats* stats);
+
+}  // namespace sp

@@ -1,0 +1,45 @@
+#include "stages/legs/ground_surface.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sp {
+
+GroundSurface::GroundSurface(const NamedPolygons& obstacles) {
+  for (const auto& [name, polygon] : obstacles)
+    for (size_t i = 0; i < polygon.size(); ++i) edges_.push_back({polygon[i], polygon[(i + 1) % polygon.size()]});
+}
+
+std::optional<double> GroundSurface::heightBelow(double x, double below) const {
+  std::optional<double> best;
+  for (const Edge& e : edges_) {
+    const double x0 = std::min(e.a.x(), e.b.x()), x1 = std::max(e.a.x(), e.b.x());
+    if (x < x0 || x > x1) continue;
+    double y;
+    if (x1 - x0 < 1e-12) {
+      y = std::max(e.a.y(), e.b.y());  // a vertical edge (a riser): its top
+    } else {
+      const double u = (x - e.a.x()) / (e.b.x() - e.a.x());
+      y = e.a.y() + u * (e.b.y() - e.a.y());
+    }
+    if (y <= below && (!best || y > *best)) best = y;
+  }
+  return best;
+}
+
+double GroundSurface::heightOr(double x, double below, double fallback) const {
+  return heightBelow(x, below).value_or(fallback);
+}
+
+double GroundSurface::meanHeight(double x, double halfWidth, double below, double fallback) const {
+  const int samples = 9;
+  double sum = 0;
+  int count = 0;
+  for (int i = 0; i < samples; ++i) {
+    const double xi = x - halfWidth + 2 * halfWidth * i / (samples - 1);
+    if (auto h = heightBelow(xi, below)) sum += *h, ++count;
+  }
+  return count > 0 ? sum / count : fallback;
+}
+
+}  // namespace sp

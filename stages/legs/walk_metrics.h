@@ -1,0 +1,34 @@
+// The walking figures of issue 13, measured on final frames (motion.json's): how close the
+// lower foot is to the surface, how much a planted foot slips, whether the legs step in
+// opposition, how smooth the legs and the pelvis are. A check anyone can redo on the file.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pipeline/scene_model.h"
+#include "stages/legs/leg_search.h"
+#include "stages/legs/timed_path.h"
+
+namespace sp {
+
+struct WalkMetrics {
+  long frames = 0;
+  long movingFrames = 0;             // frames whose pelvis moves faster than 5 cm/s
+  double lowerFootOnSurface = 0;     // fraction of frames with the lower foot within 1 cm of the surface
+  double lowerFootClearanceP95 = 0;  // m, 95th percentile of the lower foot's height above the surface
+  double plantedSlipP95 = 0;         // m per frame, 95th percentile of a planted foot's travel
+  double thighCorrelation = 0;       // correlation of j7 and j9 over the moving frames
+  double nearThighRange = 0;         // rad, max - min of j7 over the moving frames
+  double legSecondDifferenceP99 = 0; // rad/frame^2, 99th percentile over joints 7-10
+  double pelvisStepRatioP99 = 0;     // |step - previous step| / median step, 99th percentile
+};
+
+// Measures `frames` of `puppet` among `obstacles` (the actor's same-layer objects).
+WalkMetrics measureWalk(const Puppet& puppet, const NamedPolygons& obstacles,
+                        const std::vector<TimedConfiguration>& frames);
+
+// One line of the figures, for build.log and the report.
+std::string walkMetricsLine(const WalkMetrics& m);
+
+}  // namespace sp

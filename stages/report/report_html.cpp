@@ -111,7 +111,41 @@ std::string reportHtml(const ReportInputs& in, const std::string& contactSheet) 
       << jointPlotSvg(scene, *in.motion, 5);
   else
     h << "<p class=\"note\">No per-frame motion yet (secondary and legs stages have not run).</p>\n";
-  h << "</section>\n<section><h2>Pelvis path</h2>\n<p>The actor's pelvis track over the scene; circles: key frames.</p>\n"
+  h << "</section>\n";
+  if (in.motion && !in.motion->walk.empty()) {
+    // The walking figures of issue 13 against their targets.
+    struct Row {
+      const char* key;
+      const char* what;
+      double scale;
+      const char* unit;
+      const char* target;
+      bool atMost;
+      double limit;
+    };
+    const Row rows[] = {
+        {"lower_foot_on_surface", "lower foot within 1 cm of the surface", 100, "% of frames", "&ge; 90", false, 90},
+        {"lower_foot_clearance_p95", "lower foot's clearance, 95th percentile", 100, "cm", "&le; 1", true, 1},
+        {"planted_slip_p95", "planted foot's travel per frame, 95th percentile", 1000, "mm", "&le; 4", true, 4},
+        {"thigh_correlation", "correlation of j7 and j9 while moving", 1, "", "&le; &minus;0.3", true, -0.3},
+        {"near_thigh_range", "near thigh's range while moving", 180 / M_PI, "deg", "&ge; 15", false, 15},
+        {"leg_second_difference_p99", "leg joints' second difference, 99th percentile", 1, "rad/frame&sup2;", "&le; 0.08", true, 0.08},
+        {"pelvis_step_ratio_p99", "pelvis |step &minus; previous| / median step, 99th percentile", 1, "", "&le; 0.5", true, 0.5}};
+    h << "<section><h2>Walking</h2>\n<p>Measured on <code>motion.json</code> (issue 13's targets).</p>\n<table>"
+      << "<tr><th>figure</th><th>value</th><th>target</th><th>met</th></tr>\n";
+    for (const Row& row : rows) {
+      auto it = in.motion->walk.find(row.key);
+      if (it == in.motion->walk.end()) continue;
+      const double v = it->second * row.scale;
+      const bool met = row.atMost ? v <= row.limit : v >= row.limit;
+      char value[64];
+      std::snprintf(value, sizeof value, "%.3g", v);
+      h << "<tr><td>" << row.what << "</td><td>" << value << " " << row.unit << "</td><td>" << row.target
+        << "</td><td>" << (met ? "yes" : "no") << "</td></tr>\n";
+    }
+    h << "</table></section>\n";
+  }
+  h << "<section><h2>Pelvis path</h2>\n<p>The actor's pelvis track over the scene; circles: key frames.</p>\n"
     << pelvisPathSvg(scene, in.motion ? &*in.motion : nullptr) << "</section>\n";
 
   plannerSection(h, in);

@@ -43,6 +43,7 @@ struct ActorMotion {
   std::string actor;
   std::string source;  // motion.json or trajectory.json
   std::vector<TimedPose> frames;
+  std::map<std::string, double> walk;  // motion.json's walking figures (issue 13), by name
 };
 
 struct ReportInputs {

@@ -56,7 +56,7 @@ std::map<std::string, std::string> previousStamps(FileSystem& fs, const std::str
 class ReportStage : public Stage {
  public:
   std::string name() const override { return "report"; }
-  std::string codeVersion() const override { return "report-1"; }
+  std::string codeVersion() const override { return "report-2"; }  // 2: the walking figures
   // Only parse is required; the others are read when their records exist.
   std::vector<std::string> dependsOn() const override { return {"parse"}; }
 

@@ -69,7 +69,8 @@ StatusOr<std::optional<ActorMotion>> readActorMotion(FileSystem& fs, const std::
                               std::to_string(kDof) + " values");
       motion.frames.push_back(std::move(pose));
     }
-    for (auto& [key, value] : file->value("walk", nlohmann::json::object()).items())
+    const nlohmann::json walk = file->value("walk", nlohmann::json::object());
+    for (auto& [key, value] : walk.items())
       if (value.is_number()) motion.walk[key] = value.get<double>();
     return std::optional<ActorMotion>(std::move(motion));
   }

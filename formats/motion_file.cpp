@@ -20,7 +20,8 @@ json pointsJson(const Polygon& polygon) {
 }  // namespace
 
 std::string motionFileJson(const Scene& scene, const Actor& actor, double fps,
-                           const std::vector<TimedConfiguration>& motionFrames, const json& stats) {
+                           const std::vector<TimedConfiguration>& motionFrames, const json& stats,
+                           const json& walk) {
   const Kinematics kinematics(actor.puppet);
   json frames = json::array();
   for (const TimedConfiguration& frame : motionFrames) {
@@ -38,7 +39,8 @@ std::string motionFileJson(const Scene& scene, const Actor& actor, double fps,
     obstacles.push_back({{"name", object.name}, {"outlines", outlines}});
   }
   json file = {{"format", kMotionFormat}, {"actor", actor.name}, {"layer", actor.layer}, {"fps", fps},
-               {"frames", frames},       {"obstacles", obstacles}, {"stats", stats}};
+               {"frames", frames},       {"obstacles", obstacles}, {"stats", stats},
+               {"walk", walk}};
   return file.dump() + "\n";
 }
 
@@ -69,6 +71,10 @@ StatusOr<MotionFile> motionFileFromJson(const std::string& text) {
       if (!finite) return Status::badInput("motion.json: a frame holds a number that is not finite");
       motion.frames.push_back(f);
     }
+    const json walk = file.value("walk", json::object());
+    if (walk.is_object())
+      for (auto& [key, value] : walk.items())
+        if (value.is_number()) motion.walk[key] = value.get<double>();
   } catch (const json::exception& e) {
     return Status::badInput(std::string("motion.json: ") + e.what());
   }

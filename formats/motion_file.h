@@ -4,6 +4,7 @@
 // Deterministic: the same motion gives the same bytes.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,15 +19,18 @@ inline constexpr const char* kMotionJson = "motion.json";
 inline constexpr const char* kMotionFormat = "shadowplay-motion/1";
 
 // Canonical JSON text of an actor's `frames` at `fps`, its obstacles being the scene's objects
-// on the actor's layer; `stats` is the legs stage's figures (an object, written as given).
+// on the actor's layer; `stats` (the legs stage's figures) and `walk` (the walking figures,
+// numbers by name) are objects, written as given.
 std::string motionFileJson(const Scene& scene, const Actor& actor, double fps,
-                           const std::vector<TimedConfiguration>& frames, const nlohmann::json& stats);
+                           const std::vector<TimedConfiguration>& frames, const nlohmann::json& stats,
+                           const nlohmann::json& walk);
 
 // What a reader of motion.json gets back (the outlines are left to the file).
 struct MotionFile {
   std::string actor;
   double fps = 0;
   std::vector<TimedConfiguration> frames;
+  std::map<std::string, double> walk;  // the walking figures, by name
 };
 
 // Reads the frames back from motion.json text.

@@ -11,6 +11,7 @@ namespace {
 class ParseStage : public Stage {
  public:
   std::string name() const override { return "parse"; }
+  // 2: audio and captions in scene.json, files and outlines checked, puppets carry their foot contact
   std::string codeVersion() const override { return "parse-2"; }
   std::vector<std::string> dependsOn() const override { return {}; }
 

@@ -73,14 +73,16 @@ StatusOr<std::optional<ActorMotion>> readActorMotion(FileSystem& fs, const std::
     if (!text.isOk()) return text.status();
     auto motion = motionFileFromJson(*text);
     if (!motion.isOk()) return Status::failed("report: " + motion.status().message());
-    return std::optional<ActorMotion>(ActorMotion{motion->actor, kMotionJson, timedPoses(motion->frames)});
+    ActorMotion actor{motion->actor, kMotionJson, timedPoses(motion->frames), {}};
+    actor.walk = motion->walk;
+    return std::optional<ActorMotion>(std::move(actor));
   }
   if (fs.exists(joinPath(outDir, kTrajectoryFile))) {
     auto text = fs.readFile(joinPath(outDir, kTrajectoryFile));
     if (!text.isOk()) return text.status();
     auto trajectory = trajectoryFromJson(*text);
     if (!trajectory.isOk()) return Status::failed("report: trajectory.json: " + trajectory.status().message());
-    return std::optional<ActorMotion>(ActorMotion{trajectory->actor, kTrajectoryFile, timedPoses(trajectory->frames)});
+    return std::optional<ActorMotion>(ActorMotion{trajectory->actor, kTrajectoryFile, timedPoses(trajectory->frames), {}});
   }
   return std::optional<ActorMotion>();
 }

@@ -44,9 +44,9 @@ struct ActorMotion {
   std::string actor;
   std::string source;  // motion.json or trajectory.json
   std::vector<TimedPose> frames;
+  std::map<std::string, double> walk;  // motion.json's walking figures (issue 13), by name
 };
 
-// The soundtrack as the mix stage described it (mix.json).
 // The soundtrack as mix.json describes it.
 using SoundSummary = MixSummary;
 

@@ -46,7 +46,7 @@ class ReportStage : public Stage {
  public:
   explicit ReportStage(std::vector<std::string> upstream) : upstream_(std::move(upstream)) {}
   std::string name() const override { return "report"; }
-  std::string codeVersion() const override { return "report-2"; }
+  std::string codeVersion() const override { return "report-2"; }  // 2: the soundtrack, captions, walking figures
   // Only parse is required; the others are read when their records exist.
   std::vector<std::string> dependsOn() const override { return {"parse"}; }
 

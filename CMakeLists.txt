@@ -62,6 +62,20 @@ include(formats/formats.cmake)
 enable_testing()
 include(GoogleTest)
 
+# A GoogleTest executable that ctest runs from the source root:
+#   sp_add_gtest(name LIBS lib... SOURCES file... [PROPERTIES prop value...])
+function(sp_add_gtest name)
+  cmake_parse_arguments(T "" "" "LIBS;SOURCES;PROPERTIES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  if(T_PROPERTIES)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES ${T_PROPERTIES})
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
 # The stages, one folder and one library (sp_stage_<name>) each; a stage library links only the
 # shared libraries above. sp_stages is the registry, which links every stage that is built.
 add_library(sp_stages STATIC stages/registry.cpp)

@@ -14,14 +14,12 @@ target_link_libraries(sp_stage_encode PUBLIC sp_pipeline sp_formats opencv_core 
                       PkgConfig::SP_GST PkgConfig::SP_PANGO)
 target_include_directories(sp_stage_encode PUBLIC ${OpenCV_INCLUDE_DIRS})
 
-add_executable(encode_tests ${CMAKE_SOURCE_DIR}/tests/encode/video_writer_test.cpp
+sp_add_gtest(encode_tests LIBS sp_stages
+  SOURCES ${CMAKE_SOURCE_DIR}/tests/encode/video_writer_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/encode/mp4_times_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/encode/webvtt_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/encode/av_mux_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/encode/caption_burn_test.cpp)
-target_link_libraries(encode_tests PRIVATE sp_stages GTest::gtest_main)
-target_compile_definitions(encode_tests PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(encode_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # Checks a built film's sound and captions with ffprobe and FFmpeg (run by tests/golden/build_scenes.sh).
 add_executable(sound_check ${CMAKE_SOURCE_DIR}/tests/encode/sound_check.cpp)

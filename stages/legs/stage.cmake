@@ -13,8 +13,5 @@ target_link_libraries(sp_stage_legs PUBLIC sp_pipeline sp_motion sp_formats)
 
 # Unit and scene tests of the stage (GoogleTest, run by ctest).
 file(GLOB LEGS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/legs/*.cpp)
-add_executable(legs_tests ${LEGS_TEST_SOURCES})
-target_link_libraries(legs_tests PRIVATE sp_stages GTest::gtest_main)
-target_compile_definitions(legs_tests PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-include(GoogleTest)
-gtest_discover_tests(legs_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+sp_add_gtest(legs_tests LIBS sp_stages
+  SOURCES ${LEGS_TEST_SOURCES})

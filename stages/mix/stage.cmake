@@ -9,11 +9,8 @@ add_library(sp_stage_mix STATIC
 target_link_libraries(sp_stage_mix PUBLIC sp_pipeline sp_formats PkgConfig::SP_SAMPLERATE)
 
 include(GoogleTest)
-add_executable(mix_tests
-  ${CMAKE_SOURCE_DIR}/tests/mix/limiter_test.cpp
+sp_add_gtest(mix_tests LIBS sp_stages
+  SOURCES ${CMAKE_SOURCE_DIR}/tests/mix/limiter_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/mix/mixer_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/mix/audio_file_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/mix/mix_stage_test.cpp)
-target_link_libraries(mix_tests PRIVATE sp_stages GTest::gtest_main)
-target_compile_definitions(mix_tests PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(mix_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

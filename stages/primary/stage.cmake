@@ -12,15 +12,11 @@ target_link_libraries(sp_stage_primary PUBLIC sp_pipeline sp_motion sp_formats o
 target_include_directories(sp_stage_primary PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 # Unit tests of the stage (GoogleTest, run by ctest).
-add_executable(primary_tests
-  ${CMAKE_SOURCE_DIR}/tests/primary/experiments_test.cpp
+sp_add_gtest(primary_tests LIBS sp_stages
+  SOURCES ${CMAKE_SOURCE_DIR}/tests/primary/experiments_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/primary/figure5_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/primary/primary_stage_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/primary/puppet_validity_test.cpp)
-target_link_libraries(primary_tests PRIVATE sp_stages GTest::gtest_main)
-target_compile_definitions(primary_tests PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-include(GoogleTest)
-gtest_discover_tests(primary_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # Benchmark: biased vs plain on bridge and boiler (a plain program printing a table).
 add_executable(primary_bench ${CMAKE_SOURCE_DIR}/tests/bench/primary_bench.cpp)

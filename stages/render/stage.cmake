@@ -24,15 +24,12 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/stages/render/render_assets.cpp 
   COMPILE_DEFINITIONS "SP_RENDER_SHADER_DIR=\"${CMAKE_SOURCE_DIR}/shaders\"")
 
 include(GoogleTest)
-add_executable(render_tests
-  ${CMAKE_SOURCE_DIR}/tests/render/render_test_support.cpp
+sp_add_gtest(render_tests LIBS sp_stages
+  SOURCES ${CMAKE_SOURCE_DIR}/tests/render/render_test_support.cpp
   ${CMAKE_SOURCE_DIR}/tests/render/optics_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/render/shadow_render_test.cpp
-  ${CMAKE_SOURCE_DIR}/tests/render/render_stage_test.cpp)
-target_link_libraries(render_tests PRIVATE sp_stages GTest::gtest_main)
-target_compile_definitions(render_tests PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(render_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 120)
+  ${CMAKE_SOURCE_DIR}/tests/render/render_stage_test.cpp
+  PROPERTIES TIMEOUT 120)
 
 add_executable(render_bench ${CMAKE_SOURCE_DIR}/tests/bench/render_bench.cpp)
 target_link_libraries(render_bench PRIVATE sp_stages)

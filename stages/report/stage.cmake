@@ -9,13 +9,10 @@ target_link_libraries(sp_stage_report PUBLIC sp_pipeline sp_formats opencv_core 
 target_include_directories(sp_stage_report PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 include(GoogleTest)
-add_executable(report_tests
-  ${CMAKE_SOURCE_DIR}/tests/report/report_test_support.cpp
+sp_add_gtest(report_tests LIBS sp_stages
+  SOURCES ${CMAKE_SOURCE_DIR}/tests/report/report_test_support.cpp
   ${CMAKE_SOURCE_DIR}/tests/report/report_stage_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/report/svg_charts_test.cpp)
-target_link_libraries(report_tests PRIVATE sp_stages GTest::gtest_main)
-target_compile_definitions(report_tests PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(report_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # Opens a built report in headless Chromium: no script error, a screenshot that is not blank.
 add_executable(screenshot_check ${CMAKE_SOURCE_DIR}/tests/report/screenshot_check.cpp)

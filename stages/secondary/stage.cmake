@@ -14,7 +14,5 @@ target_link_libraries(sp_stage_secondary PUBLIC sp_pipeline sp_motion sp_formats
 
 include(GoogleTest)
 file(GLOB SP_SECONDARY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/secondary/*.cpp)
-add_executable(secondary_tests ${SP_SECONDARY_TEST_SOURCES})
-target_link_libraries(secondary_tests PRIVATE sp_stages GTest::gtest_main)
-target_compile_definitions(secondary_tests PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(secondary_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+sp_add_gtest(secondary_tests LIBS sp_stages
+  SOURCES ${SP_SECONDARY_TEST_SOURCES})

@@ -55,8 +55,7 @@ class ReportStage : public Stage {
     // Keyed on what each stage produced, not on its whole record, so that a stage that reruns
     // with the same outputs (a comment edit reruns parse) does not rerun the report (early cut-off).
     for (auto& stage : upstream_) {
-      auto text = ctx.fs.readFile(StageEngine::stampPath(ctx.outDir, stage));
-      auto stamp = text.isOk() ? Stamp::fromJson(*text) : std::nullopt;
+      auto stamp = StageEngine::readStamp(ctx.fs, ctx.outDir, stage);
       KeyHasher outputs;
       if (stamp)
         for (auto& [path, hash] : stamp->outputs) outputs.add(path, hash);

@@ -2,12 +2,14 @@
 
 #include <gst/app/gstappsrc.h>
 #include <gst/gst.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
 
+#include "pipeline/file_system.h"
 #include "stages/encode/video_writer.h"
 
 namespace sp {
@@ -134,15 +136,13 @@ StatusOr<MuxResult> muxFilm(const MuxInput& input, const std::string& outPath, c
   GstBus* bus = gst_element_get_bus(pipeline.element);
   Status status = Status::ok();
   for (;;) {
+    if (stop && stop()) {
+      status = Status::interrupted("encode: interrupted");
+      break;
+    }
     GstMessage* message = gst_bus_timed_pop_filtered(bus, 100 * GST_MSECOND,
                                                      static_cast<GstMessageType>(GST_MESSAGE_EOS | GST_MESSAGE_ERROR));
-    if (!message) {
-      if (stop && stop()) {
-        status = Status::interrupted("encode: interrupted");
-        break;
-      }
-      continue;
-    }
+    if (!message) continue;
     if (GST_MESSAGE_TYPE(message) == GST_MESSAGE_ERROR) {
       GError* err = nullptr;
       gchar* debug = nullptr;
@@ -156,6 +156,35 @@ StatusOr<MuxResult> muxFilm(const MuxInput& input, const std::string& outPath, c
   }
   gst_object_unref(bus);
   if (!status.isOk()) return status;
+  return result;
+}
+
+StatusOr<MuxResult> muxInto(const MuxInput& input, const std::vector<MuxTarget>& targets, int frames,
+                            const std::function<bool()>& stop) {
+  struct RemoveVideoOnly {
+    const std::vector<MuxTarget>& targets;
+    ~RemoveVideoOnly() {
+      for (auto& t : targets) std::remove(t.videoOnly.c_str());
+    }
+  } removeVideoOnly{targets};
+  MuxResult result;
+  for (auto& target : targets) {
+    MuxInput one = input;
+    one.videoPath = target.videoOnly;
+    const std::string temp = target.film + kTempMarker + std::to_string(::getpid()) + ".mp4";
+    auto muxed = muxFilm(one, temp, stop);
+    Status status = muxed.status();
+    if (status.isOk() && countFrames(temp) != frames)
+      status = Status::failed("the muxer did not keep every frame of " + target.film);
+    if (status.isOk()) status = clearMp4TimesInFile(temp);
+    if (status.isOk() && std::rename(temp.c_str(), target.film.c_str()) != 0)
+      status = Status::ioError("cannot rename the video into " + target.film);
+    if (!status.isOk()) {
+      std::remove(temp.c_str());
+      return status;
+    }
+    result = *muxed;
+  }
   return result;
 }
 

@@ -46,6 +46,18 @@ std::pair<long, long> aacSampleSpan(double seconds, long available);
 StatusOr<MuxResult> muxFilm(const MuxInput& input, const std::string& outPath,
                             const std::function<bool()>& stop = nullptr);
 
+// One video-only MP4 and the film it becomes.
+struct MuxTarget {
+  std::string videoOnly;  // what encodeVideos wrote (a temp name)
+  std::string film;       // where the muxed film goes
+};
+
+// Muxes each target's video with `input`'s sound and captions into a temp name, checks that
+// it kept all `frames`, clears its times and renames it into place. Every video-only file and
+// temp file is removed however it ends (an interruption in any mux included).
+StatusOr<MuxResult> muxInto(const MuxInput& input, const std::vector<MuxTarget>& targets, int frames,
+                            const std::function<bool()>& stop = nullptr);
+
 // Whether GStreamer can make every element muxFilm needs: qtdemux, mp4mux and appsrc, and with
 // sound avenc_aac, audioconvert and aacparse. The message names the Debian package to install.
 Status checkMuxElements(bool withSound);

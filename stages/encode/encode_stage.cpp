@@ -1,7 +1,5 @@
 #include "stages/encode/encode_stage.h"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -104,16 +102,13 @@ class EncodeStage : public Stage {
       ctx.progress.finish();
       if (!videos.isOk()) return videos.status();
       if (muxes) {
-        for (auto& [videoOnly, target] : {std::pair{targets[0].path, film}, std::pair{targets[1].path, preview}}) {
-          mux.videoPath = videoOnly;
-          auto muxed = muxInto(mux, target, static_cast<int>(paths.size()));
-          std::remove(videoOnly.c_str());
-          if (!muxed.isOk()) return muxed.status();
-          report["audio_codec"] = muxed->audioCodec.empty() ? nlohmann::json(nullptr) : nlohmann::json(muxed->audioCodec);
-          report["audio_encoder"] = muxed->audioEncoder;
-          report["subtitle_codec"] =
-              muxed->subtitleCodec.empty() ? nlohmann::json(nullptr) : nlohmann::json(muxed->subtitleCodec);
-        }
+        auto muxed = muxInto(mux, {{targets[0].path, film}, {targets[1].path, preview}}, static_cast<int>(paths.size()),
+                             [] { return interruptRequested(); });
+        if (!muxed.isOk()) return muxed.status();
+        report["audio_codec"] = muxed->audioCodec.empty() ? nlohmann::json(nullptr) : nlohmann::json(muxed->audioCodec);
+        report["audio_encoder"] = muxed->audioEncoder;
+        report["subtitle_codec"] =
+            muxed->subtitleCodec.empty() ? nlohmann::json(nullptr) : nlohmann::json(muxed->subtitleCodec);
       } else {
         report["audio_codec"] = nullptr;
         report["subtitle_codec"] = nullptr;
@@ -155,23 +150,6 @@ class EncodeStage : public Stage {
     if (scene.video.captions != "none")
       for (auto& c : scene.captions) lines.push_back({c.start, c.end, c.text});
     return {{"mode", scene.video.captions}, {"lines", lines}};
-  }
-
-  // Muxes into a temp name, checks the frames, clears the times and renames it to `target`.
-  static StatusOr<MuxResult> muxInto(const MuxInput& mux, const std::string& target, int frames) {
-    const std::string temp = target + kTempMarker + std::to_string(::getpid()) + ".mp4";
-    auto result = muxFilm(mux, temp, [] { return interruptRequested(); });
-    Status status = result.status();
-    if (status.isOk() && countFrames(temp) != frames)
-      status = Status::failed("the muxer did not keep every frame of " + target);
-    if (status.isOk()) status = clearMp4TimesInFile(temp);
-    if (status.isOk() && std::rename(temp.c_str(), target.c_str()) != 0)
-      status = Status::ioError("cannot rename the video into " + target);
-    if (!status.isOk()) {
-      std::remove(temp.c_str());
-      return status;
-    }
-    return result;
   }
 
   // A stage's recorded outputs (name -> hash) whose names start with `prefix`, from its stamp.

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -145,6 +148,30 @@ TEST_F(AvMuxTest, FailsWhenTheVideoIsNotAnMp4) {
   input.captions = {{0.5, 1.5, "x"}};
   auto result = muxFilm(input, dir + "/bad.mp4");
   EXPECT_FALSE(result.isOk());
+}
+
+// A Ctrl-C that lands in the second of two muxes (the film done, the preview not): both
+// video-only files and every temp file are gone, and the stop is reported as an interruption.
+TEST_F(AvMuxTest, AnInterruptedMuxLeavesNoVideoOnlyOrTempFile) {
+  RealFileSystem fs;
+  const std::string sub = dir + "/interrupted";
+  ASSERT_TRUE(fs.makeDirs(sub).isOk());
+  auto video = fs.readFile(dir + "/video.mp4");
+  ASSERT_TRUE(video.isOk());
+  for (const char* name : {"/film.mp4.tmp.video.mp4", "/preview.mp4.tmp.video.mp4"})
+    ASSERT_TRUE(fs.writeFileAtomic(sub + name, *video).isOk());
+  MuxInput input;
+  input.seconds = 2.0;
+  input.captions = {{0.5, 1.5, "x"}};
+  auto stopOnceTheFilmIsThere = [&] { return std::ifstream(sub + "/film.mp4").good(); };
+  auto result = muxInto(input, {{sub + "/film.mp4.tmp.video.mp4", sub + "/film.mp4"},
+                                {sub + "/preview.mp4.tmp.video.mp4", sub + "/preview.mp4"}},
+                        50, stopOnceTheFilmIsThere);
+  ASSERT_FALSE(result.isOk());
+  EXPECT_EQ(result.status().code(), StatusCode::kInterrupted) << result.status().message();
+  std::vector<std::string> left;
+  for (auto& entry : std::filesystem::directory_iterator(sub)) left.push_back(entry.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"film.mp4"});
 }
 
 }  // namespace sp

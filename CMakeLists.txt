@@ -28,6 +28,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(Boost REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
@@ -52,7 +53,7 @@ add_library(sp_pipeline STATIC
   pipeline/stage_engine.cpp
   pipeline/unit_cache.cpp)
 target_include_directories(sp_pipeline PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads PNG::PNG)
+target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads PNG::PNG JPEG::JPEG)
 
 # Below the stages, shared by several of them (docs/architecture.md): the motion model and the
 # files that pass between stages.
@@ -95,7 +96,7 @@ endforeach()
 
 # Command-line helpers (image comparison for `compare` and the golden tests).
 find_package(OpenCV REQUIRED COMPONENTS quality)
-add_library(sp_cli STATIC cli/image_compare.cpp)
+add_library(sp_cli STATIC cli/image_compare.cpp cli/exception_guard.cpp)
 target_link_libraries(sp_cli PUBLIC sp_pipeline opencv_core opencv_imgproc opencv_imgcodecs opencv_quality)
 target_include_directories(sp_cli PUBLIC ${OpenCV_INCLUDE_DIRS})
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli/exception_guard.h"
 #include "cli/image_compare.h"
 #include "pipeline/build_lock.h"
 #include "pipeline/diagnostic.h"
@@ -28,7 +29,6 @@ int exitCodeFor(const Status& s) {
     case StatusCode::kOk: return 0;
     case StatusCode::kUsage: return 2;
     case StatusCode::kInterrupted: return 130;
-    case StatusCode::kInternal: return 3;
     default: return 1;
   }
 }
@@ -261,43 +261,37 @@ int main(int argc, char** argv) {
   Status result;
   // Nothing may escape as an abort: what a stage did not turn into a Status is a bug, reported
   // as one (exit 1), after the stages' atomic writes have left every earlier output whole.
-  try {
-  if (*build) {
-    for (auto& scene : scenes) {
-      result = buildOne(scene, out, options, until, explain, !noWait);
-      if (!result.isOk()) break;
+  return exitCodeCatchingExceptions([&]() -> int {
+    if (*build) {
+      for (auto& scene : scenes) {
+        result = buildOne(scene, out, options, until, explain, !noWait);
+        if (!result.isOk()) break;
+      }
+    } else if (*status) {
+      result = statusOne(sceneArg, out, options);
+    } else if (*clean) {
+      result = cleanOne(sceneArg, out);
+    } else if (*experiment) {
+      result = runExperiment();
+    } else if (*compare) {
+      std::string worst;
+      auto d = comparePaths(compareA, compareB, tolerance, diffOut, &worst);
+      if (!d.isOk()) {
+        std::fprintf(stderr, "%s\n", d.status().message().c_str());
+        return 2;
+      }
+      std::printf("PSNR %.2f dB, SSIM %.5f, largest channel difference %d, %.4f%% of pixels over %d%s%s\n", d->psnr,
+                  d->ssim, d->maxChannelDiff, 100 * d->shareOver, tolerance.threshold,
+                  worst == compareA ? "" : ("; worst frame " + worst).c_str(), d->within ? "" : ": OUTSIDE tolerance");
+      return d->within ? 0 : 1;
     }
-  } else if (*status) {
-    result = statusOne(sceneArg, out, options);
-  } else if (*clean) {
-    result = cleanOne(sceneArg, out);
-  } else if (*experiment) {
-    result = runExperiment();
-  } else if (*compare) {
-    std::string worst;
-    auto d = comparePaths(compareA, compareB, tolerance, diffOut, &worst);
-    if (!d.isOk()) {
-      std::fprintf(stderr, "%s\n", d.status().message().c_str());
-      return 2;
+    if (!result.isOk()) {
+      if (result.code() == StatusCode::kInternal)
+        std::fprintf(stderr, "shadowplay: internal error: %s; please report this with the input\n", result.message().c_str());
+      else
+        std::fprintf(stderr, "%s\n", result.message().c_str());
+      if (result.code() == StatusCode::kUsage) std::fprintf(stderr, "Run 'shadowplay --help' for usage.\n");
     }
-    std::printf("PSNR %.2f dB, SSIM %.5f, largest channel difference %d, %.4f%% of pixels over %d%s%s\n", d->psnr,
-                d->ssim, d->maxChannelDiff, 100 * d->shareOver, tolerance.threshold,
-                worst == compareA ? "" : ("; worst frame " + worst).c_str(), d->within ? "" : ": OUTSIDE tolerance");
-    return d->within ? 0 : 1;
-  }
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "shadowplay: internal error: out of memory (std::bad_alloc); please report this with the input\n");
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "shadowplay: internal error: uncaught exception: %s; please report this with the input\n", e.what());
-    return 1;
-  } catch (...) {
-    std::fprintf(stderr, "shadowplay: internal error: uncaught exception of unknown type; please report this with the input\n");
-    return 1;
-  }
-  if (!result.isOk()) {
-    std::fprintf(stderr, "%s\n", result.message().c_str());
-    if (result.code() == StatusCode::kUsage) std::fprintf(stderr, "Run 'shadowplay --help' for usage.\n");
-  }
-  return exitCodeFor(result);
+    return exitCodeFor(result);
+  }, stderr);
 }

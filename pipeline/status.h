@@ -15,7 +15,7 @@ enum class StatusCode {
   kIoError,      // a file could not be read or written (exit 1)
   kFailed,       // a stage could not do its work, e.g. planning failed (exit 1)
   kInterrupted,  // the build was stopped by a signal (exit 130)
-  kInternal,     // a bug (exit 3)
+  kInternal,     // a bug (exit 1, "internal error")
 };
 
 // A result with an optional message. Cheap to copy when ok.

@@ -10,7 +10,9 @@ sp_add_gtest(unit_tests LIBS sp_stages sp_cli
   unit/image_compare_test.cpp
   unit/scene_model_test.cpp
   unit/layering_test.cpp
-  unit/hash_cache_test.cpp)
+  unit/hash_cache_test.cpp
+  unit/exception_guard_test.cpp
+  unit/image_header_test.cpp)
 
 # The shared libraries below the stages: the motion model and the stage file formats.
 sp_add_gtest(motion_tests LIBS sp_motion sp_stage_parse

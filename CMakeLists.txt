@@ -100,8 +100,10 @@ add_library(sp_cli STATIC cli/image_compare.cpp cli/exception_guard.cpp)
 target_link_libraries(sp_cli PUBLIC sp_pipeline opencv_core opencv_imgproc opencv_imgcodecs opencv_quality)
 target_include_directories(sp_cli PUBLIC ${OpenCV_INCLUDE_DIRS})
 
+include(serve/serve.cmake)
+
 add_executable(shadowplay cli/main.cpp)
-target_link_libraries(shadowplay PRIVATE sp_stages sp_cli CLI11::CLI11)
+target_link_libraries(shadowplay PRIVATE sp_stages sp_cli sp_serve CLI11::CLI11)
 target_compile_definitions(shadowplay PRIVATE SHADOWPLAY_VERSION="${PROJECT_VERSION}")
 
 # Asset generator for the shipped puppet's meshes and textures (tools/).

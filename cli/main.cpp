@@ -2,12 +2,14 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <thread>
 
 #include "cli/exception_guard.h"
 #include "cli/image_compare.h"
+#include "serve/serve_server.h"
 #include "pipeline/build_lock.h"
 #include "pipeline/diagnostic.h"
 #include "pipeline/interrupt.h"
@@ -169,8 +171,9 @@ int main(int argc, char** argv) {
              "  shadowplay build scenes/*.yaml -j 2 --explain  build several scenes, saying why each stage ran\n"
              "  shadowplay build scenes/boiler.yaml --until primary\n"
              "  shadowplay status scenes/bridge.yaml           which stages are fresh, which stale and why\n"
+             "  shadowplay serve scenes/bridge.yaml            rebuild on every save, watch it in a browser\n"
              "Scene and puppet formats: docs/scene-format.md, docs/puppet-format.md.\n"
-             "Exit codes: 0 ok, 1 bad input or a failed stage, 2 usage, 130 interrupted.");
+             "Exit codes: 0 ok, 1 bad input, a failed stage or an internal error, 2 usage, 130 interrupted.");
 
   std::vector<std::string> scenes;
   std::string out = "out", until, sceneArg;
@@ -197,6 +200,16 @@ int main(int argc, char** argv) {
   auto* status = app.add_subcommand("status", "Say for each stage whether it is fresh or stale, and why");
   status->add_option("SCENE", sceneArg, "Scene file")->required()->check(CLI::ExistingFile);
   status->add_option("--out", out, "Output folder")->capture_default_str();
+
+  ServeOptions serveOptions;
+  auto* serve = app.add_subcommand("serve", "Build a scene, rebuild it on every save of the scene or anything it "
+                                            "reads, and show it in a browser (127.0.0.1 only)");
+  serve->add_option("SCENE", serveOptions.scene, "Scene file")->required()->check(CLI::ExistingFile);
+  serve->add_option("--port", serveOptions.port, "Port on 127.0.0.1; 0 picks a free one")
+      ->check(CLI::Range(0, 65535))->capture_default_str();
+  serve->add_option("--out", out, "Output folder")->capture_default_str();
+  serve->add_option("-j,--jobs", serveOptions.jobs, "Parallel jobs for each build (default: the build's)")
+      ->check(CLI::Range(1, 256));
 
   auto* clean = app.add_subcommand("clean", "Remove a scene's outputs");
   clean->add_option("SCENE", sceneArg, "Scene file")->required();
@@ -271,6 +284,19 @@ int main(int argc, char** argv) {
       result = statusOne(sceneArg, out, options);
     } else if (*clean) {
       result = cleanOne(sceneArg, out);
+    } else if (*serve) {
+      std::error_code ec;
+      serveOptions.program = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+      if (ec) serveOptions.program = argv[0];
+      serveOptions.out = out;
+      serveOptions.sceneOut = sceneOutDir(out, serveOptions.scene);
+      RealFileSystem fs;
+      result = fs.makeDirs(serveOptions.sceneOut);
+      if (result.isOk())
+        result = runServe(serveOptions, [](const std::string& line) {
+          std::printf("%s\n", line.c_str());
+          std::fflush(stdout);
+        });
     } else if (*experiment) {
       result = runExperiment();
     } else if (*compare) {

@@ -9,7 +9,7 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-dev libpng-dev libjpeg-dev
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-plugins-ugly
   gstreamer1.0-libav libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev
-  libsndfile1-dev libsamplerate0-dev libpango1.0-dev libcairo2-dev fonts-noto-cjk
+  libcpp-httplib-dev libsndfile1-dev libsamplerate0-dev libpango1.0-dev libcairo2-dev fonts-noto-cjk
   libgtest-dev googletest libbenchmark-dev ffmpeg clang libclang-rt-14-dev python3 chromium
 )
 missing=()

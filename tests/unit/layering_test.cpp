@@ -67,11 +67,13 @@ std::vector<std::string> layeringViolations(const fs::path& root) {
       }
     }
   }
-  // The shared folders, lowest first: each may include only the folders below it.
+  // The shared folders, lowest first: each may include only the folders below it; and serve/,
+  // which meets the stages only through their files and a child `shadowplay build`.
   const std::vector<std::pair<std::string, std::vector<std::string>>> shared{
       {"pipeline", {"motion/", "formats/", "stages/", "cli/"}},
       {"motion", {"formats/", "stages/", "cli/"}},
-      {"formats", {"stages/", "cli/"}}};
+      {"formats", {"stages/", "cli/"}},
+      {"serve", {"motion/", "stages/", "cli/"}}};
   for (const auto& [folder, forbidden] : shared) {
     if (!fs::is_directory(root / folder)) continue;
     for (const auto& entry : fs::recursive_directory_iterator(root / folder)) {

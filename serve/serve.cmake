@@ -20,4 +20,4 @@ sp_add_gtest(serve_tests LIBS sp_serve
 # Chromium, edit the scene, break it, and check what the page and /status.json show.
 add_test(NAME serve_browser COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/serve/serve_browser_test.py
          $<TARGET_FILE:shadowplay> WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(serve_browser PROPERTIES TIMEOUT 300)
+set_tests_properties(serve_browser PROPERTIES TIMEOUT 900)

@@ -17,7 +17,7 @@ sp_add_gtest(motion_tests LIBS sp_motion sp_stage_parse
   SOURCES motion/collision_test.cpp
   motion/swing_pattern_test.cpp)
 
-sp_add_gtest(formats_tests LIBS sp_formats
+sp_add_gtest(formats_tests LIBS sp_formats ${OpenCV_LIBS}
   SOURCES formats/formats_test.cpp)
 
 add_subdirectory(bad-input)

@@ -5,10 +5,11 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <memory>
 #include <mutex>
-#include <opencv2/imgcodecs.hpp>
 #include <thread>
 
+#include "formats/frame_png.h"
 #include "pipeline/interrupt.h"
 #include "stages/render/gl_context.h"
 #include "stages/render/shadow_renderer.h"
@@ -24,7 +25,7 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 // A rendered, not yet written frame.
 struct RenderedFrame {
   long index = 0;
-  cv::Mat image;
+  cv::Mat image;  // RGB, bottom row first
 };
 
 // Shared state of one pool run.
@@ -120,7 +121,7 @@ void renderWorker(const Scene& scene, const RenderAssets& assets, const std::vec
     Status drawn = (*renderer)->draw(index, frames[static_cast<size_t>(index)].actors);
     if (!drawn.isOk()) return state.fail(drawn);
     auto t1 = std::chrono::steady_clock::now();
-    Status read = (*renderer)->readBack(out.image);
+    Status read = (*renderer)->readBackBottomUpRgb(out.image);
     if (!read.isOk()) return state.fail(read);
     timings.gl += std::chrono::duration<double>(t1 - t0).count();
     timings.readBack += secondsSince(t1);
@@ -133,10 +134,11 @@ void renderWorker(const Scene& scene, const RenderAssets& assets, const std::vec
 void writeWorker(const FramePoolOptions& options, const FrameSink& sink, PoolState& state, Progress* progress,
                  std::mutex& progressMutex) {
   FramePoolTimings timings;
+  FrameEncoder encode = options.makeEncoder ? options.makeEncoder() : pngFrameEncoder(options.pngCompression);
   RenderedFrame frame;
   while (state.pop(frame)) {
     auto t0 = std::chrono::steady_clock::now();
-    auto png = encodeFramePng(frame.image, options.pngCompression);
+    auto png = encode(frame.image);
     if (!png.isOk()) return state.fail(png.status());
     auto t1 = std::chrono::steady_clock::now();
     Status written = sink(frame.index, *png);
@@ -169,16 +171,18 @@ auto guarded(PoolState& state, Body body) {
 
 }  // namespace
 
-StatusOr<std::string> encodeFramePng(const cv::Mat& bgr, int level) {
-  std::vector<uchar> bytes;
-  // Levels 1-3 use zlib's Huffman-only strategy: on frames full of cloth weave it measured
-  // both faster and smaller than string matching at those levels (see render_bench).
-  level = std::clamp(level, 0, 9);
-  std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, level, cv::IMWRITE_PNG_STRATEGY,
-                          level >= 1 && level <= 3 ? cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY
-                                                   : cv::IMWRITE_PNG_STRATEGY_DEFAULT};
-  if (!cv::imencode(".png", bgr, bytes, params)) return Status::failed("render: PNG encoding failed");
-  return std::string(bytes.begin(), bytes.end());
+FrameEncoder pngFrameEncoder(int level) {
+  auto writer = std::make_shared<FramePngWriter>(level);
+  return [writer](const cv::Mat& bottomUpRgb) -> StatusOr<std::string> {
+    if (bottomUpRgb.type() != CV_8UC3 || !bottomUpRgb.isContinuous() || bottomUpRgb.empty())
+      return Status::internal("render: a read-back frame that is not continuous 8-bit RGB");
+    RgbRows rows;
+    rows.width = bottomUpRgb.cols;
+    rows.height = bottomUpRgb.rows;
+    rows.stride = -static_cast<std::ptrdiff_t>(bottomUpRgb.step[0]);
+    rows.top = bottomUpRgb.ptr(bottomUpRgb.rows - 1);
+    return writer->encode(rows);
+  };
 }
 
 Status renderFramePool(const Scene& scene, const RenderAssets& assets, const std::vector<FramePoses>& frames,

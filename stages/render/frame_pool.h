@@ -1,6 +1,8 @@
 // FramePool: renders a list of frames on worker threads — one GL context per render thread,
 // one render thread per four jobs — and hands each finished frame to one of `jobs` writer
 // threads that PNG-encode and write it, so encoding and writing overlap with rendering. A frame's bytes depend only on the frame, never on the threads.
+// A frame goes from GL to the file with one copy (the read-back) and one filtering pass: the
+// writer reads GL's bottom-up RGB rows as they are.
 #pragma once
 
 #include <functional>
@@ -15,10 +17,19 @@
 
 namespace sp {
 
+// Turns a read-back frame (8-bit RGB, row 0 at the bottom) into the bytes of its file.
+using FrameEncoder = std::function<StatusOr<std::string>(const cv::Mat& bottomUpRgb)>;
+
+// PNG through FramePngWriter (formats/frame_png.h) at a deflate level 0..9; one per thread.
+FrameEncoder pngFrameEncoder(int level);
+
 struct FramePoolOptions {
   int jobs = 1;                   // writer threads; render threads = max(1, jobs / 4)
   std::string backend = "osmesa"; // osmesa | egl
   int pngCompression = 1;         // 0..9
+  // Makes each writer thread's encoder; unset: pngFrameEncoder(pngCompression). The benchmark
+  // sets it to compare encoders.
+  std::function<FrameEncoder()> makeEncoder;
 };
 
 // Seconds spent, summed over threads, and how many frames went through.
@@ -38,8 +49,5 @@ using FrameSink = std::function<Status(long index, const std::string& png)>;
 Status renderFramePool(const Scene& scene, const RenderAssets& assets, const std::vector<FramePoses>& frames,
                        const std::vector<long>& todo, const FramePoolOptions& options, const FrameSink& sink,
                        Progress* progress, FramePoolTimings* timings);
-
-// PNG bytes of an 8-bit BGR image at a zlib level 0..9 (1-3 Huffman-only, measured fastest).
-StatusOr<std::string> encodeFramePng(const cv::Mat& bgr, int level);
 
 }  // namespace sp

@@ -16,7 +16,7 @@ namespace sp {
 
 namespace {
 
-constexpr const char* kCodeVersion = "render-2";
+constexpr const char* kCodeVersion = "render-3";  // 3: frames deflated by libdeflate (same pixels, other bytes)
 
 class RenderStage : public Stage {
  public:

@@ -708,4 +708,15 @@ Status ShadowRenderer::readBack(cv::Mat& bgr) {
   return Status::ok();
 }
 
+Status ShadowRenderer::readBackBottomUpRgb(cv::Mat& rgb) {
+  Impl& r = *impl_;
+  rgb.create(r.height, r.width, CV_8UC3);
+  r.gl.BindFramebuffer(GL_READ_FRAMEBUFFER, r.output.framebuffer);
+  r.gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+  r.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  r.gl.ReadPixels(0, 0, r.width, r.height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data);
+  std::string error = r.gl.errorText("render: reading back");
+  return error.empty() ? Status::ok() : Status::failed(error);
+}
+
 }  // namespace sp

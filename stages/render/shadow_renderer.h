@@ -27,6 +27,9 @@ class ShadowRenderer {
   Status draw(long frame, const std::vector<Configuration>& poses);
   // Reads the last drawn frame into an 8-bit BGR image, row 0 at the top.
   Status readBack(cv::Mat& bgr);
+  // Reads the last drawn frame as GL holds it: 8-bit RGB, row 0 at the bottom (no flip, no
+  // channel swap: the frame writer walks the rows upwards).
+  Status readBackBottomUpRgb(cv::Mat& rgb);
   // Clears the output and nothing else (the benchmark's floor).
   Status drawNothing();
 

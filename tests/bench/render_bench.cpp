@@ -1,6 +1,7 @@
 // render_bench: frames per second of the render stage on the bridge scene at 1280x720 and
 // 1920x1080, with the breakdown (GL drawing, read-back, PNG encoding, writing) and the floor
-// (clear + read-back + PNG + write only). Prints figures; asserts nothing.
+// (clear + read-back + PNG + write only), the frame writer (libdeflate, formats/frame_png.h)
+// side by side with the libpng-through-OpenCV writing it replaced. Prints figures; asserts nothing.
 //
 //   render_bench [--frames N] [--backend osmesa|egl] [--scene scenes/bridge.yaml]
 #include <chrono>
@@ -11,9 +12,11 @@
 #include <map>
 #include <string>
 #include <thread>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "pipeline/file_system.h"
 #include "stages/parse/scene_parser.h"
@@ -28,6 +31,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// CPU seconds this process has used, all threads (llvmpipe's rasterisers included).
+double cpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
 int fail(const sp::Status& s) {
   std::fprintf(stderr, "render_bench: %s\n", s.message().c_str());
   return 1;
@@ -38,6 +49,20 @@ std::vector<long> spreadFrames(size_t total, int count) {
   std::vector<long> picks;
   for (int i = 0; i < count; ++i) picks.push_back(static_cast<long>((total - 1) * i / std::max(1, count - 1)));
   return picks;
+}
+
+// The frame writing before libdeflate: flip to top-down BGR, then libpng through OpenCV at the
+// level, Huffman-only at 1-3 (what frame_pool did until issue 18).
+sp::StatusOr<std::string> libpngEncode(const cv::Mat& bottomUpRgb, int level) {
+  cv::Mat topDown, bgr;
+  cv::flip(bottomUpRgb, topDown, 0);
+  cv::cvtColor(topDown, bgr, cv::COLOR_RGB2BGR);
+  std::vector<uchar> bytes;
+  std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, level, cv::IMWRITE_PNG_STRATEGY,
+                          level >= 1 && level <= 3 ? cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY
+                                                   : cv::IMWRITE_PNG_STRATEGY_DEFAULT};
+  if (!cv::imencode(".png", bgr, bytes, params)) return sp::Status::failed("libpng encoding failed");
+  return std::string(bytes.begin(), bytes.end());
 }
 
 }  // namespace
@@ -82,6 +107,8 @@ int main(int argc, char** argv) {
     double gl = 0, read = 0, floorSeconds = 0;
     std::map<int, double> encodeSeconds;
     std::map<int, size_t> encodeBytes;
+    double libpngSeconds = 0;
+    size_t libpngBytes = 0;
     std::string description;
     cv::Mat lastImage;
     {
@@ -93,22 +120,34 @@ int main(int argc, char** argv) {
       cv::Mat image;
       for (int w = 0; w < 3; ++w) {  // warm-up: shader compilation, first allocations
         if (auto s = (*renderer)->draw(picks[0], frames[static_cast<size_t>(picks[0])].actors); !s.isOk()) return fail(s);
-        if (auto s = (*renderer)->readBack(image); !s.isOk()) return fail(s);
+        if (auto s = (*renderer)->readBackBottomUpRgb(image); !s.isOk()) return fail(s);
       }
       std::vector<cv::Mat> samples;
       for (long f : picks) {
         auto t0 = Clock::now();
         if (auto s = (*renderer)->draw(f, frames[static_cast<size_t>(f)].actors); !s.isOk()) return fail(s);
         auto t1 = Clock::now();
-        if (auto s = (*renderer)->readBack(image); !s.isOk()) return fail(s);
+        if (auto s = (*renderer)->readBackBottomUpRgb(image); !s.isOk()) return fail(s);
         gl += std::chrono::duration<double>(t1 - t0).count();
         read += since(t1);
         if (samples.size() < 8) samples.push_back(image.clone());
       }
-      for (int level : {0, 1, 2, 3, 6}) {
+      // Each writer side by side on the same frames: libpng at level 1 as before, libdeflate at 0-9.
+      for (int level : {1}) {
         auto t0 = Clock::now();
         for (const cv::Mat& m : samples) {
-          auto png = sp::encodeFramePng(m, level);
+          auto png = libpngEncode(m, level);
+          if (!png.isOk()) return fail(png.status());
+          libpngBytes += png->size();
+        }
+        libpngSeconds = since(t0) / samples.size();
+        libpngBytes /= samples.size();
+      }
+      for (int level : {0, 1, 3, 6, 9}) {
+        sp::FrameEncoder encode = sp::pngFrameEncoder(level);
+        auto t0 = Clock::now();
+        for (const cv::Mat& m : samples) {
+          auto png = encode(m);
           if (!png.isOk()) return fail(png.status());
           encodeBytes[level] += png->size();
         }
@@ -117,11 +156,12 @@ int main(int argc, char** argv) {
       }
       lastImage = samples.back();
       // The floor: clear, read back, encode at the scene's level, write.
+      sp::FrameEncoder encode = sp::pngFrameEncoder(scene.render.pngCompression);
       auto t0 = Clock::now();
       for (size_t i = 0; i < picks.size(); ++i) {
         if (auto s = (*renderer)->drawNothing(); !s.isOk()) return fail(s);
-        if (auto s = (*renderer)->readBack(image); !s.isOk()) return fail(s);
-        auto png = sp::encodeFramePng(image, scene.render.pngCompression);
+        if (auto s = (*renderer)->readBackBottomUpRgb(image); !s.isOk()) return fail(s);
+        auto png = encode(image);
         if (!png.isOk()) return fail(png.status());
         if (auto s = fs.writeFileAtomic(tempDir + "/floor.png", *png); !s.isOk()) return fail(s);
       }
@@ -130,7 +170,7 @@ int main(int argc, char** argv) {
     double n = static_cast<double>(picks.size());
     std::printf("\n%dx%d  (%s)\n", size[0], size[1], description.c_str());
     std::printf("  GL draw (all layers, blur, composite) %7.2f ms  -> %6.1f frames/s\n", 1e3 * gl / n, n / gl);
-    std::printf("  read-back                             %7.2f ms\n", 1e3 * read / n);
+    std::printf("  read-back (bottom-up RGB, as GL holds it) %4.2f ms\n", 1e3 * read / n);
     std::printf("  GL + read-back                        %7.2f ms  -> %6.1f frames/s\n", 1e3 * (gl + read) / n, n / (gl + read));
     if (std::getenv("SP_BENCH_STRATEGIES")) {
       const char* names[] = {"default", "filtered", "huffman", "rle"};
@@ -146,29 +186,43 @@ int main(int argc, char** argv) {
           std::printf("  PNG level %d strategy %-8s %7.2f ms %8zu KB\n", level, names[strategy], 1e3 * since(t0) / 4, bytes / 4 / 1024);
         }
     }
+    std::printf("  PNG libpng (OpenCV, before) level 1    %7.2f ms  %8zu KB\n", 1e3 * libpngSeconds, libpngBytes / 1024);
     for (auto& [level, seconds] : encodeSeconds)
-      std::printf("  PNG encode level %d                    %7.2f ms  %8zu KB\n", level, 1e3 * seconds, encodeBytes[level] / 1024);
+      std::printf("  PNG libdeflate level %d                 %7.2f ms  %8zu KB  (%.1fx libpng's speed)\n", level,
+                  1e3 * seconds, encodeBytes[level] / 1024, libpngSeconds / seconds);
     std::printf("  floor (clear+read+PNG %d+write)        %7.2f ms  -> %6.1f frames/s\n", scene.render.pngCompression,
                 1e3 * floorSeconds, 1 / floorSeconds);
 
     std::vector<long> stagePicks = spreadFrames(frames.size(), 3 * frameCount);
-    for (int jobs : {1, 2, 3}) {
-      sp::FramePoolOptions options;
-      options.jobs = jobs;
-      options.backend = backend;
-      options.pngCompression = scene.render.pngCompression;
-      sp::FrameSink sink = [&](long index, const std::string& png) {
-        return fs.writeFileAtomic(tempDir + "/" + std::to_string(index) + ".png", png);
-      };
-      sp::FramePoolTimings t;
-      auto t0 = Clock::now();
-      if (auto s = sp::renderFramePool(scene, *assets, frames, stagePicks, options, sink, nullptr, &t); !s.isOk()) return fail(s);
-      double wall = since(t0);
-      double m = static_cast<double>(stagePicks.size());
-      std::printf("  whole stage -j %d (render+read+PNG %d+write, overlapped) %6.1f frames/s  "
-                  "[per frame, thread-summed: GL %.1f, read %.1f, PNG %.1f, write %.1f ms; incl. context start]\n",
-                  jobs, options.pngCompression, m / wall, 1e3 * t.gl / m, 1e3 * t.readBack / m, 1e3 * t.encode / m,
-                  1e3 * t.write / m);
+    for (int jobs : {1, 2}) {
+      double wallBefore = 0;
+      for (bool libpng : {true, false}) {
+        sp::FramePoolOptions options;
+        options.jobs = jobs;
+        options.backend = backend;
+        options.pngCompression = scene.render.pngCompression;
+        if (libpng) {
+          int level = options.pngCompression;
+          options.makeEncoder = [level] { return [level](const cv::Mat& m) { return libpngEncode(m, level); }; };
+        }
+        sp::FrameSink sink = [&](long index, const std::string& png) {
+          return fs.writeFileAtomic(tempDir + "/" + std::to_string(index) + ".png", png);
+        };
+        sp::FramePoolTimings t;
+        auto t0 = Clock::now();
+        double cpu0 = cpuSeconds();
+        if (auto s = sp::renderFramePool(scene, *assets, frames, stagePicks, options, sink, nullptr, &t); !s.isOk())
+          return fail(s);
+        double wall = since(t0), cpu = cpuSeconds() - cpu0;
+        if (libpng) wallBefore = wall;
+        double m = static_cast<double>(stagePicks.size());
+        std::printf("  whole stage -j %d, %-21s %6.1f frames/s%s  CPU %5.1f ms/frame -> <= %5.1f frames/s on %d idle cores  "
+                    "[per frame, thread-summed: GL %.1f, read %.1f, PNG %.1f, write %.1f ms; incl. context start]\n",
+                    jobs, libpng ? "libpng (before):" : "libdeflate (now):", m / wall,
+                    libpng ? "       " : ("  " + std::to_string(wallBefore / wall).substr(0, 4) + "x").c_str(),
+                    1e3 * cpu / m, std::thread::hardware_concurrency() * m / cpu, std::thread::hardware_concurrency(),
+                    1e3 * t.gl / m, 1e3 * t.readBack / m, 1e3 * t.encode / m, 1e3 * t.write / m);
+      }
     }
   }
   std::printf("\nload average at the end: %s (figures above are only comparable on an idle machine)\n",

@@ -1,11 +1,73 @@
 // The stage file formats read back what they wrote, and refuse what is not theirs.
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "formats/frame_png.h"
 #include "formats/frames_file.h"
 #include "formats/phase_file.h"
 
 namespace sp {
 namespace {
+
+// A noisy image with flat runs, like a frame of cloth weave with a shadow on it.
+cv::Mat testPicture(int width, int height) {
+  cv::Mat rgb(height, width, CV_8UC3);
+  cv::RNG rng(7);
+  rng.fill(rgb, cv::RNG::UNIFORM, 0, 256);
+  if (width > 4 && height > 4) rgb(cv::Rect(width / 4, height / 4, width / 2, height / 2)).setTo(cv::Scalar(20, 30, 40));
+  return rgb;
+}
+
+// What libpng (through OpenCV) decodes, in RGB.
+cv::Mat decodedRgb(const std::string& png) {
+  cv::Mat bgr = cv::imdecode(std::vector<uchar>(png.begin(), png.end()), cv::IMREAD_UNCHANGED);
+  cv::Mat rgb;
+  if (!bgr.empty()) cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  return rgb;
+}
+
+TEST(FramePng, DecodesToTheSamePixelsAtEveryLevelAndSize) {
+  for (cv::Size size : {cv::Size(1, 1), cv::Size(7, 3), cv::Size(320, 180)})
+    for (int level : {0, 1, 6, 9}) {
+      cv::Mat rgb = testPicture(size.width, size.height);
+      FramePngWriter writer(level);
+      auto png = writer.encode({rgb.data, rgb.cols, rgb.rows, static_cast<std::ptrdiff_t>(rgb.step[0])});
+      ASSERT_TRUE(png.isOk()) << png.status().message();
+      cv::Mat back = decodedRgb(*png);
+      ASSERT_EQ(back.type(), CV_8UC3) << size << " level " << level;
+      ASSERT_EQ(back.size(), rgb.size());
+      EXPECT_EQ(cv::norm(back, rgb, cv::NORM_INF), 0.0) << size << " level " << level;
+    }
+}
+
+TEST(FramePng, WalksBottomUpRowsUpwardsAndKeepsNoStateBetweenFrames) {
+  cv::Mat picture = testPicture(64, 48), bottomUp;
+  cv::flip(picture, bottomUp, 0);
+  FramePngWriter writer(1);
+  auto fromTopDown = writer.encode({picture.data, 64, 48, static_cast<std::ptrdiff_t>(picture.step[0])});
+  auto other = writer.encode({bottomUp.data, 64, 48, static_cast<std::ptrdiff_t>(bottomUp.step[0])});
+  auto fromBottomUp = writer.encode({bottomUp.ptr(47), 64, 48, -static_cast<std::ptrdiff_t>(bottomUp.step[0])});
+  ASSERT_TRUE(fromTopDown.isOk() && other.isOk() && fromBottomUp.isOk());
+  EXPECT_EQ(*fromTopDown, *fromBottomUp);
+  EXPECT_NE(*fromTopDown, *other);
+  EXPECT_EQ(cv::norm(decodedRgb(*other), bottomUp, cv::NORM_INF), 0.0);
+  EXPECT_EQ(*FramePngWriter(1).encode({picture.data, 64, 48, static_cast<std::ptrdiff_t>(picture.step[0])}),
+            *fromTopDown);
+}
+
+TEST(FramePng, CompressesTheFlatPartsAndRefusesAnEmptyImage) {
+  cv::Mat flat(180, 320, CV_8UC3, cv::Scalar(90, 80, 70));
+  auto png = FramePngWriter(1).encode({flat.data, 320, 180, static_cast<std::ptrdiff_t>(flat.step[0])});
+  ASSERT_TRUE(png.isOk());
+  EXPECT_LT(png->size(), flat.total() * 3 / 50);
+  auto stored = FramePngWriter(0).encode({flat.data, 320, 180, static_cast<std::ptrdiff_t>(flat.step[0])});
+  ASSERT_TRUE(stored.isOk());
+  EXPECT_GT(stored->size(), flat.total() * 3);
+  EXPECT_FALSE(FramePngWriter(1).encode({nullptr, 0, 0, 0}).isOk());
+}
 
 TEST(PhaseFile, PathsNameTheActorAfterTheFirst) {
   EXPECT_EQ(phaseFilePath(0, "scholar", 3), "primary/phase-03.json");

@@ -176,6 +176,34 @@ TEST(ShadowRender, PoolGivesTheSameBytesWithOneOrEightJobs) {
   EXPECT_EQ(one, eight);
 }
 
+TEST(ShadowRender, PoolFramesDecodeToTheRenderedPixels) {
+  // The pool hands GL's bottom-up RGB rows straight to the PNG writer; a PNG decoder must see
+  // the picture readBack gives, row 0 at the top, in BGR.
+  Scene scene = test::smallBridge(320, 180, 1.0);
+  RealFileSystem fs;
+  auto assets = loadRenderAssets(fs, scene, shaderDirectory(fs));
+  ASSERT_TRUE(assets.isOk()) << assets.status().message();
+  auto frames = poseSource(scene);
+  ASSERT_GT(frames.size(), 12u);
+  std::map<long, std::string> out;
+  std::mutex mutex;
+  FramePoolOptions options;
+  FrameSink sink = [&](long index, const std::string& png) {
+    std::lock_guard<std::mutex> lock(mutex);
+    out[index] = png;
+    return Status::ok();
+  };
+  for (int level : {0, 1, 9}) {
+    options.pngCompression = level;
+    ASSERT_TRUE(renderFramePool(scene, *assets, frames, {12}, options, sink, nullptr, nullptr).isOk());
+    cv::Mat decoded = cv::imdecode(std::vector<uchar>(out[12].begin(), out[12].end()), cv::IMREAD_UNCHANGED);
+    cv::Mat rendered = test::renderFrame(scene, "osmesa", nullptr, 12);
+    ASSERT_EQ(decoded.type(), CV_8UC3) << "level " << level;
+    ASSERT_EQ(decoded.size(), rendered.size());
+    EXPECT_EQ(cv::norm(decoded, rendered, cv::NORM_INF), 0.0) << "level " << level;
+  }
+}
+
 TEST(ShadowRender, OsMesaAndEglAgree) {
   Scene scene = test::smallBridge(320, 180, 1.0);
   std::string error;

@@ -1,0 +1,45 @@
+// The render stage's frame images (frames/00001.png): 8-bit RGB PNGs, non-interlaced, one
+// IDAT. Written with libdeflate: every row Up-filtered (measured smaller and faster than
+// libpng's adaptive filters on the cloth weave), deflated at the scene's png_compression.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pipeline/status.h"
+
+struct libdeflate_compressor;
+
+namespace sp {
+
+// Rows of 8-bit RGB pixels: `top` is the first byte of the top row, `stride` the bytes from
+// one row to the one below it (negative for an image stored bottom-up, as GL reads back).
+struct RgbRows {
+  const unsigned char* top = nullptr;
+  int width = 0;
+  int height = 0;
+  std::ptrdiff_t stride = 0;
+};
+
+// Encodes frames as PNG; keeps its compressor and scratch rows between frames. One per thread.
+class FramePngWriter {
+ public:
+  // `level` 0..9 (clamped): 0 stores the rows unfiltered and uncompressed.
+  explicit FramePngWriter(int level);
+  ~FramePngWriter();
+  FramePngWriter(const FramePngWriter&) = delete;
+  FramePngWriter& operator=(const FramePngWriter&) = delete;
+
+  // The PNG file's bytes for `image`.
+  StatusOr<std::string> encode(const RgbRows& image);
+
+ private:
+  int level_;
+  libdeflate_compressor* compressor_ = nullptr;
+  std::vector<unsigned char> filtered_;    // filter byte + row, per row
+  std::vector<unsigned char> compressed_;  // the zlib stream
+};
+
+}  // namespace sp

@@ -3,6 +3,10 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -21,15 +25,74 @@ namespace {
 
 // The GStreamer pipeline behind OpenCV's appsrc: x264 at a constant rate factor, High
 // profile, yuv420p, the index at the front so browsers can start playing before the whole
-// file has arrived. Reproducible bytes need one encoder thread and no macroblock tree: with
-// mb-tree on, repeated encodes in one process were seen to give one of two bitstreams (the
-// same pixels, different intra-mode choices). A short lookahead (10 frames, not 40) keeps the
-// flush on Ctrl-C short: releasing the writer encodes what x264 holds, ~0.4 s at 720p.
-std::string x264Pipeline(const std::string& path, int crf) {
+// file has arrived. Reproducible bytes need a fixed number of encoder threads (x264's frame
+// threads are deterministic for a given count; the count, not the machine's cores, picks the
+// bitstream) and no macroblock tree: with mb-tree on, repeated encodes in one process were
+// seen to give one of two bitstreams (the same pixels, different intra-mode choices). A short
+// lookahead (10 frames, not 40) keeps the flush on Ctrl-C short: releasing the writer encodes
+// what x264 holds, ~0.4 s at 720p.
+std::string x264Pipeline(const std::string& path, int crf, int threads) {
   return "appsrc ! videoconvert ! video/x-raw,format=I420 ! x264enc pass=qual quantizer=" + std::to_string(crf) +
-         " speed-preset=medium threads=1 mb-tree=false rc-lookahead=10 ! video/x-h264,profile=high ! mp4mux faststart=true ! filesink location=" +
+         " speed-preset=medium threads=" + std::to_string(threads) +
+         " mb-tree=false rc-lookahead=10 ! video/x-h264,profile=high ! mp4mux faststart=true ! filesink location=" +
          gstreamerQuoted(path);
 }
+
+// Decodes the frames in film order on a thread of its own, up to `depth` ahead of the
+// encoder, so PNG decoding overlaps with encoding.
+class FrameReadAhead {
+ public:
+  FrameReadAhead(const std::vector<std::string>& paths, size_t from, size_t depth)
+      : paths_(paths), next_(from), depth_(depth), thread_([this] { readAll(); }) {}
+  ~FrameReadAhead() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_all();
+    thread_.join();
+  }
+  FrameReadAhead(const FrameReadAhead&) = delete;
+  FrameReadAhead& operator=(const FrameReadAhead&) = delete;
+
+  // The next frame in order; empty when it could not be read.
+  cv::Mat next() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return !ready_.empty(); });
+    cv::Mat frame = std::move(ready_.front());
+    ready_.pop_front();
+    changed_.notify_all();
+    return frame;
+  }
+
+ private:
+  void readAll() {
+    for (size_t i = next_; i < paths_.size(); ++i) {
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        changed_.wait(lock, [&] { return stop_ || ready_.size() < depth_; });
+        if (stop_) return;
+      }
+      cv::Mat frame;
+      try {
+        frame = cv::imread(paths_[i], cv::IMREAD_COLOR);
+      } catch (const std::exception&) {
+        frame.release();  // reported as unreadable by next()'s caller
+      }
+      std::lock_guard<std::mutex> lock(mutex_);
+      ready_.push_back(std::move(frame));
+      changed_.notify_all();
+    }
+  }
+
+  const std::vector<std::string>& paths_;
+  size_t next_, depth_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<cv::Mat> ready_;
+  bool stop_ = false;
+  std::thread thread_;  // last: starts once the members above exist
+};
 
 // Opens `writer` on the first backend that works; fills codec, encoder, crf and warning.
 bool openFirst(cv::VideoWriter& writer, const std::string& temp, const cv::Size& size, const EncodeSettings& settings,
@@ -48,7 +111,7 @@ bool openFirst(cv::VideoWriter& writer, const std::string& temp, const cv::Size&
     switch (backend) {
       case VideoBackend::kGstreamerX264: {
         int crf = crfForQuality(quality);
-        if (writer.open(x264Pipeline(temp, crf), cv::CAP_GSTREAMER, 0, settings.fps, size, true)) {
+        if (writer.open(x264Pipeline(temp, crf, settings.encoderThreads), cv::CAP_GSTREAMER, 0, settings.fps, size, true)) {
           result.codec = "h264";
           result.encoder = "x264enc (GStreamer)";
           result.crf = crf;
@@ -85,6 +148,15 @@ struct OpenVideo {
 }  // namespace
 
 int countFrames(const std::string& path) {
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return 0;
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    auto samples = mp4VideoSamples(buffer.str());
+    if (samples.isOk()) return static_cast<int>(*samples);
+  }
+  // Not an MP4 sample table we can read: count by decoding.
   cv::VideoCapture capture(path, cv::CAP_FFMPEG);
   if (!capture.isOpened()) return 0;
   int n = 0;
@@ -160,9 +232,10 @@ StatusOr<std::vector<EncodeResult>> encodeVideos(const std::vector<std::string>&
   }
 
   int done = 0;
+  FrameReadAhead reader(framePaths, 1, 4);
   for (auto& framePath : framePaths) {
     if (stop && stop()) return abandon(Status::interrupted("encode: interrupted"));
-    cv::Mat frame = done == 0 ? first : cv::imread(framePath, cv::IMREAD_COLOR);
+    cv::Mat frame = done == 0 ? first : reader.next();
     if (frame.empty()) return abandon(Status::ioError("cannot read frame " + framePath));
     if (frame.size() != first.size())
       return abandon(Status::failed("frame " + framePath + " has a different size from the first frame"));

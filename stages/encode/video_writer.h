@@ -1,7 +1,7 @@
 // Writes a frame sequence to MP4 files with OpenCV's VideoWriter, checking that every frame
 // landed. The preferred route is OpenCV's GStreamer backend with x264enc, the one route
 // through OpenCV 4.6 that takes encoder settings: the scene's quality (as x264's constant
-// rate factor) and one encoder thread, so the bytes depend only on the frames. When that
+// rate factor) and a fixed number of encoder threads, so the bytes depend only on the frames. When that
 // cannot be opened, OpenCV's FFmpeg backend writes H.264 at its fixed defaults, and failing
 // that MPEG-4 Part 2; both fallbacks say so in a warning.
 #pragma once
@@ -33,10 +33,15 @@ struct VideoTarget {
   int quality = 0;
 };
 
+// x264 threads of the film's encode: as many as x264 would pick by itself on 2 cores.
+inline constexpr int kEncoderThreads = 3;
+
 // How to encode.
 struct EncodeSettings {
   double fps = 25;
   int quality = 90;  // 1..100, the scene's video.quality
+  // x264's threads: a fixed count, never the machine's cores, since the count picks the bytes.
+  int encoderThreads = kEncoderThreads;
   std::vector<VideoBackend> backends{VideoBackend::kGstreamerX264, VideoBackend::kFfmpegH264,
                                      VideoBackend::kFfmpegMpeg4};
   // When set, draws on each frame (index from 0, BGR at the frames' size) before it is encoded.
@@ -51,7 +56,7 @@ struct EncodeResult {
   int crf = -1;         // the constant rate factor applied, -1 when the route takes none
   int width = 0;
   int height = 0;
-  int frames = 0;       // frames written and read back by decoding
+  int frames = 0;       // frames the written file holds (countFrames)
   std::string warning;  // set when the encoder fell back
 };
 
@@ -59,7 +64,8 @@ struct EncodeResult {
 // 50 -> 30, 1 -> 50 (x264enc's coarsest).
 int crfForQuality(int quality);
 
-// Frames the video file really holds, counted by decoding it (0 when it does not open).
+// Frames the video file holds: its video track's sample count, or where that table cannot be
+// read, counted by decoding (0 when it does not open).
 int countFrames(const std::string& path);
 // Clears the muxer's wall-clock times in the MP4 file (see mp4_times.h), so equal inputs give
 // equal bytes.

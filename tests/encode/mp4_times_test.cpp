@@ -65,4 +65,33 @@ TEST(ClearMp4Times, TruncatedHeaderBoxIsAnError) {
   EXPECT_NE(changed.status().message().find("too short"), std::string::npos);
 }
 
+// A trak with a handler of `handler` and a sample table counting `samples` (stsz or stz2).
+std::string track(const std::string& handler, uint32_t samples, const char* table = "stsz") {
+  std::string hdlr = box("hdlr", std::string(8, '\0') + handler + std::string(12, '\0'));
+  std::string sizes = box(table, std::string(4, '\0') + big(0, 4) + big(samples, 4));
+  return box("trak", headerBox("tkhd", 0, 1, 2) +
+                         box("mdia", headerBox("mdhd", 0, 1, 2) + hdlr + box("minf", box("stbl", sizes))));
+}
+
+TEST(Mp4VideoSamples, CountsTheVideoTracksSamplesNotTheSoundsOrSubtitles) {
+  std::string file = box("ftyp", "isom\0\0\0\0") +
+                     box("moov", headerBox("mvhd", 0, 1, 2) + track("soun", 470) + track("vide", 251) +
+                                     track("text", 6)) +
+                     box("mdat", "payload");
+  auto samples = mp4VideoSamples(file);
+  ASSERT_TRUE(samples.isOk()) << samples.status().message();
+  EXPECT_EQ(*samples, 251);
+  auto compact = mp4VideoSamples(box("moov", track("vide", 25, "stz2")));
+  ASSERT_TRUE(compact.isOk());
+  EXPECT_EQ(*compact, 25);
+}
+
+TEST(Mp4VideoSamples, NoVideoTrackOrABrokenBoxIsAnError) {
+  EXPECT_FALSE(mp4VideoSamples(box("moov", track("soun", 10))).isOk());
+  EXPECT_FALSE(mp4VideoSamples("").isOk());
+  std::string file = box("moov", track("vide", 10));
+  file[3] = static_cast<char>(file[3] + 4);
+  EXPECT_FALSE(mp4VideoSamples(file).isOk());
+}
+
 }  // namespace sp

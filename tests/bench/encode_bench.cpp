@@ -1,0 +1,133 @@
+// encode_bench: the encode stage's video writing (encodeVideos: the film at the scene's quality
+// and the 480-wide preview, in one pass over the PNG frames) beside FFmpeg's command line
+// encoding the same frames to the same two files at the same preset (medium) and crf, in one
+// run. Prints seconds and the ratio; asserts nothing.
+//
+//   encode_bench --frames OUT/SCENE [--quality 90] [--runs 1] [--threads 1,3]
+// (--threads: the x264 thread counts to time; the stage uses kEncoderThreads)
+// where OUT/SCENE is a built scene's output folder (frames/00001.png ...).
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <unistd.h>
+
+#include "pipeline/file_system.h"
+#include "stages/encode/video_writer.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string loadAverage() {
+  std::string text = "?";
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    char buffer[64] = {0};
+    if (std::fgets(buffer, sizeof buffer, f)) text = std::string(buffer, std::strcspn(buffer, "\n"));
+    std::fclose(f);
+  }
+  return text;
+}
+
+long fileSize(const std::string& path) {
+  std::error_code error;
+  auto size = std::filesystem::file_size(path, error);
+  return error ? -1 : static_cast<long>(size);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string dir;
+  int quality = 90, runs = 1;
+  std::vector<int> threadCounts{1, sp::kEncoderThreads};
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--frames")) dir = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--quality")) quality = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads")) {
+      threadCounts.clear();
+      for (const char* p = argv[i + 1]; *p;) {
+        threadCounts.push_back(std::atoi(p));
+        while (*p && *p != ',') ++p;
+        if (*p == ',') ++p;
+      }
+    }
+  }
+  if (dir.empty()) {
+    std::fprintf(stderr, "usage: encode_bench --frames OUT/SCENE [--quality 90] [--runs 1]\n");
+    return 2;
+  }
+  std::vector<std::string> frames;
+  for (int n = 1;; ++n) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/frames/%05d.png", n);
+    if (!std::filesystem::exists(dir + name)) break;
+    frames.push_back(dir + name);
+  }
+  if (frames.empty()) {
+    std::fprintf(stderr, "encode_bench: no frames in %s/frames\n", dir.c_str());
+    return 1;
+  }
+  std::string temp = (std::filesystem::temp_directory_path() / ("encode_bench_" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(temp);
+  const int filmCrf = sp::crfForQuality(quality), previewCrf = sp::crfForQuality(60);
+  std::printf("encode_bench: %zu frames of %s, film crf %d + 480-wide preview crf %d, preset medium, %u cores, "
+              "load average %s\n",
+              frames.size(), dir.c_str(), filmCrf, previewCrf, std::thread::hardware_concurrency(),
+              loadAverage().c_str());
+
+  for (int run = 0; run < runs; ++run) {
+    std::vector<double> ours;
+    std::vector<long> filmBytes, previewBytes;
+    std::string encoder;
+    for (int threads : threadCounts) {
+      sp::EncodeSettings settings;
+      settings.fps = 25;
+      settings.quality = quality;
+      settings.encoderThreads = threads;
+      auto t0 = Clock::now();
+      auto videos = sp::encodeVideos(frames, {{temp + "/film.mp4", 0}, {temp + "/preview.mp4", 480, 60}}, settings);
+      ours.push_back(since(t0));
+      if (!videos.isOk()) {
+        std::fprintf(stderr, "encode_bench: %s\n", videos.status().message().c_str());
+        return 1;
+      }
+      encoder = videos->front().encoder;
+      filmBytes.push_back(fileSize(temp + "/film.mp4"));
+      previewBytes.push_back(fileSize(temp + "/preview.mp4"));
+    }
+    auto tc = Clock::now();
+    int counted = sp::countFrames(temp + "/film.mp4");
+    double counting = since(tc);
+    // FFmpeg decodes the PNGs once and writes both files, with its default threads.
+    std::string command = "ffmpeg -nostdin -y -loglevel error -framerate 25 -i '" + dir +
+                          "/frames/%05d.png' -map 0 -c:v libx264 -preset medium -crf " + std::to_string(filmCrf) +
+                          " -pix_fmt yuv420p -movflags +faststart '" + temp +
+                          "/ffmpeg-film.mp4' -map 0 -vf scale=480:-2:flags=area -c:v libx264 -preset medium -crf " +
+                          std::to_string(previewCrf) + " -pix_fmt yuv420p -movflags +faststart '" + temp +
+                          "/ffmpeg-preview.mp4'";
+    auto t1 = Clock::now();
+    int rc = std::system(command.c_str());
+    double ffmpeg = since(t1);
+    if (rc != 0) {
+      std::fprintf(stderr, "encode_bench: ffmpeg failed (%d): %s\n", rc, command.c_str());
+      return 1;
+    }
+    std::printf("  run %d: ffmpeg CLI (libx264, its threads)     %6.2f s  film %6ld KB, preview %5ld KB\n", run + 1,
+                ffmpeg, fileSize(temp + "/ffmpeg-film.mp4") / 1024, fileSize(temp + "/ffmpeg-preview.mp4") / 1024);
+    for (size_t k = 0; k < threadCounts.size(); ++k)
+      std::printf("         encodeVideos, %s, %d thread%s %6.2f s  film %6ld KB, preview %5ld KB  -> %.2fx ffmpeg's time\n",
+                  encoder.c_str(), threadCounts[k], threadCounts[k] == 1 ? " " : "s", ours[k], filmBytes[k] / 1024,
+                  previewBytes[k] / 1024, ours[k] / ffmpeg);
+    std::printf("         of which the check that counts the film's frames by decoding it: %.2f s (%d frames)\n",
+                counting, counted);
+    std::printf("         load average now %s\n", loadAverage().c_str());
+  }
+  std::filesystem::remove_all(temp);
+  return 0;
+}

@@ -1,7 +1,9 @@
 // encode_bench: the encode stage's video writing (encodeVideos: the film at the scene's quality
 // and the 480-wide preview, in one pass over the PNG frames) beside FFmpeg's command line
 // encoding the same frames to the same two files at the same preset (medium) and crf, in one
-// run. Prints seconds and the ratio; asserts nothing.
+// run. Prints seconds and the ratio, and the CPU seconds each took (on a busy machine the
+// wall ratio also measures how many threads each side has to claim cores with); with --runs
+// above 1 the runs alternate and the best of each is summarised. Asserts nothing.
 //
 //   encode_bench --frames OUT/SCENE [--quality 90] [--runs 1] [--threads 1,3]
 // (--threads: the x264 thread counts to time; the stage uses kEncoderThreads)
@@ -10,9 +12,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <thread>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "pipeline/file_system.h"
@@ -31,6 +35,14 @@ std::string loadAverage() {
     std::fclose(f);
   }
   return text;
+}
+
+// CPU seconds (user + system) of this process, or of its finished children.
+double cpuSeconds(int who) {
+  rusage usage{};
+  getrusage(who, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 long fileSize(const std::string& path) {
@@ -81,8 +93,10 @@ int main(int argc, char** argv) {
               frames.size(), dir.c_str(), filmCrf, previewCrf, std::thread::hardware_concurrency(),
               loadAverage().c_str());
 
+  double bestFfmpeg = 1e30;
+  std::vector<double> best(threadCounts.size(), 1e30);
   for (int run = 0; run < runs; ++run) {
-    std::vector<double> ours;
+    std::vector<double> ours, oursCpu;
     std::vector<long> filmBytes, previewBytes;
     std::string encoder;
     for (int threads : threadCounts) {
@@ -91,8 +105,10 @@ int main(int argc, char** argv) {
       settings.quality = quality;
       settings.encoderThreads = threads;
       auto t0 = Clock::now();
+      double cpu0 = cpuSeconds(RUSAGE_SELF);
       auto videos = sp::encodeVideos(frames, {{temp + "/film.mp4", 0}, {temp + "/preview.mp4", 480, 60}}, settings);
       ours.push_back(since(t0));
+      oursCpu.push_back(cpuSeconds(RUSAGE_SELF) - cpu0);
       if (!videos.isOk()) {
         std::fprintf(stderr, "encode_bench: %s\n", videos.status().message().c_str());
         return 1;
@@ -112,21 +128,33 @@ int main(int argc, char** argv) {
                           std::to_string(previewCrf) + " -pix_fmt yuv420p -movflags +faststart '" + temp +
                           "/ffmpeg-preview.mp4'";
     auto t1 = Clock::now();
+    double childCpu0 = cpuSeconds(RUSAGE_CHILDREN);
     int rc = std::system(command.c_str());
-    double ffmpeg = since(t1);
+    double ffmpeg = since(t1), ffmpegCpu = cpuSeconds(RUSAGE_CHILDREN) - childCpu0;
     if (rc != 0) {
       std::fprintf(stderr, "encode_bench: ffmpeg failed (%d): %s\n", rc, command.c_str());
       return 1;
     }
-    std::printf("  run %d: ffmpeg CLI (libx264, its threads)     %6.2f s  film %6ld KB, preview %5ld KB\n", run + 1,
-                ffmpeg, fileSize(temp + "/ffmpeg-film.mp4") / 1024, fileSize(temp + "/ffmpeg-preview.mp4") / 1024);
+    std::printf("  run %d: ffmpeg CLI (libx264, its threads)     %6.2f s (CPU %6.2f s)  film %6ld KB, preview %5ld KB\n",
+                run + 1, ffmpeg, ffmpegCpu, fileSize(temp + "/ffmpeg-film.mp4") / 1024,
+                fileSize(temp + "/ffmpeg-preview.mp4") / 1024);
     for (size_t k = 0; k < threadCounts.size(); ++k)
-      std::printf("         encodeVideos, %s, %d thread%s %6.2f s  film %6ld KB, preview %5ld KB  -> %.2fx ffmpeg's time\n",
-                  encoder.c_str(), threadCounts[k], threadCounts[k] == 1 ? " " : "s", ours[k], filmBytes[k] / 1024,
-                  previewBytes[k] / 1024, ours[k] / ffmpeg);
-    std::printf("         of which the check that counts the film's frames by decoding it: %.2f s (%d frames)\n",
-                counting, counted);
+      std::printf("         encodeVideos, %s, %d thread%s %6.2f s (CPU %6.2f s)  film %6ld KB, preview %5ld KB  -> "
+                  "%.2fx ffmpeg's time, %.2fx its CPU\n",
+                  encoder.c_str(), threadCounts[k], threadCounts[k] == 1 ? " " : "s", ours[k], oursCpu[k],
+                  filmBytes[k] / 1024, previewBytes[k] / 1024, ours[k] / ffmpeg, oursCpu[k] / ffmpegCpu);
+    std::printf("         countFrames on the film (the check that every frame landed): %.3f s (%d frames)\n", counting,
+                counted);
+    bestFfmpeg = std::min(bestFfmpeg, ffmpeg);
+    for (size_t k = 0; k < threadCounts.size(); ++k) best[k] = std::min(best[k], ours[k]);
     std::printf("         load average now %s\n", loadAverage().c_str());
+  }
+  if (runs > 1) {
+    std::printf("  best of %d: ffmpeg CLI %.2f s", runs, bestFfmpeg);
+    for (size_t k = 0; k < threadCounts.size(); ++k)
+      std::printf(" | %d thread%s %.2f s (%.2fx)", threadCounts[k], threadCounts[k] == 1 ? "" : "s", best[k],
+                  best[k] / bestFfmpeg);
+    std::printf("\n");
   }
   std::filesystem::remove_all(temp);
   return 0;

@@ -25,9 +25,8 @@ namespace {
 
 // The GStreamer pipeline behind OpenCV's appsrc: x264 at a constant rate factor, High
 // profile, yuv420p, the index at the front so browsers can start playing before the whole
-// file has arrived. Reproducible bytes need a fixed number of encoder threads (x264's frame
-// threads are deterministic for a given count; the count, not the machine's cores, picks the
-// bitstream) and no macroblock tree: with mb-tree on, repeated encodes in one process were
+// file has arrived. Reproducible bytes need one encoder thread (kEncoderThreads: more frame
+// threads were seen to vary the bytes between runs) and no macroblock tree: with mb-tree on, repeated encodes in one process were
 // seen to give one of two bitstreams (the same pixels, different intra-mode choices). A short
 // lookahead (10 frames, not 40) keeps the flush on Ctrl-C short: releasing the writer encodes
 // what x264 holds, ~0.4 s at 720p.

@@ -1,7 +1,7 @@
 // Writes a frame sequence to MP4 files with OpenCV's VideoWriter, checking that every frame
 // landed. The preferred route is OpenCV's GStreamer backend with x264enc, the one route
 // through OpenCV 4.6 that takes encoder settings: the scene's quality (as x264's constant
-// rate factor) and a fixed number of encoder threads, so the bytes depend only on the frames. When that
+// rate factor) and one encoder thread, so the bytes depend only on the frames. When that
 // cannot be opened, OpenCV's FFmpeg backend writes H.264 at its fixed defaults, and failing
 // that MPEG-4 Part 2; both fallbacks say so in a warning.
 #pragma once
@@ -33,14 +33,16 @@ struct VideoTarget {
   int quality = 0;
 };
 
-// x264 threads of the film's encode: as many as x264 would pick by itself on 2 cores.
-inline constexpr int kEncoderThreads = 3;
+// x264 threads of the encode. One: with 3 and 4 frame threads, repeated encodes of the bridge's
+// 251 720p frames on a loaded machine gave films of different bytes (2,539 to 2,557 KB), where
+// one thread gave the same bytes every time (issue 18, encode_bench).
+inline constexpr int kEncoderThreads = 1;
 
 // How to encode.
 struct EncodeSettings {
   double fps = 25;
   int quality = 90;  // 1..100, the scene's video.quality
-  // x264's threads: a fixed count, never the machine's cores, since the count picks the bytes.
+  // x264's threads: kEncoderThreads for reproducible bytes (encode_bench times other counts).
   int encoderThreads = kEncoderThreads;
   std::vector<VideoBackend> backends{VideoBackend::kGstreamerX264, VideoBackend::kFfmpegH264,
                                      VideoBackend::kFfmpegMpeg4};

@@ -33,10 +33,17 @@ struct VideoTarget {
   int quality = 0;
 };
 
+// x264 threads of the encode. One: with 3 and 4 frame threads, repeated encodes of the bridge's
+// 251 720p frames on a loaded machine gave films of different bytes (2,539 to 2,557 KB), where
+// one thread gave the same bytes every time (issue 18, encode_bench).
+inline constexpr int kEncoderThreads = 1;
+
 // How to encode.
 struct EncodeSettings {
   double fps = 25;
   int quality = 90;  // 1..100, the scene's video.quality
+  // x264's threads: kEncoderThreads for reproducible bytes (encode_bench times other counts).
+  int encoderThreads = kEncoderThreads;
   std::vector<VideoBackend> backends{VideoBackend::kGstreamerX264, VideoBackend::kFfmpegH264,
                                      VideoBackend::kFfmpegMpeg4};
   // When set, draws on each frame (index from 0, BGR at the frames' size) before it is encoded.
@@ -51,7 +58,7 @@ struct EncodeResult {
   int crf = -1;         // the constant rate factor applied, -1 when the route takes none
   int width = 0;
   int height = 0;
-  int frames = 0;       // frames written and read back by decoding
+  int frames = 0;       // frames the written file holds (countFrames)
   std::string warning;  // set when the encoder fell back
 };
 
@@ -59,7 +66,8 @@ struct EncodeResult {
 // 50 -> 30, 1 -> 50 (x264enc's coarsest).
 int crfForQuality(int quality);
 
-// Frames the video file really holds, counted by decoding it (0 when it does not open).
+// Frames the video file holds: its video track's sample count, or where that table cannot be
+// read, counted by decoding (0 when it does not open).
 int countFrames(const std::string& path);
 // Clears the muxer's wall-clock times in the MP4 file (see mp4_times.h), so equal inputs give
 // equal bytes.

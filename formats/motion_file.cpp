@@ -21,15 +21,17 @@ json pointsJson(const Polygon& polygon) {
 
 std::string motionFileJson(const Scene& scene, const Actor& actor, double fps,
                            const std::vector<TimedConfiguration>& motionFrames, const json& stats,
-                           const json& walk) {
+                           const json& walk, const std::vector<int>& facings) {
   const Kinematics kinematics(actor.puppet);
   json frames = json::array();
-  for (const TimedConfiguration& frame : motionFrames) {
+  for (size_t i = 0; i < motionFrames.size(); ++i) {
+    const TimedConfiguration& frame = motionFrames[i];
+    const int facing = i < facings.size() && facings[i] < 0 ? -1 : 1;
     json parts = json::object();
-    const std::vector<Polygon> outlines = kinematics.worldOutlines(frame.q);
+    const std::vector<Polygon> outlines = kinematics.worldOutlines(frame.q, facing);
     for (const Joint& joint : actor.puppet.joints)
       parts[joint.part.name.empty() ? joint.name : joint.part.name] = pointsJson(outlines[static_cast<size_t>(joint.id - 1)]);
-    frames.push_back({{"t", frame.t}, {"q", frame.q}, {"parts", parts}});
+    frames.push_back({{"t", frame.t}, {"q", frame.q}, {"facing", facing}, {"parts", parts}});
   }
   json obstacles = json::array();
   for (const SceneObject& object : scene.objects) {
@@ -69,7 +71,10 @@ StatusOr<MotionFile> motionFileFromJson(const std::string& text) {
       bool finite = std::isfinite(f.t);
       for (double v : f.q) finite = finite && std::isfinite(v);
       if (!finite) return Status::badInput("motion.json: a frame holds a number that is not finite");
+      const int facing = frame.value("facing", 1);
+      if (facing != 1 && facing != -1) return Status::badInput("motion.json: a frame's facing is not 1 or -1");
       motion.frames.push_back(f);
+      motion.facings.push_back(facing);
     }
     const json walk = file.value("walk", json::object());
     if (walk.is_object())

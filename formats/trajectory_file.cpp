@@ -18,7 +18,7 @@ json statsJson(const TrajectoryStats& s) {
 }
 
 json frameJson(const TrajectoryFrame& f) {
-  return {{"t", f.t}, {"q", f.q}, {"swing", f.swing}, {"followed", f.followed}};
+  return {{"t", f.t}, {"q", f.q}, {"swing", f.swing}, {"followed", f.followed}, {"facing", f.facing}};
 }
 
 }  // namespace
@@ -59,6 +59,8 @@ StatusOr<Trajectory> trajectoryFromJson(const std::string& text) {
       if (!finite) return Status::ioError("trajectory: a frame holds a number that is not finite");
       frame.swing = f.at("swing").get<std::vector<std::string>>();
       frame.followed = f.at("followed").get<bool>();
+      frame.facing = f.value("facing", 1);
+      if (frame.facing != 1 && frame.facing != -1) return Status::ioError("trajectory: a frame's facing is not 1 or -1");
       if (frame.swing.size() != t.groups.size()) return Status::ioError("trajectory: a frame's swing has the wrong size");
       t.frames.push_back(std::move(frame));
     }

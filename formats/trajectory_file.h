@@ -18,6 +18,7 @@ struct TrajectoryFrame {
   Configuration q{};               // x, y, theta, j2..j10; m and rad
   std::vector<std::string> swing;  // per pattern group: "forward" | "back"
   bool followed = true;            // every arm at its swung pose (none yielded) on this frame
+  int facing = 1;                  // 1 facing +x, -1 facing -x (the puppet mirrored about its pelvis)
 };
 
 // Before/after figures of the stage.

@@ -110,8 +110,8 @@ Box2 outlineBox(const Frame2& frame, const Polygon& outline) {
 
 }  // namespace
 
-CollisionWorld::CollisionWorld(const Scene& scene, const std::string& layer, const Puppet& puppet)
-    : kinematics_(puppet) {
+CollisionWorld::CollisionWorld(const Scene& scene, const std::string& layer, const Puppet& puppet, int facing)
+    : kinematics_(puppet), facing_(facing < 0 ? -1 : 1) {
   for (auto& object : scene.objects)
     if (object.layer == layer) addObstacle(object.name, object.outlines);
   for (auto& joint : kinematics_.puppet().joints) {
@@ -121,8 +121,9 @@ CollisionWorld::CollisionWorld(const Scene& scene, const std::string& layer, con
   }
 }
 
-CollisionWorld::CollisionWorld(const std::vector<std::pair<std::string, Polygon>>& obstacles, const Puppet& puppet)
-    : kinematics_(puppet) {
+CollisionWorld::CollisionWorld(const std::vector<std::pair<std::string, Polygon>>& obstacles, const Puppet& puppet,
+                               int facing)
+    : kinematics_(puppet), facing_(facing < 0 ? -1 : 1) {
   for (auto& [name, polygon] : obstacles) addObstacle(name, {polygon});
   for (auto& joint : kinematics_.puppet().joints) {
     std::vector<ConvexPiece> pieces;
@@ -135,7 +136,8 @@ void CollisionWorld::addObstacle(const std::string& name, const std::vector<Poly
   Obstacle obstacle;
   obstacle.name = name;
   std::vector<Eigen::Vector2d> all;
-  for (auto& outline : outlines) {
+  for (auto& given : outlines) {
+    const Polygon outline = facing_ < 0 ? mirroredAbout(given, 0.0) : given;
     for (auto& t : triangulatePolygon(outline)) obstacle.pieces.push_back(pieceOf(t));
     all.insert(all.end(), outline.begin(), outline.end());
   }
@@ -144,8 +146,18 @@ void CollisionWorld::addObstacle(const std::string& name, const std::vector<Poly
   obstacles_.push_back(std::move(obstacle));
 }
 
+Configuration CollisionWorld::own(const Configuration& q) const {
+  Configuration out = q;
+  if (facing_ < 0) out[0] = -out[0];
+  return out;
+}
+
+std::array<Frame2, kJointCount> CollisionWorld::partFrames(const Configuration& q) const {
+  return kinematics_.jointFrames(own(q));
+}
+
 std::pair<int, int> CollisionWorld::firstTouch(const Configuration& q) const {
-  auto frames = kinematics_.jointFrames(q);
+  auto frames = kinematics_.jointFrames(own(q));
   const auto& joints = kinematics_.puppet().joints;
   for (size_t j = 0; j < joints.size(); ++j) {
     if (joints[j].part.outline.empty()) continue;
@@ -213,7 +225,8 @@ std::optional<Contact> CollisionWorld::firstContact(const Configuration& q) cons
                  obstacles_[static_cast<size_t>(o)].name};
 }
 
-std::optional<std::string> CollisionWorld::polygonContact(const Polygon& worldPolygon) const {
+std::optional<std::string> CollisionWorld::polygonContact(const Polygon& given) const {
+  const Polygon worldPolygon = facing_ < 0 ? mirroredAbout(given, 0.0) : given;
   for (auto& t : triangulatePolygon(worldPolygon)) {
     ConvexPiece piece = pieceOf(t);
     for (auto& obstacle : obstacles_) {

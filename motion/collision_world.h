@@ -56,23 +56,33 @@ struct Contact {
 // Obstacles of one layer plus the actor's parts; answers "does this pose touch anything".
 class CollisionWorld {
  public:
-  // Takes the objects whose layer is `layer`; the others never collide.
-  CollisionWorld(const Scene& scene, const std::string& layer, const Puppet& puppet);
+  // Takes the objects whose layer is `layer`; the others never collide. With `facing` -1 the
+  // world answers for the puppet facing left (its mirror image about the pelvis's vertical):
+  // it holds the obstacles mirrored about x = 0 and places the puppet at -x (the same contacts).
+  CollisionWorld(const Scene& scene, const std::string& layer, const Puppet& puppet, int facing = 1);
   // For tests and the 3-DOF robot: explicit obstacles (world polygons) and a puppet.
-  CollisionWorld(const std::vector<std::pair<std::string, Polygon>>& obstacles, const Puppet& puppet);
+  CollisionWorld(const std::vector<std::pair<std::string, Polygon>>& obstacles, const Puppet& puppet,
+                 int facing = 1);
 
   // The first contact of any part at q with any obstacle, or nothing when q is free.
   std::optional<Contact> firstContact(const Configuration& q) const;
   // True when any part at q touches an obstacle (firstContact without building its names).
   bool touches(const Configuration& q) const;
+  // The joint frames of q in this world's own coordinates (mirrored for a left-facing world), as
+  // `partClearance` takes them.
+  std::array<Frame2, kJointCount> partFrames(const Configuration& q) const;
+  // 1, or -1 for a world of the puppet facing left.
+  int facing() const { return facing_; }
   // Lower bound on the distance from part `index` (in joint order) placed at `frame` to every
   // obstacle, or a negative value when the part touches one (the same decision as `touches`).
   double partClearance(size_t index, const Frame2& frame) const;
   // Number of parts (joint order, as `partClearance` indexes them).
   size_t partCount() const { return parts_.size(); }
-  // True when a world-space polygon touches an obstacle (used for tests and probes).
+  // True when a world-space polygon touches an obstacle (used for tests and probes; the
+  // polygon is in the scene's coordinates whatever the facing).
   std::optional<std::string> polygonContact(const Polygon& worldPolygon) const;
 
+  // The obstacles in this world's own coordinates (mirrored about x = 0 when facing left).
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
   const Kinematics& kinematics() const { return kinematics_; }
 
@@ -85,7 +95,11 @@ class CollisionWorld {
   // none is touched).
   int partTouch(size_t j, const Frame2& frame, double* clearance) const;
 
+  // q in this world's coordinates (x negated when facing left).
+  Configuration own(const Configuration& q) const;
+
   Kinematics kinematics_;
+  int facing_ = 1;
   std::vector<Obstacle> obstacles_;
   std::vector<std::vector<ConvexPiece>> parts_;  // per joint id - 1, in the joint's frame
 };

@@ -8,6 +8,7 @@ add_library(sp_motion STATIC
   ${CMAKE_SOURCE_DIR}/motion/collision_world.cpp
   ${CMAKE_SOURCE_DIR}/motion/configuration_bounds.cpp
   ${CMAKE_SOURCE_DIR}/motion/configuration_validator.cpp
+  ${CMAKE_SOURCE_DIR}/motion/facing.cpp
   ${CMAKE_SOURCE_DIR}/motion/phase_plan.cpp
   ${CMAKE_SOURCE_DIR}/motion/seeded_sampler.cpp
   ${CMAKE_SOURCE_DIR}/motion/swing_pattern.cpp

@@ -35,6 +35,35 @@ std::array<Frame2, kJointCount> Kinematics::jointFrames(const Configuration& q) 
   return frames;
 }
 
+std::array<Frame2, kJointCount> Kinematics::jointFrames(const Configuration& q, int facing) const {
+  std::array<Frame2, kJointCount> frames = jointFrames(q);
+  if (facing < 0)
+    for (Frame2& frame : frames) frame = mirroredAbout(frame, q[0]);
+  return frames;
+}
+
+std::vector<Polygon> Kinematics::worldOutlines(const Configuration& q, int facing) const {
+  std::vector<Polygon> outlines = worldOutlines(q);
+  if (facing < 0)
+    for (Polygon& outline : outlines) outline = mirroredAbout(outline, q[0]);
+  return outlines;
+}
+
+Frame2 mirroredAbout(const Frame2& frame, double axisX) {
+  Eigen::Matrix3d mirror = Eigen::Matrix3d::Identity();
+  mirror(0, 0) = -1;
+  mirror(0, 2) = 2 * axisX;
+  Frame2 out;
+  out.matrix() = mirror * frame.matrix();
+  return out;
+}
+
+Polygon mirroredAbout(const Polygon& polygon, double axisX) {
+  Polygon out(polygon.rbegin(), polygon.rend());
+  for (Eigen::Vector2d& p : out) p.x() = 2 * axisX - p.x();
+  return out;
+}
+
 std::vector<Polygon> Kinematics::worldOutlines(const Configuration& q) const {
   auto frames = jointFrames(q);
   std::vector<Polygon> outlines;

@@ -19,8 +19,13 @@ class Kinematics {
 
   // worldFromJoint[i] for joint id i + 1.
   std::array<Frame2, kJointCount> jointFrames(const Configuration& q) const;
+  // The frames of the puppet facing `facing`: 1 as drawn (towards +x), -1 its mirror image about
+  // the vertical through the pelvis (the puppeteer's flip; q keeps the puppet's own angles).
+  std::array<Frame2, kJointCount> jointFrames(const Configuration& q, int facing) const;
   // World-space outline of every part, index = joint id - 1.
   std::vector<Polygon> worldOutlines(const Configuration& q) const;
+  // The same facing `facing` (mirrored outlines keep their winding).
+  std::vector<Polygon> worldOutlines(const Configuration& q, int facing) const;
   // World position of a joint's pivot.
   Eigen::Vector2d pivotWorld(const Configuration& q, int jointId) const;
   // The joint's absolute angle in the world (sum of angles down from the pelvis).
@@ -31,6 +36,11 @@ class Kinematics {
   Puppet puppet_;
   std::vector<int> order_;  // joint ids, parents before children
 };
+
+// A frame mirrored about the vertical line x = axisX (a reflection: its linear part has det -1).
+Frame2 mirroredAbout(const Frame2& frame, double axisX);
+// A polygon mirrored about x = axisX, its points in reverse order (the winding kept).
+Polygon mirroredAbout(const Polygon& polygon, double axisX);
 
 // A configuration with every joint at its rest angle and the pelvis at (x, y, 0).
 Configuration restConfiguration(const Puppet& puppet, double x, double y);

@@ -106,6 +106,8 @@ static void to_json(json& j, const KeyFrame& k) {
   for (int i = 0; i < kDof; ++i)
     if (k.q[static_cast<size_t>(i)]) q[configEntryName(i)] = *k.q[static_cast<size_t>(i)];
   j["q"] = q;
+  if (!k.facing.empty()) j["facing"] = k.facing;
+  if (!k.stance.empty()) j["stance"] = k.stance;
 }
 static void from_json(const json& j, KeyFrame& k) {
   k.time = j.at("t");
@@ -114,16 +116,20 @@ static void from_json(const json& j, KeyFrame& k) {
     auto it = q.find(configEntryName(i));
     if (it != q.end()) k.q[static_cast<size_t>(i)] = it->get<double>();
   }
+  k.facing = j.value("facing", std::string());
+  k.stance = j.value("stance", std::string());
 }
 
 static void to_json(json& j, const Actor& a) {
   j = {{"name", a.name}, {"layer", a.layer}, {"draw_order", a.drawOrder},
-       {"puppet", a.puppet}, {"keyframes", a.keyframes}};
+       {"facing", a.facing},    {"stance", a.stance},    {"puppet", a.puppet}, {"keyframes", a.keyframes}};
 }
 static void from_json(const json& j, Actor& a) {
   a.name = j.at("name");
   a.layer = j.at("layer");
   a.drawOrder = j.at("draw_order");
+  a.facing = j.value("facing", std::string("auto"));
+  a.stance = j.value("stance", std::string("ground"));
   a.puppet = j.at("puppet").get<Puppet>();
   a.keyframes = j.at("keyframes").get<std::vector<KeyFrame>>();
 }

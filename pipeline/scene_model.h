@@ -114,6 +114,8 @@ struct SceneObject {
 struct KeyFrame {
   double time = 0;
   std::array<std::optional<double>, kDof> q;
+  std::string facing;  // "auto" | "left" | "right", or empty: the actor's (see motion/facing.h)
+  std::string stance;  // "ground" | "free", or empty: the actor's (from this key frame to the next)
   std::string where;  // "file:line:col" of the key frame; kept out of scene.json (see sourcemap)
 };
 
@@ -136,6 +138,8 @@ struct Actor {
   std::string name;
   std::string layer;
   int drawOrder = 0;
+  std::string facing = "auto";  // auto (the way it travels) | left | right: key frames that name none
+  std::string stance = "ground";  // ground (the legs stage stands it on the surface) | free: key frames that name none
   Puppet puppet;
   std::vector<KeyFrame> keyframes;
 };

@@ -15,6 +15,7 @@ sp_add_gtest(unit_tests LIBS sp_stages sp_cli
 # The shared libraries below the stages: the motion model and the stage file formats.
 sp_add_gtest(motion_tests LIBS sp_motion sp_stage_parse
   SOURCES motion/collision_test.cpp
+  motion/facing_test.cpp
   motion/swing_pattern_test.cpp)
 
 sp_add_gtest(formats_tests LIBS sp_formats

@@ -130,17 +130,25 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
     groundY[i] = surface.meanHeight(q[0], settings.footSpan, below, 0.0);
   }
   groundY = boxAverage(boxAverage(groundY, radius), radius);
+  // `stance: free` from a key frame to the next: no grounding there (the smoothing below then
+  // eases it in and out without touching the free frames).
+  auto freeAt = [&](double t) {
+    bool free = false;
+    for (const KeyFrame& key : keys)
+      if (key.time <= t + 1e-9) free = key.stance == "free";
+    return free;
+  };
   for (size_t i = 0; i < n; ++i) {
     if (!hasSurface[i]) continue;
     groundY[i] += stanceHeight(frames[i].t);
     const double hang = frames[i].q[1] - groundY[i];
-    weight[i] = 1 - smoothStep01((hang - settings.reachMargin) / settings.reachBand);
+    weight[i] = freeAt(frames[i].t) ? 0.0 : 1 - smoothStep01((hang - settings.reachMargin) / settings.reachBand);
   }
 
   // The body above the legs must stay free: take less of the grounding where it would touch.
   const CollisionWorld body(obstacles, bodyOnlyPuppet(puppet));
   auto yAt = [&](size_t i, double w) { return frames[i].q[1] + w * (groundY[i] - frames[i].q[1]); };
-  auto freeAt = [&](size_t i, double w) {
+  auto bodyFreeAt = [&](size_t i, double w) {
     Configuration q = frames[i].q;
     q[1] = yAt(i, w);
     return !body.touches(q);
@@ -148,7 +156,7 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
   for (size_t i = 0; i < n; ++i) {
     if (weight[i] <= 0) continue;
     double w = weight[i];
-    while (w > 0 && !freeAt(i, w)) w = std::max(0.0, w - 0.125);
+    while (w > 0 && !bodyFreeAt(i, w)) w = std::max(0.0, w - 0.125);
     if (w < weight[i] && stats) ++stats->framesHeldByBody;
     weight[i] = w;
   }
@@ -156,7 +164,7 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
   weight = boxAverage(erode(weight, radius), radius);
   for (size_t i = 0; i < n; ++i) {
     if (weight[i] <= 0) continue;
-    if (!freeAt(i, weight[i])) continue;  // keep the planner's height (never seen on the shipped scenes)
+    if (!bodyFreeAt(i, weight[i])) continue;  // keep the planner's height (never seen on the shipped scenes)
     out[i].q[1] = yAt(i, weight[i]);
     if (stats) ++stats->framesGrounded;
   }

@@ -30,7 +30,8 @@ struct GroundStanceStats {
 double walkingPelvisHeight(const Puppet& puppet);
 
 // The trajectory with the pelvis height grounded. `keys` are the actor's key frames (their leg
-// angles set the stance height at their times).
+// angles set the stance height at their times; from one whose `stance` is "free" to the next
+// the pelvis keeps the planner's height, eased in and out over the smoothing radius outside).
 std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const NamedPolygons& obstacles,
                                                  const std::vector<TimedConfiguration>& frames,
                                                  const std::vector<KeyFrame>& keys,

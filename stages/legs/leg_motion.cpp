@@ -55,6 +55,48 @@ LegState legAt(double theta, double thetaVelocity, double thigh, double shin) {
   return s;
 }
 
+// A run of frames facing one way, seen in the puppet's own frame: x' = sign * x + offset. The
+// offsets keep x' continuous at each turn, so a turn is no jump for the pendulums or the feet;
+// the obstacles are mapped the same way.
+struct FacingSegment {
+  double startTime = 0;  // s, the first frame's
+  int sign = 1;
+  double offset = 0;
+  NamedPolygons obstacles;  // in the segment's frame
+  double own(double x) const { return sign * x + offset; }
+  double world(double x) const { return sign * (x - offset); }
+};
+
+// The segments of `frames` by their facings (empty: one segment facing right).
+std::vector<FacingSegment> facingSegments(const std::vector<TimedConfiguration>& frames, const std::vector<int>& facings,
+                                          const NamedPolygons& obstacles) {
+  std::vector<FacingSegment> segments;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const int sign = i < facings.size() && facings[i] < 0 ? -1 : 1;
+    if (!segments.empty() && segments.back().sign == sign) continue;
+    FacingSegment seg;
+    seg.startTime = frames[i].t;
+    seg.sign = sign;
+    seg.offset = segments.empty() ? 0.0 : segments.back().own(frames[i].q[0]) - sign * frames[i].q[0];
+    segments.push_back(seg);
+  }
+  if (segments.empty()) segments.push_back({});
+  for (FacingSegment& seg : segments)
+    for (const auto& [name, polygon] : obstacles) {
+      Polygon mapped = seg.sign < 0 ? Polygon(polygon.rbegin(), polygon.rend()) : polygon;
+      for (Eigen::Vector2d& p : mapped) p.x() = seg.own(p.x());
+      seg.obstacles.push_back({name, mapped});
+    }
+  return segments;
+}
+
+// The segment a time falls in.
+size_t segmentAt(const std::vector<FacingSegment>& segments, double t) {
+  size_t s = 0;
+  while (s + 1 < segments.size() && segments[s + 1].startTime <= t + 1e-9) ++s;
+  return s;
+}
+
 // Output-frame bookkeeping of the searches.
 struct SearchTally {
   long searches = 0, found = 0, checks = 0, depthSum = 0;
@@ -72,12 +114,18 @@ struct SearchTally {
 // The fixed-step simulation of all legs along the sampled trajectory.
 class LegSimulation {
  public:
-  LegSimulation(const Puppet& puppet, const std::vector<Leg>& legs, const NamedPolygons& obstacles,
+  LegSimulation(const Puppet& puppet, const std::vector<Leg>& legs, const std::vector<FacingSegment>& segments,
                 const std::vector<TimedConfiguration>& trajectory, const LegMotionSettings& settings,
                 const std::vector<KeyFrame>& keys)
       : puppet_(puppet), kinematics_(puppet), legs_(legs), sampler_(trajectory), settings_(settings),
-        surface_(settings.footContact ? obstacles : NamedPolygons{}), keys_(keys) {
-    for (const Leg& leg : legs_) checkers_.push_back(std::make_unique<LegCollisionChecker>(obstacles, puppet, leg));
+        segments_(segments), keys_(keys) {
+    for (const FacingSegment& seg : segments_) {
+      surfaces_.push_back(std::make_unique<GroundSurface>(settings.footContact ? seg.obstacles : NamedPolygons{}));
+      checkers_.emplace_back();
+      for (const Leg& leg : legs_)
+        checkers_.back().push_back(std::make_unique<LegCollisionChecker>(seg.obstacles, puppet, leg));
+    }
+    surface_ = surfaces_.front().get();
     for (const Leg& leg : legs_) soles_.push_back(soleOfShin(puppet.joint(leg.shin)));
     feet_.assign(legs_.size(), FootState{});
     const double h = settings_.internalStep;
@@ -92,9 +140,11 @@ class LegSimulation {
 
   // Runs every internal step.
   void run() {
+    enterSegmentAt(0);
     for (size_t l = 0; l < legs_.size(); ++l) startLeg(l);
     correctAtTick(0);
     for (long k = 0; k < steps_; ++k) {
+      enterSegmentAt(k + 1);
       for (size_t l = 0; l < legs_.size(); ++l) history_[l][static_cast<size_t>(k + 1)] = advanceLeg(l, k);
       if ((k + 1) % settings_.contactEvery == 0) correctAtTick(k + 1);
     }
@@ -131,11 +181,17 @@ class LegSimulation {
   }
   bool correctedAt(long k) const { return correctedAt_[static_cast<size_t>(k)] != 0; }
   bool unresolvedAt(long k) const { return unresolvedAt_[static_cast<size_t>(k)] != 0; }
-  const LegCollisionChecker& checker(size_t l) const { return *checkers_[l]; }
+  // The collision checker of leg l for the frame at time t (its facing segment's obstacles).
+  const LegCollisionChecker& checker(size_t l, double t) const { return *checkers_[segmentAt(segments_, t)][l]; }
   SearchTally& tally() { return tally_; }
 
  private:
   double timeOfStep(long k) const { return sampler_.startTime() + static_cast<double>(k) * settings_.internalStep; }
+  // Makes the surface and the checkers those of the segment of step k.
+  void enterSegmentAt(long k) {
+    segment_ = segmentAt(segments_, timeOfStep(k));
+    surface_ = surfaces_[segment_].get();
+  }
   const Configuration& baseAt(long k) const { return base_[static_cast<size_t>(k + 1)]; }
 
   const Joint& thighOf(size_t l) const { return puppet_.joint(legs_[l].thigh); }
@@ -148,7 +204,7 @@ class LegSimulation {
   }
   // How high a world point is above the surface under it (infinite when nothing is under it).
   double heightAbove(const Eigen::Vector2d& p) const {
-    auto h = surface_.heightBelow(p.x(), p.y() + 0.05);
+    auto h = surface_->heightBelow(p.x(), p.y() + 0.05);
     return h ? p.y() - *h : std::numeric_limits<double>::infinity();
   }
 
@@ -169,9 +225,9 @@ class LegSimulation {
     }
     LegState s = legAt(theta, 0, thigh, shin);
     FootState& foot = feet_[l];
-    if (settings_.footContact && !surface_.empty()) {
+    if (settings_.footContact && !surface_->empty()) {
       const Eigen::Vector2d hip = hipAt(0, l);
-      auto ground = surface_.heightBelow(hip.x(), hip.y() - 0.05);
+      auto ground = surface_->heightBelow(hip.x(), hip.y() - 0.05);
       const double lowest = std::min(heightAbove(cornerWorld(l, 0, s, false)), heightAbove(cornerWorld(l, 0, s, true)));
       if (keyed && lowest <= 0.01) {  // a key frame's legs whose foot is on the surface: it holds there
         foot.planted = true;
@@ -243,12 +299,12 @@ class LegSimulation {
     const double t = timeOfStep(k + 1);
     if (!foot.planted && !foot.stepping) {  // a free leg: the paper's pendulum
       LegState next = stepLeg(l, k);
-      if (!settings_.footContact || surface_.empty()) return next;
+      if (!settings_.footContact || surface_->empty()) return next;
       const Eigen::Vector2d heel = cornerWorld(l, k + 1, next, false), toe = cornerWorld(l, k + 1, next, true);
       if (std::min(heightAbove(heel), heightAbove(toe)) > kFootGap) return next;
       foot.planted = true;  // it comes down on the surface and holds there
       const Eigen::Vector2d middle = soleMiddleWorld(l, k + 1, next);
-      foot.anchor = {middle.x(), surface_.heightOr(middle.x(), middle.y() + 0.05, middle.y()) + kFootGap};
+      foot.anchor = {middle.x(), surface_->heightOr(middle.x(), middle.y() + 0.05, middle.y()) + kFootGap};
       ++footfalls_;
       LegState planted = next;
       if (plantedLeg(l, k + 1, foot, now, planted)) next = planted;
@@ -260,7 +316,7 @@ class LegSimulation {
       const double along = 0.5 * (1 - std::cos(M_PI * u));
       const double x = foot.from.x() + along * (foot.to.x() - foot.from.x());
       const double base = foot.from.y() + along * (foot.to.y() - foot.from.y());
-      const double ground = surface_.heightOr(x, std::max(base, foot.to.y()) + 0.2, base) + kFootGap;
+      const double ground = surface_->heightOr(x, std::max(base, foot.to.y()) + 0.2, base) + kFootGap;
       const double y = std::max(base + foot.clearance * std::sin(M_PI * u), ground);
       legOnto(l, k + 1, x, y, now, next);
       if (u >= 1) {
@@ -296,11 +352,11 @@ class LegSimulation {
       const Eigen::Vector2d hipThen = hipAt(landStep, l);
       const double reachAhead = std::tan(0.5 * std::atan(puppet_.contact.friction));
       const double landX = hipThen.x() + soleMiddle(l).x() + forwards * reachAhead * (hipThen.y() - foot.anchor.y());
-      foot.to = {landX, surface_.heightOr(landX, hipThen.y() - 0.05, foot.anchor.y()) + kFootGap};
+      foot.to = {landX, surface_->heightOr(landX, hipThen.y() - 0.05, foot.anchor.y()) + kFootGap};
       double highest = std::max(foot.from.y(), foot.to.y());
       for (int i = 1; i < 8; ++i) {
         const double xi = foot.from.x() + (foot.to.x() - foot.from.x()) * i / 8.0;
-        highest = std::max(highest, surface_.heightOr(xi, hipThen.y() - 0.05, highest));
+        highest = std::max(highest, surface_->heightOr(xi, hipThen.y() - 0.05, highest));
       }
       foot.clearance = kStepClearance + highest - std::max(foot.from.y(), foot.to.y());
       ++liftoffs_;
@@ -400,9 +456,10 @@ class LegSimulation {
       auto [thigh, shin] = relativeAngles(state, q0[2]);
       Configuration q = q0;
       writeLeg(q, legs_[l], thigh, shin);
-      if (!checkers_[l]->isFree(q)) {
+      const LegCollisionChecker& checker = *checkers_[segment_][l];
+      if (!checker.isFree(q)) {
         LegSearchResult r =
-            searchFreeLegPose(*checkers_[l], q, previousTick_[l].first, previousTick_[l].second, settings_.search);
+            searchFreeLegPose(checker, q, previousTick_[l].first, previousTick_[l].second, settings_.search);
         tally_.add(r);
         correctedAt_[static_cast<size_t>(k)] = 1;
         if (r.found) {
@@ -422,14 +479,17 @@ class LegSimulation {
   std::vector<Leg> legs_;
   TimedPathSampler sampler_;
   LegMotionSettings settings_;
-  std::vector<std::unique_ptr<LegCollisionChecker>> checkers_;
+  std::vector<FacingSegment> segments_;
+  std::vector<std::unique_ptr<GroundSurface>> surfaces_;                   // per segment
+  std::vector<std::vector<std::unique_ptr<LegCollisionChecker>>> checkers_;  // per segment, per leg
+  size_t segment_ = 0;                     // the segment of the step being simulated
+  const GroundSurface* surface_ = nullptr;  // its surface
   long steps_ = 0;
   std::vector<Configuration> base_;               // sampled trajectory at steps -1 .. steps + 1
   std::vector<std::vector<LegState>> history_;    // per leg, per step
   std::vector<char> correctedAt_, unresolvedAt_;  // per step
   std::vector<std::pair<double, double>> previousTick_;
   SearchTally tally_;
-  GroundSurface surface_;
   std::vector<KeyFrame> keys_;
   std::vector<Sole> soles_;
   std::vector<FootState> feet_;
@@ -480,16 +540,32 @@ void honourKeyLegAngles(const std::vector<KeyFrame>& keys, const LegSimulation& 
 
 StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& obstacles,
                                      const std::vector<TimedConfiguration>& input,
-                                     const LegMotionSettings& settings, const std::vector<KeyFrame>& keys) {
+                                     const LegMotionSettings& settings, const std::vector<KeyFrame>& keys,
+                                     const std::vector<int>& facings) {
   auto legs = legsOfPuppet(puppet);
   if (!legs.isOk()) return legs.status();
   SP_RETURN_IF_ERROR(checkInputs(puppet, *legs, input, settings));
+  if (!facings.empty() && facings.size() != input.size())
+    return Status::internal("legs: a facing per frame is needed");
 
   LegMotion motion;
   LegMotionStats& stats = motion.stats;
-  const std::vector<TimedConfiguration> trajectory =
-      settings.footContact ? groundTrajectory(puppet, obstacles, input, keys, settings.stance, &stats.stance) : input;
-  LegSimulation sim(puppet, *legs, obstacles, trajectory, settings, keys);
+  // Into the puppet's own frame, segment by segment; grounded there against each one's obstacles.
+  const std::vector<FacingSegment> segments = facingSegments(input, facings, obstacles);
+  std::vector<TimedConfiguration> trajectory;
+  for (size_t s = 0; s < segments.size(); ++s) {
+    std::vector<TimedConfiguration> part;
+    for (const TimedConfiguration& f : input)
+      if (segmentAt(segments, f.t) == s) part.push_back({f.t, f.q}), part.back().q[0] = segments[s].own(f.q[0]);
+    if (settings.footContact) {
+      GroundStanceStats partStats;
+      part = groundTrajectory(puppet, segments[s].obstacles, part, keys, settings.stance, &partStats);
+      stats.stance.framesGrounded += partStats.framesGrounded;
+      stats.stance.framesHeldByBody += partStats.framesHeldByBody;
+    }
+    trajectory.insert(trajectory.end(), part.begin(), part.end());
+  }
+  LegSimulation sim(puppet, *legs, segments, trajectory, settings, keys);
   sim.run();
 
   stats.frames = static_cast<long>(trajectory.size());
@@ -510,8 +586,9 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
       const Leg& leg = (*legs)[l];
       const int ti = configIndexOfJoint(leg.thigh), si = configIndexOfJoint(leg.shin);
       if (previous.size() <= l) previous.push_back({q[ti], q[si]});
-      if (!sim.checker(l).isFree(q)) {  // between two ticks the interpolated pose may touch
-        LegSearchResult r = searchFreeLegPose(sim.checker(l), q, previous[l].first, previous[l].second, settings.search);
+      if (!sim.checker(l, in.t).isFree(q)) {  // between two ticks the interpolated pose may touch
+        LegSearchResult r =
+            searchFreeLegPose(sim.checker(l, in.t), q, previous[l].first, previous[l].second, settings.search);
         sim.tally().add(r);
         corrected = true;
         if (r.found) {
@@ -524,10 +601,11 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
       previous[l] = {q[ti], q[si]};
     }
     bool contact = false;
-    for (size_t l = 0; l < legs->size(); ++l) contact |= !sim.checker(l).isFree(q);
+    for (size_t l = 0; l < legs->size(); ++l) contact |= !sim.checker(l, in.t).isFree(q);
     if (corrected) ++stats.framesCorrected;
     if (unresolved) stats.framesWithoutFreePose.push_back(static_cast<long>(i));
     if (contact) ++stats.framesWithLegContact;
+    q[0] = segments[segmentAt(segments, in.t)].world(q[0]);  // back to the scene's x
     motion.frames.push_back({in.t, q});
   }
   const SearchTally& tally = sim.tally();

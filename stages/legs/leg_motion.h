@@ -51,10 +51,14 @@ struct LegMotion {
 
 // Rebuilds the legs of every frame of `trajectory` (times strictly increasing) for `puppet`
 // among `obstacles`: the pelvis grounded (only y changes), feet that plant and lift, pendulum
-// swings between, the key frames' leg angles (`keys`) at their times. Deterministic.
+// swings between, the key frames' leg angles (`keys`) at their times. Each frame faces as
+// `facings` says (1 or -1, empty: all 1): the legs are simulated in the puppet's own frame,
+// which the flip at a turn leaves continuous (a planted foot stays planted, mirrored with the
+// body). Deterministic.
 StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& obstacles,
                                      const std::vector<TimedConfiguration>& trajectory,
-                                     const LegMotionSettings& settings = {}, const std::vector<KeyFrame>& keys = {});
+                                     const LegMotionSettings& settings = {}, const std::vector<KeyFrame>& keys = {},
+                                     const std::vector<int>& facings = {});
 
 // The stats and the walking figures as motion.json records them.
 nlohmann::json legMotionStatsJson(const LegMotionStats& stats);

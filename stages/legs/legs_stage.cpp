@@ -101,6 +101,7 @@ class LegsStage : public Stage {
                     {"layer", layer},
                     {"obstacles", sha256Hex(obstacles.dump())},
                     {"keyframes", sha256Hex(sceneJson["actors"][a]["keyframes"].dump())},
+                    {"stance", sceneJson["actors"][a].value("stance", std::string("ground"))},
                     {"settings", settingsText(legsStageSettings())}};
   }
 
@@ -114,17 +115,21 @@ class LegsStage : public Stage {
     const Actor& actor = scene.actors[in->actor];
     ctx.progress.start("legs " + actor.name, 1);
     std::vector<TimedConfiguration> frames;
-    for (const TrajectoryFrame& frame : trajectory.frames) frames.push_back({frame.t, frame.q});
+    std::vector<int> facings;
+    for (const TrajectoryFrame& frame : trajectory.frames) frames.push_back({frame.t, frame.q}), facings.push_back(frame.facing);
     const NamedPolygons obstacles = sameLayerObstacles(scene, actor.layer);
-    auto motion = computeLegMotion(actor.puppet, obstacles, frames, legsStageSettings(), actor.keyframes);
+    std::vector<KeyFrame> keys = actor.keyframes;  // each with its stance (the actor's where it names none)
+    for (KeyFrame& key : keys)
+      if (key.stance.empty()) key.stance = actor.stance;
+    auto motion = computeLegMotion(actor.puppet, obstacles, frames, legsStageSettings(), keys, facings);
     if (!motion.isOk()) return motion.status();
-    motion->walk = measureWalk(actor.puppet, obstacles, motion->frames);
+    motion->walk = measureWalk(actor.puppet, obstacles, motion->frames, facings);
     ctx.progress.update(1);
     ctx.progress.finish();
     SP_RETURN_IF_ERROR(
         ctx.fs.writeFileAtomic(ctx.outPath(kMotionJson), motionFileJson(scene, actor, trajectory.fps, motion->frames,
                                                                    legMotionStatsJson(motion->stats),
-                                                                   walkMetricsJson(motion->walk))));
+                                                                   walkMetricsJson(motion->walk), facings)));
     ctx.notes.push_back(statsNote(actor.name, motion->stats));
     ctx.notes.push_back(actor.name + " " + walkMetricsLine(motion->walk));
     return Status::ok();

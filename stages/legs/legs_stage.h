@@ -9,7 +9,7 @@
 
 namespace sp {
 
-inline constexpr const char* kLegsCodeVersion = "legs-2";
+inline constexpr const char* kLegsCodeVersion = "legs-3";
 
 std::unique_ptr<Stage> makeLegsStage();
 

@@ -56,7 +56,8 @@ FootReading readFoot(const Polygon& outline, const GroundSurface& surface) {
 }  // namespace
 
 WalkMetrics measureWalk(const Puppet& puppet, const NamedPolygons& obstacles,
-                        const std::vector<TimedConfiguration>& frames) {
+                        const std::vector<TimedConfiguration>& frames, const std::vector<int>& facings) {
+  auto facingOf = [&](size_t i) { return i < facings.size() ? facings[i] : 1; };
   WalkMetrics m;
   m.frames = static_cast<long>(frames.size());
   if (frames.empty()) return m;
@@ -65,8 +66,8 @@ WalkMetrics measureWalk(const Puppet& puppet, const NamedPolygons& obstacles,
   const int feet[2] = {8, 10};
   std::vector<std::vector<Polygon>> footOutlines(2);
   std::vector<std::vector<FootReading>> readings(2);
-  for (const TimedConfiguration& f : frames) {
-    const std::vector<Polygon> outlines = kinematics.worldOutlines(f.q);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const std::vector<Polygon> outlines = kinematics.worldOutlines(frames[i].q, facingOf(i));
     for (int k = 0; k < 2; ++k) {
       footOutlines[k].push_back(outlines[static_cast<size_t>(feet[k] - 1)]);
       readings[k].push_back(readFoot(footOutlines[k].back(), surface));
@@ -88,6 +89,7 @@ WalkMetrics measureWalk(const Puppet& puppet, const NamedPolygons& obstacles,
     for (size_t i = 1; i < frames.size(); ++i) {
       const FootReading &a = readings[k][i - 1], &b = readings[k][i];
       if (!(a.clearance <= kOnSurface && b.clearance <= kOnSurface)) continue;
+      if (facingOf(i) != facingOf(i - 1)) continue;  // the flip carries the foot, it does not slide
       slips.push_back((footOutlines[k][i][a.lowest] - footOutlines[k][i - 1][a.lowest]).norm());
     }
   m.plantedSlipP95 = percentile(slips, 0.95);

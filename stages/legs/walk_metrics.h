@@ -24,9 +24,11 @@ struct WalkMetrics {
   double pelvisStepRatioP99 = 0;     // |step - previous step| / median step, 99th percentile
 };
 
-// Measures `frames` of `puppet` among `obstacles` (the actor's same-layer objects).
+// Measures `frames` of `puppet` among `obstacles` (the actor's same-layer objects), each frame
+// facing as `facings` says (1 or -1; empty: all 1). A foot carried by a turn (the flip) is not
+// counted as slipping.
 WalkMetrics measureWalk(const Puppet& puppet, const NamedPolygons& obstacles,
-                        const std::vector<TimedConfiguration>& frames);
+                        const std::vector<TimedConfiguration>& frames, const std::vector<int>& facings = {});
 
 // One line of the figures, for build.log and the report.
 std::string walkMetricsLine(const WalkMetrics& m);

@@ -12,7 +12,7 @@ class ParseStage : public Stage {
  public:
   std::string name() const override { return "parse"; }
   // 2: audio and captions in scene.json, files and outlines checked, puppets carry their foot contact
-  std::string codeVersion() const override { return "parse-2"; }
+  std::string codeVersion() const override { return "parse-3"; }  // 3: facing
   std::vector<std::string> dependsOn() const override { return {}; }
 
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {

@@ -186,7 +186,7 @@ Status parseObjects(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps&
 }
 
 std::vector<std::string> keyframeKeys() {
-  std::vector<std::string> keys{"t"};
+  std::vector<std::string> keys{"t", "facing", "stance"};
   for (int i = 0; i < kDof; ++i) keys.push_back(configEntryName(i));
   return keys;
 }
@@ -204,6 +204,8 @@ Status parseKeyframes(const YamlMap& am, const Scene& scene, Actor& actor) {
     KeyFrame k;
     k.where = src.locate(list[i]).str();
     SP_RETURN_IF_ERROR(m.number("t", k.time, Range{0, 1e300, "s"}));
+    if (m.has("facing")) SP_RETURN_IF_ERROR(m.choice("facing", k.facing, {"auto", "left", "right"}));
+    if (m.has("stance")) SP_RETURN_IF_ERROR(m.choice("stance", k.stance, {"ground", "free"}));
     std::string label = "key frame " + std::to_string(i + 1) + " (t = " + num(k.time) + " s)";
     if (k.time > kMaxFilmSeconds)
       return src.error(m.node("t"), label + " makes the film " + num(k.time / 3600) + " hours long; the limit is " +
@@ -257,7 +259,7 @@ Status parseActors(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps& 
   const YamlSource& src = top.source();
   if (!list.IsSequence() || list.size() == 0) return src.error(list, "'actors' must be a non-empty list");
   for (size_t i = 0; i < list.size(); ++i) {
-    YamlMap m(list[i], src, "actors[" + std::to_string(i) + "]", {"name", "puppet", "layer", "draw_order", "keyframes"});
+    YamlMap m(list[i], src, "actors[" + std::to_string(i) + "]", {"name", "puppet", "layer", "draw_order", "facing", "stance", "keyframes"});
     SP_RETURN_IF_ERROR(m.status());
     Actor a;
     SP_RETURN_IF_ERROR(m.string("name", a.name));
@@ -268,6 +270,8 @@ Status parseActors(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps& 
     long order = 0;
     SP_RETURN_IF_ERROR(m.integer("draw_order", order, Range{-1000, 1000, ""}, 0L));
     a.drawOrder = static_cast<int>(order);
+    SP_RETURN_IF_ERROR(m.choice("facing", a.facing, {"auto", "left", "right"}, std::string("auto")));
+    SP_RETURN_IF_ERROR(m.choice("stance", a.stance, {"ground", "free"}, std::string("ground")));
     std::string relative;
     SP_RETURN_IF_ERROR(m.string("puppet", relative));
     std::string path = resolveRelative(src.file, relative);

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 #include "formats/scene_file.h"
 #include "pipeline/hash.h"
 #include "pipeline/unit_cache.h"
+#include "motion/facing.h"
 #include "stages/primary/keyframe_poses.h"
 #include "stages/primary/phase_planner.h"
 
@@ -20,7 +22,8 @@ namespace {
 
 // Hash of everything one phase's plan depends on.
 std::string phaseKey(const json& scene, const std::string& layer, size_t actor, size_t phase,
-                     const std::string& planner, const Configuration& start, const Configuration& goal) {
+                     const std::string& planner, const Configuration& start, const Configuration& goal,
+                     int facing) {
   json obstacles = json::array();
   for (auto& o : scene["objects"])
     if (o["layer"] == layer) obstacles.push_back(o);
@@ -37,7 +40,8 @@ std::string phaseKey(const json& scene, const std::string& layer, size_t actor, 
       .add("puppet", a["puppet"].dump())
       .add("obstacles", obstacles.dump())
       .add("screen", scene["screen"]["size"].dump())
-      .add("phase", std::to_string(phase));
+      .add("phase", std::to_string(phase))
+      .add("facing", std::to_string(facing));
   return h.hex();
 }
 
@@ -96,11 +100,21 @@ class PrimaryStage : public Stage {
 
     for (size_t a = 0; a < scene->actors.size(); ++a) {
       const Actor& actor = scene->actors[a];
+      // A phase is planned for the facing of its first key frame (the puppet turns at key frames).
+      const std::vector<int> facings = keyFrameFacings(actor);
       CollisionWorld world(*scene, actor.layer, actor.puppet);
       ConfigurationValidator validator(world, scene->screen.size);
+      std::unique_ptr<CollisionWorld> leftWorld;
+      std::unique_ptr<ConfigurationValidator> leftValidator;
+      if (anyFacingLeft(facings)) {
+        leftWorld = std::make_unique<CollisionWorld>(*scene, actor.layer, actor.puppet, kFacingLeft);
+        leftValidator = std::make_unique<ConfigurationValidator>(*leftWorld, scene->screen.size);
+      }
+      const FacedValidators validators{&validator, leftValidator ? leftValidator.get() : &validator};
       auto poses = resolveKeyFrames(actor);
       auto sceneText = ctx.fs.readFile(scene->file);
-      SP_RETURN_IF_ERROR(checkKeyFrames(actor, poses, validator, scene->file, sceneText.isOk() ? *sceneText : ""));
+      SP_RETURN_IF_ERROR(
+          checkKeyFrames(actor, poses, validators, facings, scene->file, sceneText.isOk() ? *sceneText : ""));
       PlanIndex::ActorPhases phases{actor.name, {}};
       const size_t count = poses.size() - 1;
       ctx.progress.start("primary " + actor.name, static_cast<long>(count));
@@ -110,14 +124,15 @@ class PrimaryStage : public Stage {
         const std::string unit = file.substr(std::string("primary/").size());
         keep.insert(unit);
         phases.phases.push_back({file, actor.keyframes[k].time, actor.keyframes[k + 1].time});
-        const std::string key = phaseKey(sceneJson, actor.layer, a, k, ctx.options.planner, poses[k], poses[k + 1]);
+        const std::string key =
+            phaseKey(sceneJson, actor.layer, a, k, ctx.options.planner, poses[k], poses[k + 1], facings[k]);
         const std::string label = "phase " + std::to_string(k + 1) + " of " + std::to_string(count);
         if (cache.fresh(unit, key, file)) {
           ctx.notes.push_back(actor.name + " " + label + " reused");
           continue;
         }
         PhaseRequest request;
-        request.validator = &validator;
+        request.validator = &validators.of(facings[k]);
         request.pattern = pattern;
         request.settings = scene->planner;
         request.kind = *kind;

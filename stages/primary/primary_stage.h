@@ -8,7 +8,7 @@
 
 namespace sp {
 
-inline constexpr const char* kPrimaryCodeVersion = "primary-3";
+inline constexpr const char* kPrimaryCodeVersion = "primary-4";
 
 std::unique_ptr<Stage> makePrimaryStage();
 

@@ -137,7 +137,7 @@ bool PuppetValidity::checkAt(const Configuration& q, double t, Clearances& out) 
       continue;
     }
     if (!framed) {
-      frames = world.kinematics().jointFrames(q);
+      frames = world.partFrames(q);
       framed = true;
     }
     ++partTests;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "motion/facing.h"
 #include "pipeline/kinematics.h"
 
 namespace sp {
@@ -48,27 +49,38 @@ std::vector<FramePoses> poseSource(const Scene& scene) {
   long count = static_cast<long>(std::floor(duration * fps + 1e-9)) + 1;
 
   std::vector<std::vector<Configuration>> keys;
-  for (const Actor& actor : scene.actors) keys.push_back(completedKeyFrames(actor));
+  std::vector<std::vector<int>> keyFacings;
+  for (const Actor& actor : scene.actors) keys.push_back(completedKeyFrames(actor)), keyFacings.push_back(keyFrameFacings(actor));
   std::vector<FramePoses> frames(static_cast<size_t>(count));
   for (long i = 0; i < count; ++i) {
     FramePoses& frame = frames[static_cast<size_t>(i)];
     frame.time = static_cast<double>(i) / fps;
-    for (size_t a = 0; a < scene.actors.size(); ++a) frame.actors.push_back(poseAt(scene.actors[a], keys[a], frame.time));
+    for (size_t a = 0; a < scene.actors.size(); ++a) {
+      frame.actors.push_back(poseAt(scene.actors[a], keys[a], frame.time));
+      frame.facings.push_back(facingAtTime(scene.actors[a], keyFacings[a], frame.time));
+    }
   }
   return frames;
 }
 
 std::vector<FramePoses> posesFromMotion(const Scene& scene, const std::string& actor,
-                                        const std::vector<TimedConfiguration>& motion) {
+                                        const std::vector<TimedConfiguration>& motion,
+                                        const std::vector<int>& facings) {
   std::vector<std::vector<Configuration>> keys;
-  for (const Actor& a : scene.actors) keys.push_back(completedKeyFrames(a));
+  std::vector<std::vector<int>> keyFacings;
+  for (const Actor& a : scene.actors) keys.push_back(completedKeyFrames(a)), keyFacings.push_back(keyFrameFacings(a));
   std::vector<FramePoses> frames;
   frames.reserve(motion.size());
-  for (const TimedConfiguration& m : motion) {
+  for (size_t i = 0; i < motion.size(); ++i) {
+    const TimedConfiguration& m = motion[i];
     FramePoses frame;
     frame.time = m.t;
-    for (size_t a = 0; a < scene.actors.size(); ++a)
-      frame.actors.push_back(scene.actors[a].name == actor ? m.q : poseAt(scene.actors[a], keys[a], m.t));
+    for (size_t a = 0; a < scene.actors.size(); ++a) {
+      const bool moved = scene.actors[a].name == actor;
+      frame.actors.push_back(moved ? m.q : poseAt(scene.actors[a], keys[a], m.t));
+      frame.facings.push_back(moved ? (i < facings.size() && facings[i] < 0 ? -1 : 1)
+                                    : facingAtTime(scene.actors[a], keyFacings[a], m.t));
+    }
     frames.push_back(std::move(frame));
   }
   return frames;

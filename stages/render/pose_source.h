@@ -13,15 +13,18 @@ namespace sp {
 struct FramePoses {
   double time = 0;                    // s
   std::vector<Configuration> actors;  // q of each actor
+  std::vector<int> facings;           // each actor's facing: 1, or -1 mirrored (empty: all 1)
 };
 
 // Every frame of the film, t = i / fps for i = 0 .. floor(lastKeyTime * fps). Entries a key
 // frame leaves free take the previous key frame's value (the rest angle before the first).
 std::vector<FramePoses> poseSource(const Scene& scene);
 
-// The frames of a final motion (one per motion frame) for the actor named `actor`; any other
-// actor follows its key frames.
+// The frames of a final motion (one per motion frame) for the actor named `actor`, facing as
+// `facings` says (per frame; empty: right); any other actor follows its key frames, facing as
+// they resolve (motion/facing.h).
 std::vector<FramePoses> posesFromMotion(const Scene& scene, const std::string& actor,
-                                        const std::vector<TimedConfiguration>& motion);
+                                        const std::vector<TimedConfiguration>& motion,
+                                        const std::vector<int>& facings = {});
 
 }  // namespace sp

@@ -16,7 +16,7 @@ namespace sp {
 
 namespace {
 
-constexpr const char* kCodeVersion = "render-2";
+constexpr const char* kCodeVersion = "render-3";
 
 class RenderStage : public Stage {
  public:
@@ -73,7 +73,7 @@ class RenderStage : public Stage {
     if (!text.isOk()) return text.status();
     auto motion = motionFileFromJson(*text);
     if (!motion.isOk()) return motion.status();
-    return posesFromMotion(scene, motion->actor, motion->frames);
+    return posesFromMotion(scene, motion->actor, motion->frames, motion->facings);
   }
 
   // Refuses to start when the frames to write would not fit in the free space of the output
@@ -187,6 +187,8 @@ std::string frameKey(const std::string& lookKey, long index, const FramePoses& p
       std::snprintf(value, sizeof value, "%.17g", v);
       h.add(value);
     }
+  for (size_t a = 0; a < poses.facings.size(); ++a)  // a mirrored puppet is another picture
+    if (poses.facings[a] < 0) h.add("facing-left " + std::to_string(a));
   return h.hex();
 }
 

@@ -126,6 +126,7 @@ struct ShadowRenderer::Impl {
   std::vector<ObjectGeometry> objects;
   std::vector<std::vector<PartDraw>> actorParts;
   std::vector<Kinematics> kinematics;
+  std::vector<int> facings;  // per actor, the frame being drawn (empty: all facing right)
   std::map<std::string, GLuint> textures;
   cv::Mat bottomUp;  // read-back scratch
 
@@ -405,8 +406,11 @@ struct ShadowRenderer::Impl {
     for (const Range& r : geometry.polygons) fillPolygon(r);
   }
 
+  // Actor a's facing on the frame being drawn: 1, or -1 mirrored about its pelvis's vertical.
+  int facingOf(size_t a) const { return a < facings.size() && facings[a] < 0 ? -1 : 1; }
+
   void drawActor(int index, const Configuration& q) {
-    auto frames = kinematics[static_cast<size_t>(index)].jointFrames(q);
+    auto frames = kinematics[static_cast<size_t>(index)].jointFrames(q, facingOf(static_cast<size_t>(index)));
     const auto& parts = actorParts[static_cast<size_t>(index)];
     std::vector<float> vertices;
     std::vector<Range> ranges;
@@ -496,7 +500,7 @@ struct ShadowRenderer::Impl {
       const Actor& actor = scene.actors[a];
       const Layer* layer = scene.findLayer(actor.layer);
       double baseDepth = layer ? layer->depth : 0.0;
-      auto frames = kinematics[a].jointFrames(poses[a]);
+      auto frames = kinematics[a].jointFrames(poses[a], facingOf(a));
       for (const Rod& rod : actor.puppet.rods) {
         if (rod.joint < 1 || rod.joint > kJointCount) continue;
         Eigen::Vector2d hold = frames[static_cast<size_t>(rod.joint - 1)] * rod.attach;
@@ -675,8 +679,9 @@ StatusOr<std::unique_ptr<ShadowRenderer>> ShadowRenderer::create(const GlApi& gl
   return std::unique_ptr<ShadowRenderer>(new ShadowRenderer(std::move(impl)));
 }
 
-Status ShadowRenderer::draw(long frame, const std::vector<Configuration>& poses) {
+Status ShadowRenderer::draw(long frame, const std::vector<Configuration>& poses, const std::vector<int>& facings) {
   Impl& r = *impl_;
+  r.facings = facings;
   if (poses.size() != r.scene.actors.size())
     return Status::internal("render: " + std::to_string(poses.size()) + " poses for " +
                             std::to_string(r.scene.actors.size()) + " actors");

@@ -23,8 +23,9 @@ class ShadowRenderer {
   ShadowRenderer(const ShadowRenderer&) = delete;
   ShadowRenderer& operator=(const ShadowRenderer&) = delete;
 
-  // Draws frame number `frame` (0-based) with one configuration per actor; waits for the GL.
-  Status draw(long frame, const std::vector<Configuration>& poses);
+  // Draws frame number `frame` (0-based) with one configuration per actor, each facing as
+  // `facings` says (1, or -1 mirrored about its pelvis's vertical; empty: all 1); waits for the GL.
+  Status draw(long frame, const std::vector<Configuration>& poses, const std::vector<int>& facings = {});
   // Reads the last drawn frame into an 8-bit BGR image, row 0 at the top.
   Status readBack(cv::Mat& bgr);
   // Clears the output and nothing else (the benchmark's floor).

@@ -24,8 +24,16 @@ bool motionInteriorValid(const ConfigurationValidator& validator, const PoseInte
 std::optional<MotionFault> firstMotionFault(const ConfigurationValidator& validator,
                                             const PoseInterpolator& interpolator,
                                             const std::vector<Configuration>& poses, double resolution) {
+  return firstMotionFault(std::vector<const ConfigurationValidator*>(poses.size(), &validator), interpolator, poses,
+                          resolution);
+}
+
+std::optional<MotionFault> firstMotionFault(const std::vector<const ConfigurationValidator*>& validators,
+                                            const PoseInterpolator& interpolator,
+                                            const std::vector<Configuration>& poses, double resolution) {
   for (size_t i = 0; i < poses.size(); ++i) {
     if (i > 0) {
+      const ConfigurationValidator& validator = *validators[i - 1];
       const int steps = stepsBetween(interpolator, poses[i - 1], poses[i], resolution);
       for (int k = 1; k < steps; ++k) {
         const double s = static_cast<double>(k) / steps;
@@ -33,7 +41,9 @@ std::optional<MotionFault> firstMotionFault(const ConfigurationValidator& valida
         if (!why.empty()) return MotionFault{i, s, why};
       }
     }
-    std::string why = validator.explain(poses[i]);
+    std::string why = validators[i]->explain(poses[i]);
+    if (why.empty() && i > 0 && validators[i - 1] != validators[i])
+      if (std::string turned = validators[i - 1]->explain(poses[i]); !turned.empty()) why = "at the turn: " + turned;
     if (!why.empty()) return MotionFault{i, 1.0, why};
   }
   return std::nullopt;

@@ -32,4 +32,12 @@ std::optional<MotionFault> firstMotionFault(const ConfigurationValidator& valida
                                             const std::vector<Configuration>& poses,
                                             double resolution = kMotionResolution);
 
+// The same with a validator per pose (the facing of each frame): the motion from pose i - 1 to
+// pose i is checked with pose i - 1's, a pose with its own and, where the validator changes (the
+// puppet turns), with the one before as well.
+std::optional<MotionFault> firstMotionFault(const std::vector<const ConfigurationValidator*>& validators,
+                                            const PoseInterpolator& interpolator,
+                                            const std::vector<Configuration>& poses,
+                                            double resolution = kMotionResolution);
+
 }  // namespace sp

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
+#include "motion/facing.h"
 #include "motion/seeded_sampler.h"
 #include "stages/secondary/corner_snapping.h"
 #include "stages/secondary/motion_check.h"
@@ -78,12 +80,29 @@ StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
   const double fps = scene.screen.fps;
   if (!(fps > 0)) return Status::badInput("secondary: screen fps must be positive");
 
+  // Each phase moves in the facing of its first key frame (the puppet turns at key frames).
+  const std::vector<int> facings = keyFrameFacings(actor);
   CollisionWorld world(scene, actor.layer, actor.puppet);
   ConfigurationValidator validator(world, scene.screen.size);
+  std::unique_ptr<CollisionWorld> leftWorld;
+  std::unique_ptr<ConfigurationValidator> leftValidator;
+  if (anyFacingLeft(facings)) {
+    leftWorld = std::make_unique<CollisionWorld>(scene, actor.layer, actor.puppet, kFacingLeft);
+    leftValidator = std::make_unique<ConfigurationValidator>(*leftWorld, scene.screen.size);
+  }
+  auto validatorOf = [&](int facing) -> const ConfigurationValidator& {
+    return facing < 0 && leftValidator ? *leftValidator : validator;
+  };
   PoseInterpolator interpolator(actor.puppet);
   std::vector<double> keyTimes;
   for (auto& k : actor.keyframes) keyTimes.push_back(k.time);
   const std::vector<double> times = frameTimes(keyTimes, fps);
+  std::vector<int> frameFacings;
+  std::vector<const ConfigurationValidator*> frameValidators;
+  for (double t : times) {
+    frameFacings.push_back(facingAtTime(actor, facings, t));
+    frameValidators.push_back(&validatorOf(frameFacings.back()));
+  }
 
   Trajectory out;
   out.actor = actor.name;
@@ -94,6 +113,8 @@ StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
   std::vector<Configuration> before, base;
   for (size_t k = 0; k < request.phases.size(); ++k) {
     const PhaseWaypoints& phase = request.phases[k];
+    const ConfigurationValidator& phaseValidator = validatorOf(facings[k]);
+    const ConfigurationValidator& previousValidator = validatorOf(facings[k > 0 ? k - 1 : 0]);
     if (phase.waypoints.empty()) return Status::ioError("secondary: a primary phase has no waypoints");
     const bool last = k + 1 == request.phases.size();
     const std::vector<double> ts = phaseTimes(times, phase.t0, phase.t1, last);
@@ -110,16 +131,23 @@ StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
     std::optional<MotionFault> lastFault;
     for (SmoothingLevel level : {SmoothingLevel::kShortcutAndSpline, SmoothingLevel::kShortcut, SmoothingLevel::kNone}) {
       std::vector<Configuration> path =
-          smoothPath(raw, validator, level, deriveSeed(request.seed, static_cast<int>(k), 101), kMotionResolution);
+          smoothPath(raw, phaseValidator, level, deriveSeed(request.seed, static_cast<int>(k), 101), kMotionResolution);
       ArcLengthPath timed(path, interpolator);
       std::vector<double> measures = phaseMeasures(timed, phase.t0, phase.t1, extended, *easing);
-      snapFramesToCorners(timed, validator, interpolator, measures);
+      snapFramesToCorners(timed, phaseValidator, interpolator, measures);
       std::vector<Configuration> frames;
       for (size_t i = 0; i < ts.size(); ++i) frames.push_back(timed.at(measures[i]));
       std::vector<Configuration> checked = frames;
-      if (!base.empty()) checked.insert(checked.begin(), base.back());  // the motion across the key frame
-      if (extended.size() > ts.size()) checked.push_back(path.back());
-      lastFault = firstMotionFault(validator, interpolator, checked);
+      std::vector<const ConfigurationValidator*> checkers(frames.size(), &phaseValidator);
+      if (!base.empty()) {  // the motion across the key frame, in the facing before it
+        checked.insert(checked.begin(), base.back());
+        checkers.insert(checkers.begin(), &previousValidator);
+      }
+      if (extended.size() > ts.size()) {
+        checked.push_back(path.back());
+        checkers.push_back(&phaseValidator);
+      }
+      lastFault = firstMotionFault(checkers, interpolator, checked);
       if (lastFault) continue;
       base.insert(base.end(), frames.begin(), frames.end());
       out.stats.smoothing.push_back(smoothingLevelName(level));
@@ -135,6 +163,7 @@ StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
 
   SwingRequest swing;
   swing.validator = &validator;
+  swing.frameValidators = frameValidators;
   swing.interpolator = &interpolator;
   swing.pattern = SwingPattern::fromScene(scene.pattern);
   swing.initial = swing.pattern.initialState();
@@ -149,7 +178,7 @@ StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
   for (auto& k : actor.keyframes) swing.keys.push_back({k.time, k.q});
   SwingResult swung = swingAlongPath(swing);
 
-  if (auto fault = firstMotionFault(validator, interpolator, swung.frames))
+  if (auto fault = firstMotionFault(frameValidators, interpolator, swung.frames))
     return Status::internal("secondary: frame " + std::to_string(fault->frame) + " is invalid after the swing: " +
                             fault->why);
   for (auto& key : actor.keyframes)  // every entry a key frame specifies, exactly at its time
@@ -167,6 +196,7 @@ StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
     for (size_t g = 0; g < out.groups.size(); ++g)
       f.swing.push_back(g < swing.pattern.groups().size() && (swung.states[i] & (1u << g)) ? "forward" : "back");
     f.followed = swung.followed[i];
+    f.facing = frameFacings[i];
     followed += f.followed ? 1 : 0;
     out.frames.push_back(std::move(f));
   }

@@ -91,15 +91,26 @@ Configuration blended(const SwingRequest& r, const std::vector<Configuration>& s
   return q;
 }
 
+// The validator of frame i's facing.
+const ConfigurationValidator& validatorAt(const SwingRequest& r, size_t i) {
+  return r.frameValidators.empty() ? *r.validator : *r.frameValidators[i];
+}
+
+// Frame i's pose is valid in its facing, and at a turn in the facing before as well.
+bool poseValidAt(const SwingRequest& r, size_t i, const Configuration& q) {
+  if (!validatorAt(r, i).valid(q)) return false;
+  return i == 0 || &validatorAt(r, i - 1) == &validatorAt(r, i) || validatorAt(r, i - 1).valid(q);
+}
+
 // The largest share w such that every blend from the base (w = 0) up to w is free, sampled in
 // sixteenths and refined by bisection; 1 when the swung pose itself is free.
 double largestFreeShare(const SwingRequest& r, const std::vector<Configuration>& swung, size_t i, size_t g) {
-  const ConfigurationValidator& v = *r.validator;
-  if (v.valid(blended(r, swung, i, g, 1.0))) return 1.0;
+  auto valid = [&](const Configuration& q) { return poseValidAt(r, i, q); };
+  if (valid(blended(r, swung, i, g, 1.0))) return 1.0;
   double lo = 0, hi = 1;
   for (int n = 1; n <= 16; ++n) {
     double w = n / 16.0;
-    if (!v.valid(blended(r, swung, i, g, w))) {
+    if (!valid(blended(r, swung, i, g, w))) {
       hi = w;
       break;
     }
@@ -107,7 +118,7 @@ double largestFreeShare(const SwingRequest& r, const std::vector<Configuration>&
   }
   for (int n = 0; n < 6; ++n) {
     double mid = 0.5 * (lo + hi);
-    (v.valid(blended(r, swung, i, g, mid)) ? lo : hi) = mid;
+    (valid(blended(r, swung, i, g, mid)) ? lo : hi) = mid;
   }
   return lo;
 }
@@ -130,7 +141,7 @@ bool repairMotions(const SwingRequest& r, const std::vector<Configuration>& swun
       double& a = share[i - 1][g];
       double& b = share[i][g];
       if (a == 0 && b == 0) continue;  // the base motion, valid by construction
-      if (motionInteriorValid(*r.validator, *r.interpolator, blended(r, swung, i - 1, g, a),
+      if (motionInteriorValid(validatorAt(r, i - 1), *r.interpolator, blended(r, swung, i - 1, g, a),
                               blended(r, swung, i, g, b)))
         continue;
       a = a < 0.02 ? 0 : 0.5 * a;
@@ -165,7 +176,8 @@ SwingResult swingAlongPath(const SwingRequest& r) {
         double& a = result.share[i - 1][g];
         double& b = result.share[i][g];
         if ((a != 0 || b != 0) &&
-            !motionInteriorValid(*r.validator, *r.interpolator, blended(r, swung, i - 1, g, a), blended(r, swung, i, g, b))) {
+            !motionInteriorValid(validatorAt(r, i - 1), *r.interpolator, blended(r, swung, i - 1, g, a),
+                                 blended(r, swung, i, g, b))) {
           a = b = 0;
           changed = true;
         }

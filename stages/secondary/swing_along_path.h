@@ -24,6 +24,9 @@ struct KeyPin {
 // Everything the swing needs, injected.
 struct SwingRequest {
   const ConfigurationValidator* validator = nullptr;
+  // Per frame, the validator of its facing (empty: `validator` for all). The motion from frame
+  // i - 1 to i is checked with frame i - 1's; a turning frame with both.
+  std::vector<const ConfigurationValidator*> frameValidators;
   const PoseInterpolator* interpolator = nullptr;
   SwingPattern pattern;
   SwingState initial = 0;            // state at the first frame

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "formats/frames_file.h"
+#include "formats/motion_file.h"
 #include "formats/phase_file.h"
+#include "formats/trajectory_file.h"
 
 namespace sp {
 namespace {
@@ -73,6 +75,69 @@ TEST(FramesFile, IndexRoundTripsAndRefusesOtherFiles) {
   EXPECT_DOUBLE_EQ(back->fps, 25);
   EXPECT_FALSE(framesIndexFromJson(R"({"files": [1, 2]})").isOk());
   EXPECT_FALSE(framesIndexFromJson(R"([])").isOk());
+}
+
+TEST(TrajectoryFile, FacingRoundTripsAndDefaultsToRight) {
+  Trajectory t;
+  t.actor = "scholar";
+  t.fps = 25;
+  for (int facing : {1, -1}) {
+    TrajectoryFrame f;
+    f.t = facing < 0 ? 0.04 : 0.0;
+    f.facing = facing;
+    t.frames.push_back(f);
+  }
+  const std::string text = trajectoryToJson(t);
+  auto back = trajectoryFromJson(text);
+  ASSERT_TRUE(back.isOk()) << back.status().message();
+  EXPECT_EQ(back->frames[0].facing, 1);
+  EXPECT_EQ(back->frames[1].facing, -1);
+  std::string bad = text;
+  const size_t at = bad.rfind("\"facing\":-1");
+  ASSERT_NE(at, std::string::npos);
+  bad.replace(at, 12, "\"facing\":0 ");
+  EXPECT_FALSE(trajectoryFromJson(bad).isOk());
+}
+
+// One joint with a triangle part, for motion.json's outlines.
+Actor oneTriangleActor() {
+  Actor a;
+  a.name = "tri";
+  a.layer = "stage";
+  for (int id = 1; id <= kJointCount; ++id) {
+    Joint j;
+    j.id = id;
+    j.name = "j" + std::to_string(id);
+    j.parent = id == 1 ? 0 : 1;
+    if (id == 1) j.part.outline = {{0.1, 0.0}, {0.3, 0.0}, {0.3, 0.2}};
+    a.puppet.joints.push_back(j);
+  }
+  return a;
+}
+
+TEST(MotionFile, FacingIsWrittenPerFrameWithTheMirroredOutlines) {
+  Scene scene;
+  const Actor actor = oneTriangleActor();
+  Configuration q{};
+  q[0] = 1.0, q[1] = 0.5;
+  const std::vector<TimedConfiguration> frames{{0.0, q}, {0.04, q}};
+  const std::string text = motionFileJson(scene, actor, 25, frames, nlohmann::json::object(),
+                                          nlohmann::json::object(), {1, -1});
+  const nlohmann::json file = nlohmann::json::parse(text);
+  EXPECT_EQ(file["frames"][0]["facing"], 1);
+  EXPECT_EQ(file["frames"][1]["facing"], -1);
+  // Facing right the triangle lies right of the pelvis (x 1.1 .. 1.3); facing left, mirrored
+  // about x = 1 and in reverse order: (0.7, 0.7), (0.7, 0.5), (0.9, 0.5).
+  EXPECT_NEAR(file["frames"][0]["parts"]["j1"][1][0].get<double>(), 1.3, 1e-12);
+  const nlohmann::json mirrored = file["frames"][1]["parts"]["j1"];
+  ASSERT_EQ(mirrored.size(), 3u);
+  EXPECT_NEAR(mirrored[0][0].get<double>(), 0.7, 1e-12);
+  EXPECT_NEAR(mirrored[0][1].get<double>(), 0.7, 1e-12);
+  EXPECT_NEAR(mirrored[2][0].get<double>(), 0.9, 1e-12);
+  auto back = motionFileFromJson(text);
+  ASSERT_TRUE(back.isOk()) << back.status().message();
+  EXPECT_EQ(back->facings, (std::vector<int>{1, -1}));
+  EXPECT_EQ(back->frames[1].q, q);  // the puppet's own angles, whatever the facing
 }
 
 }  // namespace

@@ -70,6 +70,14 @@ StatusOr<nlohmann::json> motionDigest(FileSystem& fs, const std::string& outDir)
   auto j = nlohmann::json::parse(*text, nullptr, false);
   if (j.is_discarded()) return Status::failed("golden: motion.json is not JSON");
   nlohmann::json digest = {{"actor", j.value("actor", "")}, {"fps", j.value("fps", 0.0)}, {"frames", nlohmann::json::array()}};
+  // The facing per frame, recorded only for a film where the puppet turns left at some point.
+  std::vector<int> facings;
+  bool turns = false;
+  for (auto& frame : j.value("frames", nlohmann::json::array())) {
+    facings.push_back(frame.value("facing", 1));
+    turns = turns || facings.back() != 1;
+  }
+  if (turns) digest["facing"] = facings;
   for (auto& frame : j.value("frames", nlohmann::json::array())) {
     auto q = frame.value("q", std::vector<double>{});
     if (q.size() != static_cast<size_t>(kDof)) return Status::failed("golden: a motion.json frame lacks 12 values");
@@ -88,6 +96,14 @@ std::vector<std::string> compareMotions(const nlohmann::json& expected, const nl
   if (want.size() != got.size())
     diffs.push_back("frame count " + std::to_string(want.size()) + " -> " + std::to_string(got.size()));
   size_t frames = std::min(want.size(), got.size());
+  const std::vector<int> none;
+  const auto wantFacing = expected.value("facing", none), gotFacing = actual.value("facing", none);
+  if (wantFacing != gotFacing) {
+    size_t at = 0;
+    while (at < wantFacing.size() && at < gotFacing.size() && wantFacing[at] == gotFacing[at]) ++at;
+    diffs.push_back("facing differs from frame " + std::to_string(at + 1) +
+                    (wantFacing.empty() ? " (the puppet never turned before)" : gotFacing.empty() ? " (the puppet no longer turns)" : ""));
+  }
   for (size_t entry = 0; entry <= static_cast<size_t>(kDof); ++entry) {
     double limit = entry == 0 ? tolerance.time : entry <= 2 ? tolerance.position : tolerance.angle;
     double worst = 0;

@@ -75,6 +75,27 @@ TEST(GroundStance, LowersAHangingPelvisOntoTheSurfaceAndLeavesAHighOneAlone) {
   }
 }
 
+TEST(GroundStance, AFreeStanceKeepsThePlannersHeightUntilTheNextKeyFrame) {
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  auto low = sampleTrajectory(25, 3.0, [&](double t) { return restConfiguration(puppet, 0.5 + 0.25 * t, 0.62); });
+  std::vector<KeyFrame> keys(3);
+  for (int k = 0; k < 3; ++k) keys[static_cast<size_t>(k)].time = k;
+  keys[1].stance = "free";
+  GroundStanceStats stats;
+  const auto out = groundTrajectory(puppet, kFlatGround, low, keys, {}, &stats);
+  const double grounded = 0.25 + walkingPelvisHeight(puppet);
+  for (size_t i = 0; i < low.size(); ++i) {
+    const double t = low[i].t;
+    if (t >= 1 - 1e-9 && t < 2 - 1e-9) {
+      EXPECT_EQ(out[i].q[1], 0.62) << t;  // free: as written
+    }
+    if (t < 0.5 || t > 2.5) {
+      EXPECT_NEAR(out[i].q[1], grounded, 1e-9) << t;
+    }
+  }
+  EXPECT_LT(stats.framesGrounded, static_cast<long>(low.size()) - 25);
+}
+
 // The scholar walks 2 m in 8 s over flat ground (smooth start and stop), feet hanging 3 cm up.
 std::vector<TimedConfiguration> flatWalk(const Puppet& puppet) {
   return sampleTrajectory(25, 8.0, [&](double t) { return restConfiguration(puppet, 0.5 + 2.0 * smoothStep(t / 8.0), 0.6); });
@@ -115,6 +136,79 @@ TEST(Walking, KeyFrameLegAnglesAreHonouredAtTheirTimes) {
   double least = 1e9;
   for (const auto& f : motion->frames) least = std::min(least, f.q[configIndexOfJoint(7)]);
   EXPECT_LT(least, 20 * M_PI / 180);
+}
+
+// There and back (issue 13, facing): 1.2 m to the right in 4 s, a second's stand, 1 m back to
+// the left in 4 s; the puppet faces left from t = 5 s.
+struct ThereAndBack {
+  std::vector<TimedConfiguration> frames;
+  std::vector<int> facings;
+};
+ThereAndBack thereAndBack(const Puppet& puppet) {
+  ThereAndBack walk;
+  walk.frames = sampleTrajectory(25, 9.0, [&](double t) {
+    const double x = t < 5 ? 0.5 + 1.2 * smoothStep(t / 4.0) : 1.7 - 1.0 * smoothStep((t - 5) / 4.0);
+    return restConfiguration(puppet, x, 0.6);
+  });
+  for (const TimedConfiguration& f : walk.frames) walk.facings.push_back(f.t < 5 - 1e-9 ? 1 : -1);
+  return walk;
+}
+
+TEST(Walking, TheWalkBackLeftIsTheMirrorOfAWalkOnToTheRight) {
+  // The legs are made in the puppet's own frame: walking back facing left must give exactly the
+  // legs of walking on to the right over the mirrored ground (flat here, so the same ground),
+  // and the flip must not disturb them.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const ThereAndBack there = thereAndBack(puppet);
+  const size_t turn = 125;  // t = 5 s
+  ASSERT_EQ(there.facings[turn - 1], 1);
+  ASSERT_EQ(there.facings[turn], -1);
+  std::vector<TimedConfiguration> onwards = there.frames;
+  const double axis = there.frames[turn].q[0];
+  for (size_t i = turn; i < onwards.size(); ++i) onwards[i].q[0] = 2 * axis - there.frames[i].q[0];
+  auto turned = computeLegMotion(puppet, kFlatGround, there.frames, {}, {}, there.facings);
+  auto straight = computeLegMotion(puppet, kFlatGround, onwards);
+  ASSERT_TRUE(turned.isOk()) << turned.status().message();
+  ASSERT_TRUE(straight.isOk()) << straight.status().message();
+  ASSERT_EQ(turned->frames.size(), there.frames.size());
+  double worst = 0;
+  for (size_t i = 0; i < there.frames.size(); ++i) {
+    EXPECT_EQ(turned->frames[i].q[0], there.frames[i].q[0]) << i;  // x stays the scene's, as planned
+    for (int d = 1; d < kDof; ++d) worst = std::max(worst, std::fabs(turned->frames[i].q[d] - straight->frames[i].q[d]));
+  }
+  EXPECT_LT(worst, 1e-6);
+  // Across the flip the legs run on (the puppet's own angles do not jump).
+  for (int joint = 7; joint <= 10; ++joint) {
+    const int d = configIndexOfJoint(joint);
+    EXPECT_LT(std::fabs(turned->frames[turn].q[d] - turned->frames[turn - 1].q[d]), 1 * M_PI / 180) << joint;
+  }
+}
+
+TEST(Walking, ThereAndBackKeepsTheFeetOnTheGroundAndStepsBothWays) {
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const ThereAndBack walk = thereAndBack(puppet);
+  auto motion = computeLegMotion(puppet, kFlatGround, walk.frames, {}, {}, walk.facings);
+  ASSERT_TRUE(motion.isOk()) << motion.status().message();
+  const WalkMetrics all = measureWalk(puppet, kFlatGround, motion->frames, walk.facings);
+  SCOPED_TRACE(walkMetricsLine(all));
+  EXPECT_GE(all.lowerFootOnSurface, 0.9);
+  EXPECT_LE(all.lowerFootClearanceP95, 0.01);
+  EXPECT_EQ(motion->stats.framesWithLegContact, 0);
+  // The walk back steps in opposition too, and a planted foot walking left moves left with
+  // nothing: the mirrored world outlines of the way back hold still while planted.
+  const std::vector<TimedConfiguration> back(motion->frames.begin() + 125, motion->frames.end());
+  const WalkMetrics m = measureWalk(puppet, kFlatGround, back, std::vector<int>(back.size(), -1));
+  SCOPED_TRACE(walkMetricsLine(m));
+  EXPECT_LE(m.thighCorrelation, -0.3);
+  EXPECT_GE(m.nearThighRange, 15 * M_PI / 180);
+  // Facing left, the puppet's toes point to -x: the mirrored sole's toe lies left of its heel.
+  const Kinematics kinematics(puppet);
+  const Configuration& q = motion->frames[200].q;
+  const Polygon rightFoot = kinematics.worldOutlines(q)[7], leftFoot = kinematics.worldOutlines(q, -1)[7];
+  double rightMean = 0, leftMean = 0;
+  for (auto& p : rightFoot) rightMean += p.x() - q[0];
+  for (auto& p : leftFoot) leftMean += p.x() - q[0];
+  EXPECT_NEAR(leftMean, -rightMean, 1e-9);
 }
 
 }  // namespace

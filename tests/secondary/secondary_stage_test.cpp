@@ -271,5 +271,34 @@ TEST(SecondaryTwoPhases, CachedUntilTheTimingChanges) {
   expectKeyFramesHit(linear);
 }
 
+TEST(SecondaryTurn, ThereAndBackFacesEachWayAndIsValidMirrored) {
+  // Right to x = 1.5 by t = 3, then back left: auto facing turns at the key frame at t = 3.
+  std::string dir = makeTempDir();
+  Built b = build(writeWalkScene(dir, "turn",
+                                 "      - {t: 0, x: 0.4, y: 0.6}\n"
+                                 "      - {t: 3, x: 1.5, y: 0.6}\n"
+                                 "      - {t: 6, x: 0.6, y: 0.62}\n"),
+                  dir + "/out");
+  const auto& frames = b.trajectory.frames;
+  ASSERT_EQ(frames.size(), 151u);
+  for (const auto& f : frames) EXPECT_EQ(f.facing, f.t < 3 ? 1 : -1) << f.t;
+  expectKeyFramesHit(b);
+  // Every frame and every motion between frames is free with the puppet as it faces there; the
+  // frame where it turns both ways.
+  const Actor& actor = b.scene.actors[0];
+  CollisionWorld right(b.scene, actor.layer, actor.puppet), left(b.scene, actor.layer, actor.puppet, -1);
+  ConfigurationValidator rightValid(right, b.scene.screen.size), leftValid(left, b.scene.screen.size);
+  auto validatorOf = [&](int facing) -> const ConfigurationValidator& { return facing < 0 ? leftValid : rightValid; };
+  for (size_t i = 0; i < frames.size(); ++i) {
+    EXPECT_EQ(validatorOf(frames[i].facing).explain(frames[i].q), "") << "frame " << i;
+    if (i == 0) continue;
+    if (frames[i].facing != frames[i - 1].facing) {
+      EXPECT_EQ(validatorOf(frames[i - 1].facing).explain(frames[i].q), "");
+    }
+    for (int k = 1; k < 7; ++k)
+      EXPECT_EQ(validatorOf(frames[i - 1].facing).explain(lerp(frames[i - 1].q, frames[i].q, k / 7.0)), "") << i;
+  }
+}
+
 }  // namespace
 }  // namespace sp

@@ -64,4 +64,33 @@ TEST(Kinematics, RestConfigurationUsesRestAngles) {
   EXPECT_EQ(q[configIndexOfJoint(4)], 0.25);
 }
 
+TEST(Kinematics, FacingLeftIsTheMirrorImageAboutThePelvisVertical) {
+  Kinematics k(handPuppet());
+  Configuration q{};
+  q[0] = 2.0, q[1] = 1.0, q[2] = 0.3;
+  q[configIndexOfJoint(3)] = 0.7;
+  q[configIndexOfJoint(7)] = -0.4;
+  const auto right = k.jointFrames(q), left = k.jointFrames(q, -1);
+  const std::vector<Polygon> outlinesRight = k.worldOutlines(q), outlinesLeft = k.worldOutlines(q, -1);
+  for (int j = 0; j < kJointCount; ++j) {
+    const Eigen::Vector2d p(0.3, -0.2);
+    const Eigen::Vector2d a = right[static_cast<size_t>(j)] * p, b = left[static_cast<size_t>(j)] * p;
+    EXPECT_NEAR(b.x(), 2 * q[0] - a.x(), 1e-12) << j;
+    EXPECT_NEAR(b.y(), a.y(), 1e-12) << j;
+    // The mirrored outline runs the other way round, so its winding (signed area) is kept.
+    const Polygon& r = outlinesRight[static_cast<size_t>(j)];
+    const Polygon& l = outlinesLeft[static_cast<size_t>(j)];
+    ASSERT_EQ(l.size(), r.size());
+    for (size_t v = 0; v < r.size(); ++v) EXPECT_NEAR(l[r.size() - 1 - v].x(), 2 * q[0] - r[v].x(), 1e-12);
+    double areaR = 0, areaL = 0;
+    for (size_t v = 0; v < r.size(); ++v) {
+      const size_t w = (v + 1) % r.size();
+      areaR += r[v].x() * r[w].y() - r[w].x() * r[v].y();
+      areaL += l[v].x() * l[w].y() - l[w].x() * l[v].y();
+    }
+    EXPECT_NEAR(areaL, areaR, 1e-12) << j;
+  }
+  EXPECT_EQ(k.jointFrames(q, 1)[4].matrix(), right[4].matrix());  // facing right is the puppet as drawn
+}
+
 }  // namespace sp

@@ -1,0 +1,50 @@
+# Golden-test variant of scenes/there-and-back.yaml (tests/golden/): 320x180 at 10 fps.
+# Keep it in step with scenes/there-and-back.yaml; then SHADOWPLAY_UPDATE_GOLDENS=1 ctest -R golden.
+# Issue 13: the scholar walks right along the ground, stops, turns and walks back to the left.
+# Nothing in the key frames says which way he faces: `facing: auto` (the default) faces the way
+# he travels, so he turns where the walk back starts, standing still (the puppeteer flips the
+# puppet about the vertical through its pelvis).
+# Units: metres, degrees, seconds. See docs/scene-format.md.
+screen:
+  size: [3.2, 1.8]
+  resolution: [320, 180]
+  fps: 10
+lantern:
+  position: [1.6, 1.15]
+  distance: 1.0
+  size: 0.12
+  colour: [1.0, 0.78, 0.46]
+  flicker: 0.05
+layers:
+  - {name: hills, depth: 0.45}
+  - {name: stage, depth: 0.0}
+objects:
+  - name: far_hills
+    layer: hills
+    polygon: [[0.0, 0.2], [0.6, 0.7], [1.2, 0.5], [1.9, 0.9], [2.5, 0.6], [3.2, 0.8], [3.2, 0.2]]
+    colour: [0.45, 0.35, 0.25]
+    opacity: 0.6
+  - name: ground
+    layer: stage
+    polygon: [[0.0, 0.0], [3.2, 0.0], [3.2, 0.2], [0.0, 0.2]]
+    colour: [0.4, 0.28, 0.15]
+actors:
+  - name: scholar
+    puppet: ../../../puppets/scholar/puppet.yaml
+    layer: stage
+    draw_order: 10
+    keyframes:
+      - {t: 0, x: 0.5, y: 0.56}
+      - {t: 4, x: 2.3, y: 0.56}
+      - {t: 5, x: 2.3, y: 0.56}
+      - {t: 9, x: 0.7, y: 0.56}
+pattern:
+  stride: 0.7
+  groups:
+    - {name: near_arm, joints: [3, 4], limits: [[-30, 30], [0, 25]], start: forward}
+    - {name: far_arm, joints: [5, 6], limits: [[-30, 30], [0, 25]], start: back}
+planner:
+  seed: 5
+  step: 0.05
+  iterations: 40000
+  restarts: 4

@@ -64,7 +64,6 @@ struct FacingSegment {
   double offset = 0;
   NamedPolygons obstacles;  // in the segment's frame
   double own(double x) const { return sign * x + offset; }
-  double world(double x) const { return sign * (x - offset); }
 };
 
 // The segments of `frames` by their facings (empty: one segment facing right).
@@ -605,7 +604,7 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
     if (corrected) ++stats.framesCorrected;
     if (unresolved) stats.framesWithoutFreePose.push_back(static_cast<long>(i));
     if (contact) ++stats.framesWithLegContact;
-    q[0] = segments[segmentAt(segments, in.t)].world(q[0]);  // back to the scene's x
+    q[0] = input[i].q[0];  // back to the scene's x (the legs never move it; exact, as planned)
     motion.frames.push_back({in.t, q});
   }
   const SearchTally& tally = sim.tally();

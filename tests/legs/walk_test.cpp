@@ -93,7 +93,7 @@ TEST(GroundStance, AFreeStanceKeepsThePlannersHeightUntilTheNextKeyFrame) {
       EXPECT_NEAR(out[i].q[1], grounded, 1e-9) << t;
     }
   }
-  EXPECT_LT(stats.framesGrounded, static_cast<long>(low.size()) - 25);
+  EXPECT_EQ(stats.framesGrounded, static_cast<long>(low.size()) - 25);  // the 25 free frames only
 }
 
 // The scholar walks 2 m in 8 s over flat ground (smooth start and stop), feet hanging 3 cm up.

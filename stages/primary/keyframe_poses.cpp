@@ -44,6 +44,7 @@ Status checkKeyFrames(const Actor& actor, const std::vector<Configuration>& pose
     if (leaving != arriving) m << " for the turn (the puppet is flipped here)";
     if (leaving != arriving || facing < 0) m << " facing " << facingName(facing);
     m << ": " << why << "; move it (for example raise y) or turn the joints clear";
+    if (leaving != arriving) m << ", or turn at another key frame (its `facing`)";
     SourceLocation where = k.where.empty() ? SourceLocation{sceneFile, 0, 0} : parseLocation(k.where);
     return Status::badInput(formatDiagnostic(where, m.str(), sceneText));
   }

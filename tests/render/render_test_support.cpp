@@ -56,9 +56,13 @@ cv::Mat renderFrame(const Scene& scene, const std::string& backend, std::string*
   auto renderer = ShadowRenderer::create((*context)->gl(), scene, *assets);
   if (!renderer.isOk()) return fail(renderer.status());
   std::vector<Configuration> poses;
+  std::vector<int> facings;
   auto frames = poseSource(scene);
-  if (!scene.actors.empty()) poses = frames.at(static_cast<size_t>(frame)).actors;
-  if (auto s = (*renderer)->draw(frame, poses); !s.isOk()) return fail(s);
+  if (!scene.actors.empty()) {
+    poses = frames.at(static_cast<size_t>(frame)).actors;
+    facings = frames.at(static_cast<size_t>(frame)).facings;
+  }
+  if (auto s = (*renderer)->draw(frame, poses, facings); !s.isOk()) return fail(s);
   cv::Mat image;
   if (auto s = (*renderer)->readBack(image); !s.isOk()) return fail(s);
   return image;

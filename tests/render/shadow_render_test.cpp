@@ -140,6 +140,36 @@ TEST(ShadowRender, LightPassesThroughACarvedHole) {
   EXPECT_GT(leather[2], 3 * leather[0]) << "the hide glows red";
 }
 
+TEST(ShadowRender, APuppetFacingLeftIsItsMirrorImageAboutThePelvis) {
+  // The bridge's scholar on the screen plane (sharp, unmagnified), rods off: the pixels his
+  // shadow darkens, facing left, are those facing right mirrored about the pelvis's column.
+  Scene scene = test::smallBridge(640, 360, 10.0);
+  scene.render.rods = false;
+  Scene empty = scene;
+  empty.actors.clear();
+  const cv::Mat background = test::renderFrame(empty, "osmesa");
+  const cv::Mat right = test::renderFrame(scene, "osmesa");
+  scene.actors[0].facing = "left";
+  const cv::Mat left = test::renderFrame(scene, "osmesa");
+  ASSERT_FALSE(background.empty() || right.empty() || left.empty());
+  auto dark = [&](const cv::Mat& image, int x, int y) {
+    return linearAt(image, x, y)[1] < 0.7 * linearAt(background, x, y)[1];
+  };
+  const double pelvis = scene.actors[0].keyframes[0].q[0].value() / scene.screen.size.x() * 640;
+  long both = 0, either = 0, shadow = 0;
+  for (int y = 0; y < 360; ++y)
+    for (int x = 0; x < 640; ++x) {
+      const int mx = static_cast<int>(std::lround(2 * pelvis - x - 1));
+      const bool l = dark(left, x, y), r = mx >= 0 && mx < 640 && dark(right, mx, y);
+      both += l && r;
+      either += l || r;
+      shadow += dark(right, x, y);
+    }
+  EXPECT_GT(shadow, 500);  // the puppet is there
+  EXPECT_GT(static_cast<double>(both) / static_cast<double>(either), 0.9);
+  EXPECT_NE(cv::norm(left, right, cv::NORM_L1), 0.0);  // and the picture did change
+}
+
 TEST(ShadowRender, SameFrameTwiceGivesTheSameBytes) {
   Scene scene = test::smallBridge(320, 180, 1.0);
   ASSERT_FALSE(scene.actors.empty());

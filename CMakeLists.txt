@@ -106,6 +106,10 @@ target_compile_definitions(shadowplay PRIVATE SHADOWPLAY_VERSION="${PROJECT_VERS
 # Asset generator for the shipped puppet's meshes and textures (tools/).
 add_executable(make_puppet_assets tools/make_puppet_assets.cpp)
 target_link_libraries(make_puppet_assets PRIVATE sp_stages)
+# Draws the shipped puppets as carved RGBA part images and writes their puppet.yaml (tools/).
+add_executable(make_puppet_images tools/make_puppet_images.cpp)
+target_link_libraries(make_puppet_images PRIVATE ${OpenCV_LIBS})
+target_include_directories(make_puppet_images PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # Benchmark: a no-op rebuild with and without the stat cache (a plain program printing figures).
 if(TARGET sp_stage_report)

@@ -45,6 +45,7 @@ static void to_json(json& j, const Part& p) {
   j = {{"name", p.name},       {"outline", p.outline},         {"mesh", p.mesh},
        {"mesh_sha256", p.meshHash}, {"texture", p.texture}, {"texture_sha256", p.textureHash},
        {"draw_order", p.drawOrder}};
+  if (p.fromImage) j["image_rect"] = json::array({json(p.imageMin), json(p.imageMax)});
 }
 static void from_json(const json& j, Part& p) {
   p.name = j.at("name");
@@ -54,6 +55,11 @@ static void from_json(const json& j, Part& p) {
   p.texture = j.at("texture");
   p.textureHash = j.at("texture_sha256");
   p.drawOrder = j.at("draw_order");
+  p.fromImage = j.contains("image_rect");
+  if (p.fromImage) {
+    p.imageMin = j.at("image_rect").at(0).get<Eigen::Vector2d>();
+    p.imageMax = j.at("image_rect").at(1).get<Eigen::Vector2d>();
+  }
 }
 
 static void to_json(json& j, const Joint& v) {
@@ -133,6 +139,7 @@ static void to_json(json& j, const SceneObject& o) {
        {"mesh", o.mesh},       {"mesh_sha256", o.meshHash}, {"texture", o.texture},
        {"texture_sha256", o.textureHash}, {"colour", o.colour}, {"opacity", o.opacity},
        {"draw_order", o.drawOrder}};
+  if (o.fromImage) j["image_rect"] = json::array({json(o.imageMin), json(o.imageMax)});
 }
 static void from_json(const json& j, SceneObject& o) {
   o.name = j.at("name");
@@ -145,6 +152,11 @@ static void from_json(const json& j, SceneObject& o) {
   o.colour = j.at("colour").get<Eigen::Vector3d>();
   o.opacity = j.at("opacity");
   o.drawOrder = j.at("draw_order");
+  o.fromImage = j.contains("image_rect");
+  if (o.fromImage) {
+    o.imageMin = j.at("image_rect").at(0).get<Eigen::Vector2d>();
+    o.imageMax = j.at("image_rect").at(1).get<Eigen::Vector2d>();
+  }
 }
 
 static void to_json(json& j, const SwingGroup& g) {

@@ -48,6 +48,8 @@ struct Part {
   std::string texture;       // RGBA texture file
   std::string textureHash;   // SHA-256 of the texture file
   int drawOrder = 0;         // higher draws in front
+  bool fromImage = false;    // given as one RGBA image: texture is that image, outline traced from it
+  Eigen::Vector2d imageMin{0, 0}, imageMax{0, 0};  // m, joint frame: the rectangle the image covers (its render mesh)
 };
 
 // A revolute joint (joint 1 is the pelvis and also has x, y).
@@ -108,6 +110,8 @@ struct SceneObject {
   Eigen::Vector3d colour{0.3, 0.2, 0.1};
   double opacity = 1;
   int drawOrder = 0;
+  bool fromImage = false;    // given as one RGBA image (the texture): outlines traced from it
+  Eigen::Vector2d imageMin{0, 0}, imageMax{0, 0};  // world m: the rectangle the image covers
 };
 
 // A key frame: a time and a possibly partial configuration (missing entries are free).

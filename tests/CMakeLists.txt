@@ -6,6 +6,7 @@ sp_add_gtest(unit_tests LIBS sp_stages sp_cli
   unit/stage_engine_test.cpp
   unit/build_lock_test.cpp
   unit/parse_test.cpp
+  unit/image_outline_test.cpp
   unit/kinematics_test.cpp
   unit/image_compare_test.cpp
   unit/scene_model_test.cpp

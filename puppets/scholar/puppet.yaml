@@ -1,35 +1,32 @@
-# The scholar: a Chinese shadow-play puppet in profile, facing +x (to the right).
-# Proportions follow real hide puppets: a large head with a scholar's winged hat
-# (about a quarter of the height), long arms in wide sleeves that reach the knees,
-# and a cloth robe whose skirt hangs over the thighs. Height, hat to sole: 0.85 m.
-# Units: metres and degrees. Each part's outline is in its joint's frame, pivot at (0, 0).
-# Meshes and textures are made by tools/make_puppet_assets from these outlines.
+# The scholar (书生): a Chinese shadow-play puppet in profile, facing +x (to the right).
+# Proportions follow real hide puppets: a large head with a scholar's winged hat (about a
+# quarter of the height), long arms in wide sleeves that reach the knees, and a robe whose
+# skirt hangs over the thighs. Height, hat to sole: 0.85 m. Units: metres and degrees.
+# Each part is one RGBA image (docs/puppet-format.md): colour = the hide's dye, alpha = how much
+# light it stops (0 = carved through). Drawn by tools/make_puppet_images.cpp, which also writes
+# this file: `build/make_puppet_images puppets scholar`.
 name: scholar
 joints:
   - id: 1
     name: pelvis
     parent: none
-    limits: [-25, 25]          # the pelvis's theta
+    limits: [-25, 25]
     part:
       name: skirt
-      outline: [[-0.055, 0.09], [0.06, 0.09], [0.075, 0.0], [0.10, -0.17], [0.085, -0.20],
-                [0.03, -0.185], [-0.02, -0.20], [-0.085, -0.19], [-0.09, -0.16], [-0.065, 0.0]]
-      mesh: meshes/skirt.obj
-      texture: textures/skirt.png
+      image: parts/skirt.png
+      pixels_per_metre: 1200
+      pivot_px: [124.8, 112.8]
       draw_order: 4
   - id: 2
     name: torso
     parent: 1
-    pivot: [0.0, 0.08]
+    pivot: [0, 0.08]
     limits: [-20, 30]
     part:
       name: torso_head
-      outline: [[-0.06, 0.0], [0.06, 0.0], [0.075, 0.12], [0.07, 0.19], [0.025, 0.225],
-                [0.05, 0.245], [0.075, 0.265], [0.09, 0.30], [0.075, 0.33], [0.07, 0.35],
-                [0.075, 0.36], [0.06, 0.45], [-0.04, 0.45], [-0.11, 0.40], [-0.11, 0.38],
-                [-0.05, 0.36], [-0.06, 0.30], [-0.03, 0.24], [-0.065, 0.19], [-0.07, 0.10]]
-      mesh: meshes/torso_head.obj
-      texture: textures/torso_head.png
+      image: parts/torso_head.png
+      pixels_per_metre: 1200
+      pivot_px: [184.8, 544.8]
       draw_order: 5
   - id: 3
     name: near_upper_arm
@@ -37,20 +34,21 @@ joints:
     pivot: [0.005, 0.19]
     limits: [-70, 70]
     part:
-      outline: [[-0.025, 0.02], [0.025, 0.02], [0.022, -0.17], [-0.022, -0.17]]
-      mesh: meshes/upper_arm.obj
-      texture: textures/near_sleeve.png
+      name: near_sleeve
+      image: parts/near_sleeve.png
+      pixels_per_metre: 1200
+      pivot_px: [46.8, 34.8]
       draw_order: 6
   - id: 4
     name: near_forearm
     parent: 3
-    pivot: [0.0, -0.17]
+    pivot: [0, -0.17]
     limits: [-10, 100]
     part:
-      outline: [[-0.022, 0.01], [0.022, 0.01], [0.028, -0.16], [0.035, -0.19], [0.015, -0.21],
-                [0.0, -0.23], [-0.015, -0.21], [-0.03, -0.17]]
-      mesh: meshes/forearm.obj
-      texture: textures/near_cuff.png
+      name: near_cuff
+      image: parts/near_cuff.png
+      pixels_per_metre: 1200
+      pivot_px: [46.8, 21.6]
       draw_order: 6
   - id: 5
     name: far_upper_arm
@@ -58,68 +56,71 @@ joints:
     pivot: [-0.005, 0.19]
     limits: [-70, 70]
     part:
-      outline: [[-0.025, 0.02], [0.025, 0.02], [0.022, -0.17], [-0.022, -0.17]]
-      mesh: meshes/upper_arm.obj
-      texture: textures/far_sleeve.png
+      name: far_sleeve
+      image: parts/far_sleeve.png
+      pixels_per_metre: 1200
+      pivot_px: [46.8, 34.8]
       draw_order: 2
   - id: 6
     name: far_forearm
     parent: 5
-    pivot: [0.0, -0.17]
+    pivot: [0, -0.17]
     limits: [-10, 100]
     part:
-      outline: [[-0.022, 0.01], [0.022, 0.01], [0.028, -0.16], [0.035, -0.19], [0.015, -0.21],
-                [0.0, -0.23], [-0.015, -0.21], [-0.03, -0.17]]
-      mesh: meshes/forearm.obj
-      texture: textures/far_cuff.png
+      name: far_cuff
+      image: parts/far_cuff.png
+      pixels_per_metre: 1200
+      pivot_px: [46.8, 21.6]
       draw_order: 2
   - id: 7
     name: near_thigh
     parent: 1
-    pivot: [0.01, 0.0]
+    pivot: [0.01, 0]
     limits: [-60, 70]
     pendulum: {length: 0.075, damping: 2.0}
     part:
-      outline: [[-0.025, 0.01], [0.025, 0.01], [0.02, -0.15], [-0.02, -0.15]]
-      mesh: meshes/thigh.obj
-      texture: textures/near_trouser.png
+      name: near_trouser
+      image: parts/near_trouser.png
+      pixels_per_metre: 1200
+      pivot_px: [38.4, 21.6]
       draw_order: 3
   - id: 8
     name: near_shin
     parent: 7
-    pivot: [0.0, -0.15]
+    pivot: [0, -0.15]
     limits: [-110, 5]
     pendulum: {length: 0.09, damping: 2.0}
     part:
-      outline: [[-0.018, 0.01], [0.018, 0.01], [0.016, -0.15], [0.07, -0.155], [0.075, -0.17],
-                [-0.02, -0.17], [-0.02, -0.15]]
-      mesh: meshes/shin.obj
-      texture: textures/near_boot.png
+      name: near_boot
+      image: parts/near_boot.png
+      pixels_per_metre: 1200
+      pivot_px: [31.2, 21.6]
       draw_order: 3
   - id: 9
     name: far_thigh
     parent: 1
-    pivot: [-0.01, 0.0]
+    pivot: [-0.01, 0]
     limits: [-60, 70]
     pendulum: {length: 0.075, damping: 2.0}
     part:
-      outline: [[-0.025, 0.01], [0.025, 0.01], [0.02, -0.15], [-0.02, -0.15]]
-      mesh: meshes/thigh.obj
-      texture: textures/far_trouser.png
+      name: far_trouser
+      image: parts/far_trouser.png
+      pixels_per_metre: 1200
+      pivot_px: [38.4, 21.6]
       draw_order: 1
   - id: 10
     name: far_shin
     parent: 9
-    pivot: [0.0, -0.15]
+    pivot: [0, -0.15]
     limits: [-110, 5]
     pendulum: {length: 0.09, damping: 2.0}
     part:
-      outline: [[-0.018, 0.01], [0.018, 0.01], [0.016, -0.15], [0.07, -0.155], [0.075, -0.17],
-                [-0.02, -0.17], [-0.02, -0.15]]
-      mesh: meshes/shin.obj
-      texture: textures/far_boot.png
+      name: far_boot
+      image: parts/far_boot.png
+      pixels_per_metre: 1200
+      pivot_px: [31.2, 21.6]
       draw_order: 1
-# Where the puppeteer's rods hold the puppet: the neck and both hands.
+# Where the puppeteer's rods hold the puppet.
 rods:
   - {joint: 2, at: [0.0, 0.22]}
   - {joint: 4, at: [0.0, -0.2]}

@@ -9,6 +9,8 @@
 #include "pipeline/hash.h"
 #include "pipeline/input_limits.h"
 #include "stages/parse/asset_check.h"
+#include "stages/parse/image_outline.h"
+#include "stages/parse/outline_check.h"
 #include "stages/parse/yaml_reader.h"
 
 namespace sp {
@@ -41,6 +43,65 @@ Status readAsset(const YamlMap& map, const std::string& key, const std::string& 
   if (!loaded.isOk()) return map.source().error(map.node(key), loaded.message());
   deps.files.push_back(path);
   hash = sha256Hex(*bytes);
+  return Status::ok();
+}
+
+}  // namespace
+
+StatusOr<TracedImage> readTracedImage(const YamlMap& map, const std::string& ownerFile, FileSystem& fs,
+                                      ParseDeps& deps, std::string& path, std::string& hash) {
+  std::string relative;
+  SP_RETURN_IF_ERROR(map.string("image", relative));
+  path = resolveRelative(ownerFile, relative);
+  const YAML::Node& node = map.node("image");
+  auto bytes = readInputFile(fs, "image", relative, path, kMaxImageFileBytes);
+  if (!bytes.isOk()) return map.source().error(node, bytes.status().message());
+  auto traced = traceImage(*bytes, "image '" + path + "'");
+  if (!traced.isOk()) return map.source().error(node, traced.status().message());
+  if (traced->pieces.empty())
+    return map.source().error(node, "image '" + path + "' is fully transparent: no pixel has alpha >= 0.5, so "
+                                    "there is no hide to cut out");
+  deps.files.push_back(path);
+  hash = sha256Hex(*bytes);
+  return traced;
+}
+
+namespace {
+
+// A part given as one RGBA image: the outline traced from its alpha, the render mesh the
+// rectangle the image covers, placed so that `pivot_px` is the joint's origin.
+Status readImagePart(const YamlMap& part, const YamlSource& src, FileSystem& fs, ParseDeps& deps, Part& out) {
+  auto image = readTracedImage(part, src.file, fs, deps, out.texture, out.textureHash);
+  if (!image.isOk()) return image.status();
+  const TracedImage& traced = *image;
+  double ppm = 0;
+  SP_RETURN_IF_ERROR(part.number("pixels_per_metre", ppm, Range{0, 1e7, "px/m", true}));
+  if (!part.has("pivot_px")) return part.missing("pivot_px");
+  Eigen::Vector2d pivot;
+  SP_RETURN_IF_ERROR(part.vec2("pivot_px", pivot, Range{-1e9, 1e9, "px"}));
+  if (pivot.x() < 0 || pivot.y() < 0 || pivot.x() > traced.width || pivot.y() > traced.height) {
+    std::ostringstream s;
+    s << "pivot_px [" << pivot.x() << ", " << pivot.y() << "] lies outside the image, which is " << traced.width
+      << " x " << traced.height << " pixels (x from 0 to " << traced.width << ", y from 0 at the top to "
+      << traced.height << ")";
+    return src.error(part.node("pivot_px"), s.str());
+  }
+  if (traced.pieces.size() > 1)
+    return src.error(part.node("image"), "image '" + out.texture + "' holds " + describePieces(traced) +
+                                             " (alpha >= 0.5); a part is one piece of hide: join them, or "
+                                             "erase the stray ones");
+  auto toJoint = [&](const Eigen::Vector2d& px) {
+    return Eigen::Vector2d((px.x() - pivot.x()) / ppm, (pivot.y() - px.y()) / ppm);
+  };
+  out.outline.clear();
+  for (const Eigen::Vector2d& p : traced.pieces.front().contour) out.outline.push_back(toJoint(p));
+  std::string problem = outlineProblem(out.outline);
+  if (!problem.empty())
+    return src.error(part.node("image"), "the outline traced from image '" + out.texture + "' " + problem +
+                                             " (in metres, joint frame); thicken the hide there");
+  out.fromImage = true;
+  out.imageMin = toJoint({0.0, static_cast<double>(traced.height)});
+  out.imageMax = toJoint({static_cast<double>(traced.width), 0.0});
   return Status::ok();
 }
 
@@ -96,14 +157,27 @@ Status parseJoint(const YAML::Node& node, const YamlSource& src, const std::stri
   }
 
   if (!map.has("part")) return map.missing("part");
-  YamlMap part(map.node("part"), src, map.pathOf("part"), {"name", "outline", "mesh", "texture", "draw_order"});
+  YamlMap part(map.node("part"), src, map.pathOf("part"),
+               {"name", "outline", "mesh", "texture", "image", "pixels_per_metre", "pivot_px", "draw_order"});
   SP_RETURN_IF_ERROR(part.status());
   SP_RETURN_IF_ERROR(part.string("name", joint.part.name, joint.name));
-  if (!part.has("outline")) return part.missing("outline");
-  SP_RETURN_IF_ERROR(readPolygon(part.node("outline"), src, part.pathOf("outline"), joint.part.outline));
-  SP_RETURN_IF_ERROR(readAsset(part, "mesh", src.file, fs, deps, true, joint.part.mesh, joint.part.meshHash));
-  SP_RETURN_IF_ERROR(
-      readAsset(part, "texture", src.file, fs, deps, false, joint.part.texture, joint.part.textureHash));
+  if (part.has("image")) {
+    for (const char* key : {"outline", "mesh", "texture"})
+      if (part.has(key))
+        return src.error(part.node(key), "'" + std::string(key) +
+                                             "' cannot go with 'image': a part is either one image or an "
+                                             "outline with a mesh and a texture");
+    SP_RETURN_IF_ERROR(readImagePart(part, src, fs, deps, joint.part));
+  } else {
+    for (const char* key : {"pixels_per_metre", "pivot_px"})
+      if (part.has(key))
+        return src.error(part.node(key), "'" + std::string(key) + "' applies only to a part given by 'image'");
+    if (!part.has("outline")) return part.missing("outline");
+    SP_RETURN_IF_ERROR(readPolygon(part.node("outline"), src, part.pathOf("outline"), joint.part.outline));
+    SP_RETURN_IF_ERROR(readAsset(part, "mesh", src.file, fs, deps, true, joint.part.mesh, joint.part.meshHash));
+    SP_RETURN_IF_ERROR(
+        readAsset(part, "texture", src.file, fs, deps, false, joint.part.texture, joint.part.textureHash));
+  }
   long order = 0;
   SP_RETURN_IF_ERROR(part.integer("draw_order", order, Range{-1000, 1000, ""}, 0L));
   joint.part.drawOrder = static_cast<int>(order);

@@ -6,6 +6,8 @@
 
 #include "pipeline/file_system.h"
 #include "pipeline/scene_model.h"
+#include "stages/parse/image_outline.h"
+#include "stages/parse/yaml_reader.h"
 
 namespace sp {
 
@@ -19,6 +21,11 @@ std::string resolveRelative(const std::string& fromFile, const std::string& rela
 
 // Parses puppets/<name>/puppet.yaml. Errors are bad-input Statuses with file:line:col, except
 // that a file which cannot be read (missing, not a regular file, too large) is an I/O error.
+// Reads the `image` of a part or scene object: checks the file, traces its pieces of hide
+// (refusing an image with none), records it and its hash. Errors are located at `image`.
+StatusOr<TracedImage> readTracedImage(const YamlMap& map, const std::string& ownerFile, FileSystem& fs,
+                                      ParseDeps& deps, std::string& path, std::string& hash);
+
 StatusOr<Puppet> parsePuppetFile(FileSystem& fs, const std::string& path, ParseDeps& deps);
 
 }  // namespace sp

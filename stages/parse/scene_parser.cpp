@@ -8,6 +8,8 @@
 #include "pipeline/hash.h"
 #include "pipeline/input_limits.h"
 #include "stages/parse/asset_check.h"
+#include "stages/parse/outline_check.h"
+#include "stages/parse/puppet_parser.h"
 #include "stages/parse/yaml_reader.h"
 
 namespace sp {
@@ -111,17 +113,18 @@ Status parseObjects(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps&
   std::uint64_t outlinePoints = 0;
   for (size_t i = 0; i < list.size(); ++i) {
     YamlMap m(list[i], src, "objects[" + std::to_string(i) + "]",
-              {"name", "layer", "polygon", "polygons", "mesh", "position", "scale", "texture", "colour",
-               "opacity", "draw_order"});
+              {"name", "layer", "polygon", "polygons", "mesh", "image", "pixels_per_metre", "position", "scale",
+               "texture", "colour", "opacity", "draw_order"});
     SP_RETURN_IF_ERROR(m.status());
     SceneObject o;
     SP_RETURN_IF_ERROR(m.string("name", o.name));
     if (!names.insert(o.name).second) return src.error(m.node("name"), "object '" + o.name + "' is defined twice");
     SP_RETURN_IF_ERROR(m.string("layer", o.layer));
     SP_RETURN_IF_ERROR(checkLayer(m, scene, o.layer));
-    int shapes = m.has("polygon") + m.has("polygons") + m.has("mesh");
+    int shapes = m.has("polygon") + m.has("polygons") + m.has("mesh") + m.has("image");
     if (shapes != 1)
-      return src.error(m.self(), "object '" + o.name + "' needs exactly one of 'polygon', 'polygons' or 'mesh'");
+      return src.error(m.self(),
+                       "object '" + o.name + "' needs exactly one of 'polygon', 'polygons', 'mesh' or 'image'");
     // Reads one outline, counting the scene's outline points against their limit.
     auto addOutline = [&](const YAML::Node& node, const std::string& what) -> Status {
       if (node.IsSequence() && outlinePoints + node.size() > kMaxOutlinePoints)
@@ -141,6 +144,38 @@ Status parseObjects(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps&
       if (!ps.IsSequence() || ps.size() == 0) return src.error(ps, m.pathOf("polygons") + " must be a list of polygons");
       for (size_t k = 0; k < ps.size(); ++k)
         SP_RETURN_IF_ERROR(addOutline(ps[k], m.pathOf("polygons") + "[" + std::to_string(k) + "]"));
+    } else if (m.has("image")) {
+      if (m.has("texture"))
+        return src.error(m.node("texture"), "'texture' cannot go with 'image': the image is the object's texture");
+      auto traced = readTracedImage(m, src.file, fs, deps, o.texture, o.textureHash);
+      if (!traced.isOk()) return traced.status();
+      double ppm = 0;
+      Eigen::Vector2d position;
+      SP_RETURN_IF_ERROR(m.number("pixels_per_metre", ppm, Range{0, 1e7, "px/m", true}));
+      if (!m.has("position")) return m.missing("position");
+      SP_RETURN_IF_ERROR(m.vec2("position", position, Range{-1000, 1000, "m"}));
+      // `position` is the world position of the image's bottom-left corner; image rows run down.
+      auto toWorld = [&](const Eigen::Vector2d& px) {
+        return Eigen::Vector2d(position.x() + px.x() / ppm, position.y() + (traced->height - px.y()) / ppm);
+      };
+      for (const ImagePiece& piece : traced->pieces) {
+        Polygon p;
+        for (const Eigen::Vector2d& q : piece.contour) p.push_back(toWorld(q));
+        std::string problem = outlineProblem(p);
+        if (!problem.empty())
+          return src.error(m.node("image"), "the outline traced from image '" + o.texture + "' around pixel (" +
+                                                std::to_string(piece.lo.x()) + ", " + std::to_string(piece.lo.y()) +
+                                                ") " + problem + "; thicken the cut-out there");
+        outlinePoints += p.size();
+        if (outlinePoints > kMaxOutlinePoints)
+          return src.error(m.node("image"), "the outlines traced from image '" + o.texture + "' bring the scene's "
+                                            "outlines to " + std::to_string(outlinePoints) + " points; the limit is " +
+                                            std::to_string(kMaxOutlinePoints) + " (see docs/scene-format.md, Limits)");
+        o.outlines.push_back(p);
+      }
+      o.fromImage = true;
+      o.imageMin = toWorld({0.0, static_cast<double>(traced->height)});
+      o.imageMax = toWorld({static_cast<double>(traced->width), 0.0});
     } else {
       std::string relative;
       SP_RETURN_IF_ERROR(m.string("mesh", relative));
@@ -161,9 +196,13 @@ Status parseObjects(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps&
         o.outlines.push_back(p);
       }
     }
-    if (!m.has("mesh") && (m.has("position") || m.has("scale")))
+    if (!m.has("mesh") && !m.has("image") && (m.has("position") || m.has("scale")))
       return src.error(m.node(m.has("position") ? "position" : "scale"),
-                       "'position' and 'scale' apply only to an object given by 'mesh'");
+                       "'position' and 'scale' apply only to an object given by 'mesh' or 'image'");
+    if (m.has("image") && m.has("scale"))
+      return src.error(m.node("scale"), "an image object is sized by 'pixels_per_metre', not 'scale'");
+    if (!m.has("image") && m.has("pixels_per_metre"))
+      return src.error(m.node("pixels_per_metre"), "'pixels_per_metre' applies only to an object given by 'image'");
     if (m.has("texture")) {
       std::string relative;
       SP_RETURN_IF_ERROR(m.string("texture", relative));

@@ -120,6 +120,14 @@ StatusOr<MeshData> decodeMesh(const std::string& bytes, const std::string& path)
   return out;
 }
 
+MeshData imageQuad(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  float x0 = static_cast<float>(lo.x()), y0 = static_cast<float>(lo.y());
+  float x1 = static_cast<float>(hi.x()), y1 = static_cast<float>(hi.y());
+  MeshData quad;
+  quad.vertices = {x0, y0, 0, 0, x1, y0, 1, 0, x1, y1, 1, 1, x0, y0, 0, 0, x1, y1, 1, 1, x0, y1, 0, 1};
+  return quad;
+}
+
 StatusOr<RenderAssets> loadRenderAssets(FileSystem& fs, const Scene& scene, const std::string& shaderDir) {
   RenderAssets assets;
   auto shaders = loadShaderSources(fs, shaderDir);

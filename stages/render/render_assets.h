@@ -45,6 +45,9 @@ StatusOr<std::map<std::string, std::string>> loadShaderSources(FileSystem& fs, c
 StatusOr<TextureImage> decodeTexture(const std::string& bytes, const std::string& path);
 // Loads a mesh file through assimp into triangles with UVs.
 StatusOr<MeshData> decodeMesh(const std::string& bytes, const std::string& path);
+// The render mesh of a part or object given as one image: the rectangle [lo, hi] it covers,
+// two triangles with UVs 0..1 (v = 0 at the bottom row).
+MeshData imageQuad(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
 // Loads the shaders and every mesh and texture the scene's objects and puppets name.
 StatusOr<RenderAssets> loadRenderAssets(FileSystem& fs, const Scene& scene, const std::string& shaderDir);
 

@@ -16,7 +16,8 @@ namespace sp {
 
 namespace {
 
-constexpr const char* kCodeVersion = "render-2";
+// 3: parts and scenery given as images (leather grain, cut edges, rivets at the pivots)
+constexpr const char* kCodeVersion = "render-3";
 
 class RenderStage : public Stage {
  public:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <map>
 #include <opencv2/core.hpp>
 
@@ -78,7 +79,16 @@ struct PartDraw {
   int jointIndex = 0;
   const MeshData* mesh = nullptr;
   GLuint texture = 0;
+  bool leather = false;               // from an image: grain, thickness, cut edges
+  Eigen::Vector2f span{1, 1};         // m the image covers
+  bool rivet = false;                 // a rivet at the pivot (joints 2-10)
+  Eigen::Vector2f rivetUv{0, 0};      // the pivot in texture coordinates
 };
+
+// The size an image covers, m (never zero: the shader divides by it).
+Eigen::Vector2f imageSpan(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  return (hi - lo).cwiseMax(1e-6).cast<float>();
+}
 
 // What to draw of a layer's items.
 enum class Items { kObjects, kActors, kAll };
@@ -125,6 +135,7 @@ struct ShadowRenderer::Impl {
   GLuint rodVao = 0, rodBuffer = 0;
   std::vector<ObjectGeometry> objects;
   std::vector<std::vector<PartDraw>> actorParts;
+  std::deque<MeshData> imageMeshes;  // the quads of parts given as images (stable addresses)
   std::vector<Kinematics> kinematics;
   std::map<std::string, GLuint> textures;
   cv::Mat bottomUp;  // read-back scratch
@@ -311,6 +322,18 @@ struct ShadowRenderer::Impl {
     std::vector<float> vertices;
     for (const SceneObject& object : scene.objects) {
       ObjectGeometry geometry;
+      if (object.fromImage) {  // the image's rectangle, UVs over it; its outlines only collide
+        Range r{static_cast<GLint>(vertices.size() / 4), 4};
+        const Eigen::Vector2d &lo = object.imageMin, &hi = object.imageMax;
+        vertices.insert(vertices.end(), {static_cast<float>(lo.x()), static_cast<float>(lo.y()), 0, 0,
+                                         static_cast<float>(hi.x()), static_cast<float>(lo.y()), 1, 0,
+                                         static_cast<float>(hi.x()), static_cast<float>(hi.y()), 1, 1,
+                                         static_cast<float>(lo.x()), static_cast<float>(hi.y()), 0, 1});
+        geometry.polygons.push_back(r);
+        geometry.texture = uploadTexture(object.texture, false);
+        objects.push_back(geometry);
+        continue;
+      }
       for (const Polygon& polygon : object.outlines) {
         Range r{static_cast<GLint>(vertices.size() / 4), static_cast<GLsizei>(polygon.size())};
         for (const Eigen::Vector2d& p : polygon)
@@ -334,10 +357,19 @@ struct ShadowRenderer::Impl {
       std::vector<PartDraw> parts;
       for (size_t j = 0; j < actor.puppet.joints.size(); ++j) {
         const Part& part = actor.puppet.joints[j].part;
-        if (part.mesh.empty() || !assets.meshes.count(part.mesh)) continue;
         PartDraw d;
         d.jointIndex = static_cast<int>(j);
-        d.mesh = &assets.meshes.at(part.mesh);
+        if (part.fromImage) {
+          imageMeshes.push_back(imageQuad(part.imageMin, part.imageMax));
+          d.mesh = &imageMeshes.back();
+          d.leather = true;
+          d.span = imageSpan(part.imageMin, part.imageMax);
+          d.rivet = actor.puppet.joints[j].id != 1;  // the pelvis hangs from no joint
+          d.rivetUv = (-part.imageMin).cast<float>().cwiseQuotient(d.span);
+        } else {
+          if (part.mesh.empty() || !assets.meshes.count(part.mesh)) continue;
+          d.mesh = &assets.meshes.at(part.mesh);
+        }
         d.texture = part.texture.empty() ? 0 : uploadTexture(part.texture, false);
         parts.push_back(d);
       }
@@ -397,6 +429,10 @@ struct ShadowRenderer::Impl {
     const ObjectGeometry& geometry = objects[static_cast<size_t>(index)];
     gl.BindVertexArray(objectVao);
     gl.Uniform1i(layerProgram.uniform("uTextured"), geometry.texture != 0);
+    gl.Uniform1i(layerProgram.uniform("uLeather"), object.fromImage);
+    gl.Uniform1i(layerProgram.uniform("uRivet"), 0);
+    Eigen::Vector2f span = imageSpan(object.imageMin, object.imageMax);
+    gl.Uniform2f(layerProgram.uniform("uSpan"), span.x(), span.y());
     gl.Uniform3f(layerProgram.uniform("uDensity"), opticalDensity(static_cast<float>(object.colour.x())),
                  opticalDensity(static_cast<float>(object.colour.y())), opticalDensity(static_cast<float>(object.colour.z())));
     gl.Uniform1f(layerProgram.uniform("uOpacity"), static_cast<float>(object.opacity));
@@ -430,6 +466,10 @@ struct ShadowRenderer::Impl {
     gl.ActiveTexture(GL_TEXTURE0);
     for (size_t i = 0; i < parts.size(); ++i) {
       gl.Uniform1i(layerProgram.uniform("uTextured"), parts[i].texture != 0);
+      gl.Uniform1i(layerProgram.uniform("uLeather"), parts[i].leather);
+      gl.Uniform2f(layerProgram.uniform("uSpan"), parts[i].span.x(), parts[i].span.y());
+      gl.Uniform1i(layerProgram.uniform("uRivet"), parts[i].rivet);
+      gl.Uniform2f(layerProgram.uniform("uRivetUv"), parts[i].rivetUv.x(), parts[i].rivetUv.y());
       gl.BindTexture(GL_TEXTURE_2D, parts[i].texture);
       gl.DrawArrays(GL_TRIANGLES, ranges[i].first, ranges[i].count);
     }

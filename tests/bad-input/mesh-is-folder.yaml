@@ -1,5 +1,5 @@
 # expect-exit: 1
-# expect: tests/bad-input/mesh-is-folder.yaml:40:11: error: mesh file '../../puppets/scholar/meshes' cannot be read: it is a folder, not a regular file
+# expect: tests/bad-input/mesh-is-folder.yaml:40:11: error: mesh file '../assets/explicit-scholar/meshes' cannot be read: it is a folder, not a regular file
 # Figure 9(c) of the paper: uneven ground, rocks and a step. The legs swing as pendulums
 # and must comply: knees bend on the step and over the rocks, feet never sink in.
 # Units: metres, degrees, seconds. See docs/scene-format.md.
@@ -37,7 +37,7 @@ objects:
     draw_order: 1
   - name: mesh_rock
     layer: stage
-    mesh: ../../puppets/scholar/meshes
+    mesh: ../assets/explicit-scholar/meshes
     position: [1.0, 0.3]
 actors:
   - name: scholar

@@ -140,6 +140,76 @@ TEST(ShadowRender, LightPassesThroughACarvedHole) {
   EXPECT_GT(leather[2], 3 * leather[0]) << "the hide glows red";
 }
 
+// A scene whose one actor shows only its pelvis part: a 0.4 m square of dyed hide given as an
+// image (the leather model: grain, cut edges) with a 0.15 m square carved through its middle.
+Scene carvedPartScene(const std::string& imagePath, double depth) {
+  Scene scene = test::plainScene(400, 200, 0.1);
+  scene.layers.push_back({"deep", depth});
+  Actor actor;
+  actor.name = "cut_out";
+  actor.layer = depth > 0 ? "deep" : "front";
+  actor.puppet.name = "square";
+  for (int id = 1; id <= kJointCount; ++id) {
+    Joint joint;
+    joint.id = id;
+    joint.parent = id == 1 ? 0 : 1;
+    joint.minAngle = -1, joint.maxAngle = 1;
+    actor.puppet.joints.push_back(joint);
+  }
+  Part& part = actor.puppet.joints[0].part;
+  part.texture = imagePath;
+  part.fromImage = true;
+  part.imageMin = {-0.2, -0.2};
+  part.imageMax = {0.2, 0.2};
+  for (double t : {0.0, 1.0}) {
+    KeyFrame k;
+    k.time = t;
+    k.q.fill(0.0);
+    k.q[0] = 1.0, k.q[1] = 0.5;
+    actor.keyframes.push_back(k);
+  }
+  scene.actors.push_back(actor);
+  return scene;
+}
+
+TEST(ShadowRender, CarvedHoleInAPartShowsTheLitScreen) {
+  std::string dir = (std::filesystem::temp_directory_path() / ("render_part_" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(dir);
+  cv::Mat hide(160, 160, CV_8UC4, cv::Scalar(60, 40, 170, 205));
+  hide(cv::Rect(50, 50, 60, 60)).setTo(cv::Scalar(0, 0, 0, 0));
+  std::string path = dir + "/hide.png";
+  ASSERT_TRUE(cv::imwrite(path, hide));
+  cv::Mat sharp = test::renderFrame(carvedPartScene(path, 0.0), "osmesa");
+  cv::Mat deep = test::renderFrame(carvedPartScene(path, 0.3), "osmesa");
+  std::filesystem::remove_all(dir);
+  ASSERT_FALSE(sharp.empty());
+  ASSERT_FALSE(deep.empty());
+
+  // At depth 0 the part spans x 160..240 px, y 60..140 px (rows from the top); the hole 185..215.
+  auto grey = [](cv::Vec3d c) { return 0.0722 * c[0] + 0.7152 * c[1] + 0.2126 * c[2]; };
+  double open = grey(linearAt(sharp, 300, 100)), hole = grey(linearAt(sharp, 200, 100));
+  double leather = 0, edge = 0;  // a column of hide inside the part, and the column beside the hole
+  for (int y = 86; y <= 114; ++y) {
+    leather += grey(linearAt(sharp, 172, y)) / 29;
+    edge += grey(linearAt(sharp, 184, y)) / 29;
+  }
+  EXPECT_NEAR(hole / open, 1.0, 0.10) << "a carved hole at depth 0 passes the lantern's light";
+  EXPECT_LT(leather / open, 0.6) << "the dyed hide holds light back";
+  EXPECT_LT(edge, leather) << "the cut edge beside the hole is darker than the hide";
+  // Behind the screen the same hole is softened: its middle still lit, its border blurred by
+  // the penumbra (sigma about 2 px here): the step across it, one pixel either side, over the
+  // whole step from the hole's middle to the hide beyond.
+  const double m = shadowMagnification(carvedPartScene(path, 0.3).lantern, 0.3);
+  int holeEdge = static_cast<int>(std::lround(200 + 15 * m));  // px: the hole's right edge, magnified
+  auto steepness = [&](const cv::Mat& image, int edge, int hideX) {
+    double full = grey(linearAt(image, 200, 100)) - grey(linearAt(image, hideX, 100));
+    return (grey(linearAt(image, edge - 1, 100)) - grey(linearAt(image, edge + 1, 100))) / full;
+  };
+  EXPECT_GT(grey(linearAt(deep, 200, 100)) / grey(linearAt(deep, 380, 100)), 0.6);
+  EXPECT_GT(steepness(sharp, 215, 228), 0.8) << "sharp on the screen";
+  EXPECT_LT(steepness(deep, holeEdge, 240), 0.6) << "the penumbra softens the hole's edge as it does the outline";
+}
+
 TEST(ShadowRender, SameFrameTwiceGivesTheSameBytes) {
   Scene scene = test::smallBridge(320, 180, 1.0);
   ASSERT_FALSE(scene.actors.empty());

@@ -12,14 +12,20 @@ namespace sp {
 
 namespace {
 
-// The shipped puppet and textures, copied into a fake file system, plus a scene text.
+// The scholar in the explicit form and the scene textures, copied into a fake file system, plus a scene text.
 class ParseTest : public ::testing::Test {
  protected:
   void SetUp() override {
     RealFileSystem real;
-    for (auto& dir : {"puppets/scholar", "scenes/textures"})
+    for (auto& dir : {"scenes/textures"})
       for (auto& entry : std::filesystem::recursive_directory_iterator(dir))
         if (entry.is_regular_file()) fs.files[entry.path().string()] = *real.readFile(entry.path().string());
+    // The scholar in the explicit form (outline, mesh, texture), where the scene expects the puppet.
+    const std::string explicitScholar = "tests/assets/explicit-scholar";
+    for (auto& entry : std::filesystem::recursive_directory_iterator(explicitScholar))
+      if (entry.is_regular_file())
+        fs.files["puppets/scholar" + entry.path().string().substr(explicitScholar.size())] =
+            *real.readFile(entry.path().string());
     base = *real.readFile("scenes/terrain.yaml");
     puppet = fs.files["puppets/scholar/puppet.yaml"];
   }

@@ -14,8 +14,8 @@ joints:
       name: skirt
       outline: [[-0.055, 0.09], [0.06, 0.09], [0.075, 0.0], [0.10, -0.17], [0.085, -0.20],
                 [0.03, -0.185], [-0.02, -0.20], [-0.085, -0.19], [-0.09, -0.16], [-0.065, 0.0]]
-      mesh: ../../../../puppets/scholar/meshes/skirt.obj
-      texture: ../../../../puppets/scholar/textures/skirt.png
+      mesh: ../../../assets/explicit-scholar/meshes/skirt.obj
+      texture: ../../../assets/explicit-scholar/textures/skirt.png
       draw_order: 4
   - id: 2
     name: torso
@@ -28,8 +28,8 @@ joints:
                 [0.05, 0.245], [0.075, 0.265], [0.09, 0.30], [0.075, 0.33], [0.07, 0.35],
                 [0.075, 0.36], [0.06, 0.45], [-0.04, 0.45], [-0.11, 0.40], [-0.11, 0.38],
                 [-0.05, 0.36], [-0.06, 0.30], [-0.03, 0.24], [-0.065, 0.19], [-0.07, 0.10]]
-      mesh: ../../../../puppets/scholar/meshes/torso_head.obj
-      texture: ../../../../puppets/scholar/textures/torso_head.png
+      mesh: ../../../assets/explicit-scholar/meshes/torso_head.obj
+      texture: ../../../assets/explicit-scholar/textures/torso_head.png
       draw_order: 5
   - id: 3
     name: near_upper_arm
@@ -38,7 +38,7 @@ joints:
     limits: [-70, 70]
     part:
       outline: [[-0.02, 0.0], [0.02, 0.0], [0.02, 0.2], [-0.02, 0.2]]
-      mesh: ../../../../puppets/scholar/meshes/upper_arm.obj
+      mesh: ../../../assets/explicit-scholar/meshes/upper_arm.obj
       texture: ../../assets/bomb-70000x1000.png
       draw_order: 6
   - id: 4
@@ -49,8 +49,8 @@ joints:
     part:
       outline: [[-0.022, 0.01], [0.022, 0.01], [0.028, -0.16], [0.035, -0.19], [0.015, -0.21],
                 [0.0, -0.23], [-0.015, -0.21], [-0.03, -0.17]]
-      mesh: ../../../../puppets/scholar/meshes/forearm.obj
-      texture: ../../../../puppets/scholar/textures/near_cuff.png
+      mesh: ../../../assets/explicit-scholar/meshes/forearm.obj
+      texture: ../../../assets/explicit-scholar/textures/near_cuff.png
       draw_order: 6
   - id: 5
     name: far_upper_arm
@@ -59,8 +59,8 @@ joints:
     limits: [-70, 70]
     part:
       outline: [[-0.025, 0.02], [0.025, 0.02], [0.022, -0.17], [-0.022, -0.17]]
-      mesh: ../../../../puppets/scholar/meshes/upper_arm.obj
-      texture: ../../../../puppets/scholar/textures/far_sleeve.png
+      mesh: ../../../assets/explicit-scholar/meshes/upper_arm.obj
+      texture: ../../../assets/explicit-scholar/textures/far_sleeve.png
       draw_order: 2
   - id: 6
     name: far_forearm
@@ -70,8 +70,8 @@ joints:
     part:
       outline: [[-0.022, 0.01], [0.022, 0.01], [0.028, -0.16], [0.035, -0.19], [0.015, -0.21],
                 [0.0, -0.23], [-0.015, -0.21], [-0.03, -0.17]]
-      mesh: ../../../../puppets/scholar/meshes/forearm.obj
-      texture: ../../../../puppets/scholar/textures/far_cuff.png
+      mesh: ../../../assets/explicit-scholar/meshes/forearm.obj
+      texture: ../../../assets/explicit-scholar/textures/far_cuff.png
       draw_order: 2
   - id: 7
     name: near_thigh
@@ -81,8 +81,8 @@ joints:
     pendulum: {length: 0.075, damping: 2.0}
     part:
       outline: [[-0.025, 0.01], [0.025, 0.01], [0.02, -0.15], [-0.02, -0.15]]
-      mesh: ../../../../puppets/scholar/meshes/thigh.obj
-      texture: ../../../../puppets/scholar/textures/near_trouser.png
+      mesh: ../../../assets/explicit-scholar/meshes/thigh.obj
+      texture: ../../../assets/explicit-scholar/textures/near_trouser.png
       draw_order: 3
   - id: 8
     name: near_shin
@@ -93,8 +93,8 @@ joints:
     part:
       outline: [[-0.018, 0.01], [0.018, 0.01], [0.016, -0.15], [0.07, -0.155], [0.075, -0.17],
                 [-0.02, -0.17], [-0.02, -0.15]]
-      mesh: ../../../../puppets/scholar/meshes/shin.obj
-      texture: ../../../../puppets/scholar/textures/near_boot.png
+      mesh: ../../../assets/explicit-scholar/meshes/shin.obj
+      texture: ../../../assets/explicit-scholar/textures/near_boot.png
       draw_order: 3
   - id: 9
     name: far_thigh
@@ -104,8 +104,8 @@ joints:
     pendulum: {length: 0.075, damping: 2.0}
     part:
       outline: [[-0.025, 0.01], [0.025, 0.01], [0.02, -0.15], [-0.02, -0.15]]
-      mesh: ../../../../puppets/scholar/meshes/thigh.obj
-      texture: ../../../../puppets/scholar/textures/far_trouser.png
+      mesh: ../../../assets/explicit-scholar/meshes/thigh.obj
+      texture: ../../../assets/explicit-scholar/textures/far_trouser.png
       draw_order: 1
   - id: 10
     name: far_shin
@@ -116,8 +116,8 @@ joints:
     part:
       outline: [[-0.018, 0.01], [0.018, 0.01], [0.016, -0.15], [0.07, -0.155], [0.075, -0.17],
                 [-0.02, -0.17], [-0.02, -0.15]]
-      mesh: ../../../../puppets/scholar/meshes/shin.obj
-      texture: ../../../../puppets/scholar/textures/far_boot.png
+      mesh: ../../../assets/explicit-scholar/meshes/shin.obj
+      texture: ../../../assets/explicit-scholar/textures/far_boot.png
       draw_order: 1
 # Where the puppeteer's rods hold the puppet: the neck and both hands.
 rods:

@@ -1,6 +1,7 @@
 # Figure 9(a) of the paper: the scholar walks over an arched bridge.
 # Only the ground and the bridge share the scholar's layer ("stage"), so only they are
-# obstacles; the willow, the reeds and the far hills sit on deeper layers and never collide.
+# obstacles; the railing (on the screen, in a layer of its own), the willow, the pavilion, the
+# reeds and the far hills never collide.
 # Units: metres, degrees, seconds. See docs/scene-format.md.
 screen:
   size: [3.2, 1.8]
@@ -16,17 +17,17 @@ layers:
   - {name: hills, depth: 0.45}
   - {name: trees, depth: 0.2}
   - {name: stage, depth: 0.0}
+  - {name: rail, depth: 0.0}    # the bridge's railing: on the screen, but no obstacle
 objects:
   - name: far_hills
     layer: hills
     polygon: [[0.0, 0.2], [0.5, 0.75], [0.9, 0.55], [1.5, 0.95], [2.1, 0.6], [2.6, 0.85], [3.2, 0.5], [3.2, 0.2]]
     colour: [0.45, 0.35, 0.25]
     opacity: 0.6
-  - name: willow
-    layer: trees
-    polygon: [[2.55, 0.25], [2.62, 0.25], [2.63, 0.9], [2.85, 1.1], [2.7, 1.25], [2.5, 1.2], [2.38, 1.05], [2.56, 0.9]]
-    colour: [0.2, 0.35, 0.15]
-    opacity: 0.85
+  # Carved scenery drawn by tools/make_puppet_images.cpp (`build/make_puppet_images --scenery
+  # scenes/scenery`): a willow with carved leaves and a pavilion with lattice windows.
+  - {name: willow, layer: trees, image: scenery/willow.png, pixels_per_metre: 300, position: [2.296, 0.246], opacity: 0.9}
+  - {name: pavilion, layer: trees, image: scenery/pavilion.png, pixels_per_metre: 300, position: [0.376, 0.246], opacity: 0.9}
   - name: reeds
     layer: trees
     polygons:
@@ -50,6 +51,7 @@ objects:
     texture: textures/wood.png
     colour: [0.4, 0.25, 0.12]
     draw_order: 1
+  - {name: railing, layer: rail, image: scenery/railing.png, pixels_per_metre: 500, position: [0.856, 0.246]}
 actors:
   - name: scholar
     puppet: ../puppets/scholar/puppet.yaml

@@ -24,7 +24,7 @@ const float kThickness = 0.22;   // +- share of density from uneven thickness
 const float kFibre = 0.10;       // +- share from the fibres
 const float kEdgeDensity = 1.6;  // extra density at a cut edge (neutral: the edge goes dark)
 const float kCutEdge = 0.002;    // m: how far the darker edge reaches into the hide
-const float kRivetRadius = 0.0045;  // m
+const float kRivetRadius = 0.006;  // m
 const vec3 kRivetDensity = vec3(2.2, 2.6, 3.2);  // dark brown knot
 
 float hashOf(uvec2 c) {

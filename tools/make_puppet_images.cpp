@@ -3,6 +3,7 @@
 //
 //   make_puppet_images puppets            # writes puppets/{scholar,lady,general}/
 //   make_puppet_images puppets scholar    # only the scholar
+//   make_puppet_images --scenery scenes/scenery   # the bridge scene's carved scenery
 //
 // Each part is drawn in its joint's frame (metres), then rasterised at kPixelsPerMetre: the
 // silhouette of the hide (alpha = how much light it stops), its dyes, and openwork panels
@@ -24,10 +25,10 @@
 
 namespace {
 
-constexpr double kPixelsPerMetre = 1200;
+double kPixelsPerMetre = 1200;  // px/m of the images being drawn (scenery sets its own)
 constexpr double kMargin = 0.004;  // m of transparent border around a part
-constexpr double kLine = 0.0065;   // m: width of the motif lines of hide left between carvings
-constexpr double kRim = 0.0065;    // m: solid hide kept along the silhouette
+double kLine = 0.0065;             // m: width of the motif lines of hide left between carvings
+double kRim = 0.0065;              // m: solid hide kept along the silhouette
 constexpr int kShift = 4;          // sub-pixel bits for OpenCV's drawing
 constexpr double kPi = 3.14159265358979323846;
 
@@ -680,7 +681,10 @@ int writePuppet(const PuppetSpec& spec, const std::string& dir) {
     if (j.id != 1) yaml << "    pivot: [" << number(j.pivot.x) << ", " << number(j.pivot.y) << "]\n";
     yaml << "    limits: [" << j.minDeg << ", " << j.maxDeg << "]\n";
     if (j.pendulumLength > 0) yaml << "    pendulum: {length: " << number(j.pendulumLength) << ", damping: 2.0}\n";
-    yaml << "    part:\n      name: " << j.part.name << "\n      image: " << file
+    // Limbs keep their joint's name as the part's name (motion.json and the tests name them so).
+    yaml << "    part:\n";
+    if (j.id <= 2) yaml << "      name: " << j.part.name << "\n";
+    yaml << "      image: " << file
          << "\n      pixels_per_metre: " << kPixelsPerMetre << "\n      pivot_px: [" << number(pivot.x) << ", "
          << number(pivot.y) << "]\n      draw_order: " << j.drawOrder << "\n";
   }
@@ -689,11 +693,123 @@ int writePuppet(const PuppetSpec& spec, const std::string& dir) {
   return 0;
 }
 
+// --- Scenery: carved images for scenes/scenery/ (world metres, bottom-left at `position`) -----
+
+// Draws one scenery image over [lo, hi] (world m) and prints its scene-file object.
+void writeScenery(const std::string& dir, const std::string& name, const std::string& layer, P lo, P hi,
+                  const std::function<void(Hide&)>& draw, P placedBy = {0, 0}) {
+  Hide hide(lo, hi);
+  draw(hide);
+  hide.write(dir + "/" + name + ".png");
+  P corner = lo - P(kMargin, kMargin) + placedBy;
+  std::printf("  - {name: %s, layer: %s, image: scenery/%s.png, pixels_per_metre: %g, position: [%s, %s]}"
+              "  # carved %.0f %%\n", name.c_str(), layer.c_str(), name.c_str(), kPixelsPerMetre,
+              number(corner.x).c_str(), number(corner.y).c_str(), 100 * hide.carvedShare());
+}
+
+// The bridge scene's scenery: the railing along the deck (on a layer of its own at depth 0, so
+// it is sharp but no obstacle), a willow with carved leaves and a pavilion with lattice windows
+// (on the trees layer, 0.2 m behind the screen: coarser lines, since its penumbra blurs them).
+void bridgeScenery(const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const Bgr wood = bgr(120, 70, 35), leaf = bgr(70, 120, 50), trunk = bgr(70, 50, 30), roof = bgr(60, 45, 40),
+            red = bgr(160, 50, 35);
+  kPixelsPerMetre = 500;
+  kLine = 0.007, kRim = 0.007;
+  // The deck's top, as in bridge.yaml's polygon.
+  const Poly deck = {{0.85, 0.25}, {1.1, 0.34}, {1.35, 0.41}, {1.6, 0.44}, {1.85, 0.41}, {2.1, 0.34}, {2.35, 0.25}};
+  auto deckAt = [&](double x) {
+    for (size_t i = 0; i + 1 < deck.size(); ++i)
+      if (x <= deck[i + 1].x) return deck[i].y + (x - deck[i].x) / (deck[i + 1].x - deck[i].x) * (deck[i + 1].y - deck[i].y);
+    return deck.back().y;
+  };
+  writeScenery(dir, "railing", "rail", {0.86, 0.25}, {2.34, 0.56}, [&](Hide& h) {
+    const double railHeight = 0.1, bottom = -0.006;  // the foot of the railing sits into the deck
+    Poly top, bottomLine;
+    for (double x = 0.87; x <= 2.331; x += 0.02) {
+      top.push_back({x, deckAt(x) + railHeight});
+      bottomLine.push_back({x, deckAt(x) + bottom});
+    }
+    Poly band = top;
+    band.insert(band.end(), bottomLine.rbegin(), bottomLine.rend());
+    h.body(band, wood, 225);
+    // Posts with round knobs; between them lattice panels, carved through.
+    for (double x = 0.88; x <= 2.33; x += 0.1625) {
+      double y = deckAt(x);
+      h.body({{x - 0.011, y + bottom}, {x + 0.011, y + bottom}, {x + 0.011, y + railHeight + 0.02},
+              {x - 0.011, y + railHeight + 0.02}}, red, 235);
+      h.body(Hide::circle({x, y + railHeight + 0.03}, 0.014), red, 235);
+      double x1 = std::min(x + 0.1625, 2.33);
+      if (x1 - x < 0.05) continue;
+      h.panel({{x + 0.018, deckAt(x + 0.018) + bottom + 0.012}, {x1 - 0.018, deckAt(x1 - 0.018) + bottom + 0.012},
+               {x1 - 0.018, deckAt(x1 - 0.018) + railHeight - 0.014}, {x + 0.018, deckAt(x + 0.018) + railHeight - 0.014}},
+              lattice(0.032, 45));
+    }
+  });
+  kPixelsPerMetre = 300;
+  kLine = 0.014, kRim = 0.014;
+  writeScenery(dir, "willow", "trees", {2.3, 0.25}, {2.95, 1.32}, [&](Hide& h) {
+    h.body({{2.55, 0.25}, {2.63, 0.25}, {2.62, 0.6}, {2.64, 0.9}, {2.6, 0.95}, {2.57, 0.88}, {2.575, 0.6}}, trunk, 235);
+    h.panel({{2.565, 0.32}, {2.615, 0.32}, {2.61, 0.55}, {2.57, 0.55}}, [](Hide&) {});  // a knot hole
+    // Drooping branches: from the crown they arch out and fall, leaves along them.
+    for (int b = 0; b < 9; ++b) {
+      double side = b % 2 ? 1 : -1, reach = 0.08 + 0.03 * (b % 4), start = 0.96 + 0.035 * (b / 2);
+      P root(2.6, start);
+      Poly branch;
+      for (int i = 0; i <= 24; ++i) {
+        double t = i / 24.0;
+        branch.push_back(root + P(side * reach * std::sin(kPi * 0.6 * t) + side * 0.12 * t,
+                                  0.14 * std::sin(kPi * t * 0.5) - (0.5 + 0.05 * (b % 3)) * t * t));
+      }
+      Poly strand;
+      for (size_t i = 0; i < branch.size(); ++i) strand.push_back(branch[i]);
+      for (size_t i = 0; i + 1 < strand.size(); ++i) {
+        Poly seg{strand[i], strand[i + 1]};
+        P d = strand[i + 1] - strand[i], n(-d.y, d.x);
+        double len = std::hypot(n.x, n.y);
+        n *= 0.006 / len;
+        h.body({strand[i] + n, strand[i + 1] + n, strand[i + 1] - n, strand[i] - n}, leaf, 215);
+        if (i % 2 == 0 && i > 3) {
+          for (double s2 : {-1.0, 1.0}) {
+            P c = strand[i] + s2 * 5.0 * n;
+            double turn = std::atan2(d.y, d.x) + s2 * 0.7;
+            Poly leafShape = Hide::ellipse(c, 0.03, 0.011, turn, 20);
+            h.body(leafShape, leaf, 215);
+            h.hole(Hide::ellipse(c, 0.016, 0.0035, turn, 16));  // the carved midrib
+          }
+        }
+      }
+    }
+  });
+  writeScenery(dir, "pavilion", "trees", {0.08, 0.25}, {0.78, 1.02}, [&](Hide& h) {
+    // Platform, two columns, a lattice window between them, a roof with upturned eaves.
+    h.body({{0.12, 0.25}, {0.74, 0.25}, {0.72, 0.32}, {0.14, 0.32}}, wood, 230);
+    h.body({{0.17, 0.32}, {0.21, 0.32}, {0.21, 0.74}, {0.17, 0.74}}, red, 235);
+    h.body({{0.65, 0.32}, {0.69, 0.32}, {0.69, 0.74}, {0.65, 0.74}}, red, 235);
+    h.body({{0.2, 0.44}, {0.66, 0.44}, {0.66, 0.72}, {0.2, 0.72}}, wood, 225);
+    h.panel({{0.225, 0.465}, {0.42, 0.465}, {0.42, 0.7}, {0.225, 0.7}}, lattice(0.05, 45));
+    h.panel({{0.44, 0.465}, {0.635, 0.465}, {0.635, 0.7}, {0.44, 0.7}}, coins(0.06));
+    h.body({{0.1, 0.72}, {0.76, 0.72}, {0.78, 0.78}, {0.73, 0.76}, {0.6, 0.86}, {0.43, 0.94}, {0.26, 0.86},
+            {0.13, 0.76}, {0.08, 0.78}}, roof, 240);
+    h.body(Hide::circle({0.43, 0.955}, 0.025), red, 235);
+    h.panel({{0.2, 0.75}, {0.66, 0.75}, {0.58, 0.83}, {0.43, 0.9}, {0.28, 0.83}}, [](Hide& m) {
+      for (double x = 0.16; x <= 0.72; x += 0.045) m.keep({{x, 0.72}, {0.43 + 0.4 * (x - 0.43), 0.95}});
+    });
+    beadRow(h, {0.16, 0.285}, {0.7, 0.285}, 0.012);
+  }, {0.3, 0});  // drawn at x 0.08-0.78, placed 0.3 m to the right (clear of the screen's edge)
+  kPixelsPerMetre = 1200;
+  kLine = 0.0065, kRim = 0.0065;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 3 && std::string(argv[1]) == "--scenery") {
+    bridgeScenery(argv[2]);
+    return 0;
+  }
   if (argc < 2 || argc > 3) {
-    std::fprintf(stderr, "usage: make_puppet_images PUPPETS_DIR [scholar|lady|general]\n");
+    std::fprintf(stderr, "usage: make_puppet_images PUPPETS_DIR [scholar|lady|general] | --scenery DIR\n");
     return 2;
   }
   std::string root = argv[1], only = argc == 3 ? argv[2] : "";

@@ -33,7 +33,6 @@ joints:
     pivot: [0.01, 0.2]
     limits: [-80, 80]
     part:
-      name: near_pauldron
       image: parts/near_pauldron.png
       pixels_per_metre: 1200
       pivot_px: [58.8, 34.8]
@@ -44,7 +43,6 @@ joints:
     pivot: [0, -0.17]
     limits: [-10, 110]
     part:
-      name: near_vambrace
       image: parts/near_vambrace.png
       pixels_per_metre: 1200
       pivot_px: [58.8, 21.6]
@@ -55,7 +53,6 @@ joints:
     pivot: [-0.01, 0.2]
     limits: [-80, 80]
     part:
-      name: far_pauldron
       image: parts/far_pauldron.png
       pixels_per_metre: 1200
       pivot_px: [58.8, 34.8]
@@ -66,7 +63,6 @@ joints:
     pivot: [0, -0.17]
     limits: [-10, 110]
     part:
-      name: far_vambrace
       image: parts/far_vambrace.png
       pixels_per_metre: 1200
       pivot_px: [58.8, 21.6]
@@ -78,7 +74,6 @@ joints:
     limits: [-65, 75]
     pendulum: {length: 0.08, damping: 2.0}
     part:
-      name: near_trouser
       image: parts/near_trouser.png
       pixels_per_metre: 1200
       pivot_px: [38.4, 21.6]
@@ -90,7 +85,6 @@ joints:
     limits: [-115, 5]
     pendulum: {length: 0.095, damping: 2.0}
     part:
-      name: near_boot
       image: parts/near_boot.png
       pixels_per_metre: 1200
       pivot_px: [31.2, 21.6]
@@ -102,7 +96,6 @@ joints:
     limits: [-65, 75]
     pendulum: {length: 0.08, damping: 2.0}
     part:
-      name: far_trouser
       image: parts/far_trouser.png
       pixels_per_metre: 1200
       pivot_px: [38.4, 21.6]
@@ -114,7 +107,6 @@ joints:
     limits: [-115, 5]
     pendulum: {length: 0.095, damping: 2.0}
     part:
-      name: far_boot
       image: parts/far_boot.png
       pixels_per_metre: 1200
       pivot_px: [31.2, 21.6]

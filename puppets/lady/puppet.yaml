@@ -34,7 +34,6 @@ joints:
     pivot: [0.005, 0.165]
     limits: [-70, 70]
     part:
-      name: near_sleeve
       image: parts/near_sleeve.png
       pixels_per_metre: 1200
       pivot_px: [58.8, 34.8]
@@ -45,7 +44,6 @@ joints:
     pivot: [0, -0.146]
     limits: [-10, 100]
     part:
-      name: near_water_sleeve
       image: parts/near_water_sleeve.png
       pixels_per_metre: 1200
       pivot_px: [52.8, 21.6]
@@ -56,7 +54,6 @@ joints:
     pivot: [-0.005, 0.165]
     limits: [-70, 70]
     part:
-      name: far_sleeve
       image: parts/far_sleeve.png
       pixels_per_metre: 1200
       pivot_px: [58.8, 34.8]
@@ -67,7 +64,6 @@ joints:
     pivot: [0, -0.146]
     limits: [-10, 100]
     part:
-      name: far_water_sleeve
       image: parts/far_water_sleeve.png
       pixels_per_metre: 1200
       pivot_px: [52.8, 21.6]
@@ -79,7 +75,6 @@ joints:
     limits: [-45, 55]
     pendulum: {length: 0.065, damping: 2.0}
     part:
-      name: near_trouser
       image: parts/near_trouser.png
       pixels_per_metre: 1200
       pivot_px: [38.4, 21.6]
@@ -91,7 +86,6 @@ joints:
     limits: [-100, 5]
     pendulum: {length: 0.08, damping: 2.0}
     part:
-      name: near_shoe
       image: parts/near_shoe.png
       pixels_per_metre: 1200
       pivot_px: [31.2, 21.6]
@@ -103,7 +97,6 @@ joints:
     limits: [-45, 55]
     pendulum: {length: 0.065, damping: 2.0}
     part:
-      name: far_trouser
       image: parts/far_trouser.png
       pixels_per_metre: 1200
       pivot_px: [38.4, 21.6]
@@ -115,7 +108,6 @@ joints:
     limits: [-100, 5]
     pendulum: {length: 0.08, damping: 2.0}
     part:
-      name: far_shoe
       image: parts/far_shoe.png
       pixels_per_metre: 1200
       pivot_px: [31.2, 21.6]

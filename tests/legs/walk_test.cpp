@@ -55,7 +55,11 @@ TEST(WalkMetrics, HangingFeetAreOffTheSurfaceAndRigidLegsDoNotStep) {
   auto frames = sampleTrajectory(25, 4.0, [&](double t) { return restConfiguration(puppet, 0.5 + 0.25 * t, 0.6); });
   const WalkMetrics m = measureWalk(puppet, kFlatGround, frames);
   EXPECT_EQ(m.lowerFootOnSurface, 0.0);
-  EXPECT_NEAR(m.lowerFootClearanceP95, 0.6 - 0.32 - 0.25, 1e-9);  // straight legs, soles 0.32 below the hip
+  // Straight legs: the soles hang thigh + shin below the hip (0.32 m for the scholar).
+  double soleBelowHip = -puppet.joint(8).pivot.y();
+  for (const Eigen::Vector2d& p : puppet.joint(8).part.outline) soleBelowHip = std::max(soleBelowHip, -puppet.joint(8).pivot.y() - p.y());
+  EXPECT_NEAR(soleBelowHip, 0.32, 0.002);
+  EXPECT_NEAR(m.lowerFootClearanceP95, 0.6 - soleBelowHip - 0.25, 1e-9);
   EXPECT_EQ(m.nearThighRange, 0.0);
   EXPECT_EQ(m.legSecondDifferenceP99, 0.0);
   EXPECT_NEAR(m.pelvisStepRatioP99, 0.0, 1e-9);

@@ -147,7 +147,7 @@ TEST(ScholarCarving, RobeAndTorsoAreCarvedWithLinesTwoPixelsWideAt720p) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, ShippedPuppet, ::testing::Values("scholar"));
+INSTANTIATE_TEST_SUITE_P(Shipped, ShippedPuppet, ::testing::Values("scholar", "lady", "general"));
 
 }  // namespace
 }  // namespace sp

@@ -594,24 +594,24 @@ PuppetSpec general() {
                  {0.08, 0.42},   {0.055, 0.452}, {0.01, 0.466},  {-0.035, 0.458}, {-0.068, 0.43}, {-0.075, 0.38},
                  {-0.062, 0.33}, {-0.045, 0.28}, {-0.035, 0.24}, {-0.085, 0.21}, {-0.09, 0.13},  {-0.082, 0.05}};
     h.body(body, armour, 215);
-    // Plumes: two long strips sweeping up and back from the helmet, beaded along their length.
+    // Plumes: two long strips rising from the helmet's crown and sweeping back (quadratic
+    // curves from one base inside the helmet), tapering, beaded along their length.
     for (int k = 0; k < 2; ++k) {
+      const P base(0.0, 0.445), control(0.03 + 0.02 * k, 0.66 + 0.02 * k), tip(-0.2 - 0.015 * k, 0.6 - 0.07 * k);
+      auto at = [&](double t) { return (1 - t) * (1 - t) * base + 2 * t * (1 - t) * control + t * t * tip; };
       Poly upper, lower;
-      for (int i = 0; i <= 20; ++i) {
-        double t = i / 20.0, a = kPi * (0.3 + 0.55 * t) + 0.12 * k;
-        P c = P(-0.02, 0.33) + (0.17 + 0.05 * k) * P(std::cos(a), std::sin(a));
-        double w = 0.0085 * (1 - 0.45 * t);
-        P n(std::cos(a), std::sin(a));
-        upper.push_back(c + w * n);
-        lower.insert(lower.begin(), c - w * n);
+      for (int i = 0; i <= 30; ++i) {
+        double t = i / 30.0;
+        P d = at(std::min(1.0, t + 0.01)) - at(std::max(0.0, t - 0.01));
+        P n(-d.y, d.x);
+        n *= (0.009 * (1 - 0.45 * t)) / std::hypot(n.x, n.y);
+        upper.push_back(at(t) + n);
+        lower.insert(lower.begin(), at(t) - n);
       }
       Poly strip = upper;
       strip.insert(strip.end(), lower.begin(), lower.end());
       h.body(strip, plume, 225);
-      for (int i = 2; i < 20; i += 3) {
-        double a = kPi * (0.3 + 0.55 * i / 20.0) + 0.12 * k;
-        h.holeDisc(P(-0.02, 0.33) + (0.17 + 0.05 * k) * P(std::cos(a), std::sin(a)), 0.0022);
-      }
+      for (int i = 4; i < 30; i += 4) h.holeDisc(at(i / 30.0), 0.0024);
     }
     // Hair under the helmet, a hollow face, and a beard falling from the chin.
     h.paint({{-0.09, 0.24}, {0.005, 0.24}, {0.005, 0.37}, {-0.09, 0.37}}, black, 240);
@@ -636,7 +636,7 @@ PuppetSpec general() {
     });
     h.paint(Hide::ellipse({-0.05, 0.19}, 0.04, 0.025, -0.3), green, 225);
     (void)armourDark;
-  }, {-0.22, 0.0}, {0.1, 0.56}};
+  }, {-0.23, 0.0}, {0.1, 0.69}};
   s.joints = {
       {1, 0, "pelvis", {0, 0}, -25, 25, 0, 4, skirt},
       {2, 1, "torso", {0.0, 0.085}, -20, 30, 0, 5, torso},

@@ -25,7 +25,7 @@ joints:
       name: torso_head
       image: parts/torso_head.png
       pixels_per_metre: 1200
-      pivot_px: [268.8, 676.8]
+      pivot_px: [280.8, 832.8]
       draw_order: 5
   - id: 3
     name: near_upper_arm

@@ -1,5 +1,5 @@
 # expect-exit: 1
-# expect: tests/bad-input/two-shapes.yaml:20:5: error: object 'moon' needs exactly one of 'polygon', 'polygons' or 'mesh'
+# expect: tests/bad-input/two-shapes.yaml:20:5: error: object 'moon' needs exactly one of 'polygon', 'polygons', 'mesh' or 'image'
 # Figure 9(c) of the paper: uneven ground, rocks and a step. The legs swing as pendulums
 # and must comply: knees bend on the step and over the rocks, feet never sink in.
 # Units: metres, degrees, seconds. See docs/scene-format.md.

@@ -35,7 +35,7 @@ for scene in "${scenes[@]}"; do
   # line: only parse may rerun.
   mkdir -p "$out/edited"
   { echo "# a comment the puppeteer added"
-    sed 's|\.\./puppets|'"$PWD"'/puppets|; s|textures/wood.png|'"$PWD"'/scenes/textures/wood.png|;
+    sed 's|\.\./puppets|'"$PWD"'/puppets|; s|textures/wood.png|'"$PWD"'/scenes/textures/wood.png|; s|image: scenery/|image: '"$PWD"'/scenes/scenery/|;
          s|resolution: \[1280, 720\]|resolution: [320, 180]|; s|file: sound/|file: '"$PWD"'/scenes/sound/|' "$scene"; } \
     > "$out/edited/$stem.yaml"
   "$bin" build "$out/edited/$stem.yaml" --out "$out/e" >/dev/null 2>&1

@@ -38,7 +38,7 @@ TEST(FootContact, ReachPutsTheSoleOnTheTargetWithTheKneeForwards) {
   const Joint& shin = puppet.joint(8);
   const Sole sole = soleOfShin(shin);
   EXPECT_LT(sole.heel.x(), sole.toe.x());
-  EXPECT_NEAR(sole.heel.y(), -0.17, 1e-12);
+  EXPECT_NEAR(sole.heel.y(), -0.17, 0.001);  // traced from the boot's image
   const Eigen::Vector2d hip{1.0, 0.6};
   for (double dx : {-0.1, 0.0, 0.08}) {
     const Eigen::Vector2d target{hip.x() + dx, 0.32};

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "stages/parse/puppet_parser.h"
 #include "motion/configuration_validator.h"
 #include "tests/primary/test_scenes.h"
 
@@ -44,7 +45,12 @@ TEST(ConcaveCollision, InsideTheNotchIsFreeTouchingTheWallCollides) {
 }
 
 TEST(ScholarKinematics, RestPoseAndRaisedArmMatchHandComputation) {
-  Puppet p = shippedScene("bridge").actors[0].puppet;
+  // The scholar in the explicit form, whose outline points are written by hand.
+  RealFileSystem fs;
+  ParseDeps deps;
+  auto parsed = parsePuppetFile(fs, "tests/assets/explicit-scholar/puppet.yaml", deps);
+  ASSERT_TRUE(parsed.isOk()) << parsed.status().message();
+  Puppet p = *parsed;
   Kinematics k(p);
   Configuration q = restConfiguration(p, 1.0, 1.0);
   // Torso pivot (0, 0.08) above the pelvis; the near shoulder (0.005, 0.19) on the torso.

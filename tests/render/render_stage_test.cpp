@@ -28,6 +28,8 @@ class RenderStageTest : public ::testing::Test {
     std::string src = SHADOWPLAY_SOURCE_DIR;
     replace("../puppets/", src + "/puppets/");
     replace("textures/wood.png", src + "/scenes/textures/wood.png");
+    for (size_t at = 0; (at = base_.find("image: scenery/", at)) != std::string::npos; at += 7)
+      base_.replace(at, 7, "image: " + src + "/scenes/");  // the carved scenery
     replace("resolution: [1280, 720]", "resolution: [192, 108]");
     replace("{t: 10, x: 2.85, y: 0.6}", "{t: 0.4, x: 0.45, y: 0.6}");
     for (size_t at = 0; (at = base_.find("file: sound/", at)) != std::string::npos; at += 6)

@@ -16,7 +16,9 @@ namespace sp {
 
 namespace {
 
-constexpr const char* kCodeVersion = "render-4";  // 3: frames deflated by libdeflate (same pixels); 4: puppets facing left
+// 3: frames deflated by libdeflate (same pixels); 4: puppets facing left; 5: parts and scenery
+// given as images (leather grain, cut edges, rivets at the pivots)
+constexpr const char* kCodeVersion = "render-5";
 
 class RenderStage : public Stage {
  public:

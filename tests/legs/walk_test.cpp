@@ -38,7 +38,7 @@ TEST(FootContact, ReachPutsTheSoleOnTheTargetWithTheKneeForwards) {
   const Joint& shin = puppet.joint(8);
   const Sole sole = soleOfShin(shin);
   EXPECT_LT(sole.heel.x(), sole.toe.x());
-  EXPECT_NEAR(sole.heel.y(), -0.17, 1e-12);
+  EXPECT_NEAR(sole.heel.y(), -0.17, 0.001);  // traced from the boot's image
   const Eigen::Vector2d hip{1.0, 0.6};
   for (double dx : {-0.1, 0.0, 0.08}) {
     const Eigen::Vector2d target{hip.x() + dx, 0.32};
@@ -55,7 +55,11 @@ TEST(WalkMetrics, HangingFeetAreOffTheSurfaceAndRigidLegsDoNotStep) {
   auto frames = sampleTrajectory(25, 4.0, [&](double t) { return restConfiguration(puppet, 0.5 + 0.25 * t, 0.6); });
   const WalkMetrics m = measureWalk(puppet, kFlatGround, frames);
   EXPECT_EQ(m.lowerFootOnSurface, 0.0);
-  EXPECT_NEAR(m.lowerFootClearanceP95, 0.6 - 0.32 - 0.25, 1e-9);  // straight legs, soles 0.32 below the hip
+  // Straight legs: the soles hang thigh + shin below the hip (0.32 m for the scholar).
+  double soleBelowHip = -puppet.joint(8).pivot.y();
+  for (const Eigen::Vector2d& p : puppet.joint(8).part.outline) soleBelowHip = std::max(soleBelowHip, -puppet.joint(8).pivot.y() - p.y());
+  EXPECT_NEAR(soleBelowHip, 0.32, 0.002);
+  EXPECT_NEAR(m.lowerFootClearanceP95, 0.6 - soleBelowHip - 0.25, 1e-9);
   EXPECT_EQ(m.nearThighRange, 0.0);
   EXPECT_EQ(m.legSecondDifferenceP99, 0.0);
   EXPECT_NEAR(m.pelvisStepRatioP99, 0.0, 1e-9);

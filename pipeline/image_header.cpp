@@ -24,7 +24,9 @@ void ignoreJpegMessage(j_common_ptr) {}
 }  // namespace
 
 ImageKind imageKind(const std::string& bytes) {
-  if (bytes.size() >= 8 && png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) == 0)
+  // The first four bytes of the signature: a PNG damaged after them is still called a PNG (and
+  // then refused by its decoder as unreadable).
+  if (bytes.size() >= 4 && png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 4) == 0)
     return ImageKind::kPng;
   if (bytes.size() >= 3 && static_cast<unsigned char>(bytes[0]) == 0xFF && static_cast<unsigned char>(bytes[1]) == 0xD8 &&
       static_cast<unsigned char>(bytes[2]) == 0xFF)

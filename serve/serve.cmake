@@ -14,7 +14,8 @@ target_link_libraries(sp_serve PUBLIC sp_pipeline PkgConfig::SP_HTTPLIB)
 sp_add_gtest(serve_tests LIBS sp_serve
   SOURCES ${CMAKE_SOURCE_DIR}/tests/serve/served_path_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/serve/file_watcher_test.cpp
-  ${CMAKE_SOURCE_DIR}/tests/serve/build_runner_test.cpp)
+  ${CMAKE_SOURCE_DIR}/tests/serve/build_runner_test.cpp
+  ${CMAKE_SOURCE_DIR}/tests/serve/serve_server_test.cpp)
 
 # The whole loop in a browser: serve a copy of a small scene, load the page in headless
 # Chromium, edit the scene, break it, and check what the page and /status.json show.

@@ -4,7 +4,6 @@
 
 #include <atomic>
 #include <condition_variable>
-#include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -12,6 +11,7 @@
 
 #include "pipeline/file_system.h"
 #include "pipeline/interrupt.h"
+#include "pipeline/stage_engine.h"
 #include "serve/build_runner.h"
 #include "serve/file_watcher.h"
 #include "serve/serve_page.h"
@@ -87,31 +87,15 @@ const char* contentType(const std::string& path) {
 std::vector<std::string> filesTheBuildRead(const ServeOptions& options) {
   std::vector<std::string> files{options.scene};
   RealFileSystem fs;
-  auto stamp = fs.readFile(options.sceneOut + "/.stamps/parse.json");
-  if (!stamp.isOk()) return files;
-  auto json = nlohmann::json::parse(*stamp, nullptr, false);
-  if (json.is_discarded() || !json.contains("deps") || !json["deps"].is_object()) return files;
-  for (auto& [path, hash] : json["deps"].items()) files.push_back(path);
+  if (auto stamp = StageEngine::readStamp(fs, options.sceneOut, "parse"))
+    for (auto& [path, hash] : stamp->deps) files.push_back(path);
   return files;
 }
 
 std::vector<std::string> buildArgs(const ServeOptions& options) {
-  std::vector<std::string> args{options.program, "build", options.scene, "--out", options.out, "--explain"};
+  std::vector<std::string> args{options.program, "build", options.scene, "--out", options.out};
   if (options.jobs > 0) args.insert(args.end(), {"-j", std::to_string(options.jobs)});
   return args;
-}
-
-// The stages the child's --explain said ran, one line each ("scene: stage ran: reason").
-nlohmann::json reranFrom(const std::string& out) {
-  nlohmann::json reran = nlohmann::json::array();
-  std::istringstream in(out);
-  for (std::string line; std::getline(in, line);) {
-    auto ran = line.find(" ran: ");
-    auto colon = line.find(": ");
-    if (ran != std::string::npos && colon != std::string::npos && colon < ran)
-      reran.push_back(line.substr(colon + 2, ran - colon - 2));
-  }
-  return reran;
 }
 
 void addRoutes(httplib::Server& server, const ServeOptions& options, ServeState& state) {
@@ -160,8 +144,8 @@ void addRoutes(httplib::Server& server, const ServeOptions& options, ServeState&
 
 }  // namespace
 
-std::string stagesJsonFromBuildLog(const std::string& log) {
-  nlohmann::json stages = nlohmann::json::object();
+BuildLogSummary summarizeBuildLog(const std::string& log) {
+  BuildLogSummary summary{nlohmann::json::object(), nlohmann::json::array()};
   std::istringstream in(log);
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '\t') continue;
@@ -169,11 +153,12 @@ std::string stagesJsonFromBuildLog(const std::string& log) {
     std::istringstream cells(line);
     for (std::string cell; std::getline(cells, cell, '\t');) fields.push_back(cell);
     if (fields.size() < 3 || (fields[1] != "ran" && fields[1] != "cached")) continue;
-    stages[fields[0]] = {{"ran", fields[1] == "ran"},
-                         {"seconds", std::atof(fields[2].c_str())},
-                         {"reason", fields.size() > 3 ? fields[3] : ""}};
+    const bool ran = fields[1] == "ran";
+    summary.stages[fields[0]] = {
+        {"ran", ran}, {"seconds", std::atof(fields[2].c_str())}, {"reason", fields.size() > 3 ? fields[3] : ""}};
+    if (ran) summary.reran.push_back(fields[0]);
   }
-  return stages.dump();
+  return summary;
 }
 
 Status runServe(const ServeOptions& options, const std::function<void(const std::string&)>& say) {
@@ -193,6 +178,7 @@ Status runServe(const ServeOptions& options, const std::function<void(const std:
   say("serving " + options.scene + " at http://127.0.0.1:" + std::to_string(port) + "/ (Ctrl-C stops)");
 
   watcher.watch(filesTheBuildRead(options));
+  int builds = 0;  // finished builds
   bool pending = true;
   while (!interruptRequested()) {
     if (!pending) {
@@ -214,18 +200,18 @@ Status runServe(const ServeOptions& options, const std::function<void(const std:
     pending = false;
     RealFileSystem fs;
     auto log = fs.readFile(options.sceneOut + "/build.log");
+    const BuildLogSummary summary = summarizeBuildLog(log.isOk() ? *log : "");
     const bool ok = run.exitCode == 0;
     const std::string error = ok ? "" : buildErrorText(run.err);
+    ++builds;
     state.update([&](nlohmann::json& s) {
-      s["builds"] = s["builds"].get<int>() + 1;
+      s["builds"] = builds;
       s["ok"] = ok;
       s["error"] = error;
       s["building"] = false;
-      s["stages"] = log.isOk() ? nlohmann::json::parse(stagesJsonFromBuildLog(*log)) : nlohmann::json::object();
-      s["reran"] = reranFrom(run.out);
+      s["stages"] = summary.stages;
+      s["reran"] = summary.reran;
     });
-    auto [snapshot, version] = state.snapshot();
-    auto builds = nlohmann::json::parse(snapshot)["builds"].get<int>();
     say("build " + std::to_string(builds) + (ok ? ": ok" : ": failed (the last good film stays on the page)\n" + error));
     watcher.watch(filesTheBuildRead(options));
   }

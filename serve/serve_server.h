@@ -6,6 +6,8 @@
 #include <functional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "pipeline/status.h"
 
 namespace sp {
@@ -25,7 +27,13 @@ struct ServeOptions {
 // open, each build's outcome).
 Status runServe(const ServeOptions& options, const std::function<void(const std::string&)>& say);
 
-// The lines of build.log as {"stage": {"ran": bool, "seconds": s, "reason": "..."}}.
-std::string stagesJsonFromBuildLog(const std::string& log);
+// What build.log says of each stage.
+struct BuildLogSummary {
+  nlohmann::json stages;  // {"stage": {"ran": bool, "seconds": s, "reason": "..."}}
+  nlohmann::json reran;   // the stages that ran, in build order
+};
+
+// Reads build.log's stage lines ("stage\tran|cached\tS s[\treason]"); other lines are skipped.
+BuildLogSummary summarizeBuildLog(const std::string& log);
 
 }  // namespace sp

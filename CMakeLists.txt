@@ -47,6 +47,7 @@ add_library(sp_pipeline STATIC
   pipeline/image_header.cpp
   pipeline/interrupt.cpp
   pipeline/kinematics.cpp
+  pipeline/parallel.cpp
   pipeline/progress.cpp
   pipeline/quiet_stderr.cpp
   pipeline/scene_model.cpp

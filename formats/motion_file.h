@@ -1,6 +1,6 @@
-// motion.json: the final per-frame motion of one actor (see docs/motion-format.md), with the
+// motion.json: the final per-frame motion of every actor (see docs/motion-format.md), with the
 // world outlines of its parts and of its same-layer obstacles, so that any tool can check
-// contact without our code. Written by the legs stage, read by render and the report.
+// contact without our code. Written by the legs stage, read by render, the report and serve.
 // Deterministic: the same motion gives the same bytes.
 #pragma once
 
@@ -16,26 +16,43 @@
 namespace sp {
 
 inline constexpr const char* kMotionJson = "motion.json";
-inline constexpr const char* kMotionFormat = "shadowplay-motion/1";
+inline constexpr const char* kMotionFormat = "shadowplay-motion/2";
 
-// Canonical JSON text of an actor's `frames` at `fps`, its obstacles being the scene's objects
-// on the actor's layer; `stats` (the legs stage's figures) and `walk` (the walking figures,
-// numbers by name) are objects, written as given. `facings` gives each frame's facing (1 or -1;
-// empty: all 1); a frame's part outlines are those of the puppet facing that way.
-std::string motionFileJson(const Scene& scene, const Actor& actor, double fps,
-                           const std::vector<TimedConfiguration>& frames, const nlohmann::json& stats,
-                           const nlohmann::json& walk, const std::vector<int>& facings = {});
+// One actor's entry of motion.json (canonical JSON text): its `frames` (each with its facing,
+// 1 or -1, from `facings`; empty: all 1, and the world outlines of the parts of the puppet
+// facing that way), its obstacles being the scene's objects on its layer; `stats` (the legs
+// stage's figures) and `walk` (the walking figures, numbers by name) are written as given.
+std::string motionActorJson(const Scene& scene, const Actor& actor, const std::vector<TimedConfiguration>& frames,
+                            const nlohmann::json& stats, const nlohmann::json& walk,
+                            const std::vector<int>& facings = {});
 
-// What a reader of motion.json gets back (the outlines are left to the file).
-struct MotionFile {
+// motion.json's text: `fps` and the actors' entries (motionActorJson's texts, in scene order).
+std::string motionFileJson(double fps, const std::vector<std::string>& actorEntries);
+
+// What a reader gets back of one actor (the outlines are left to the file).
+struct MotionActor {
   std::string actor;
-  double fps = 0;
+  std::string layer;
   std::vector<TimedConfiguration> frames;
   std::vector<int> facings;            // per frame: 1 facing +x, -1 facing -x (mirrored)
   std::map<std::string, double> walk;  // the walking figures, by name
+
+  // The pose at time t: linear between the frames around t, the first frame before them and
+  // the last after them; `facing` (if given) gets the facing of the nearer frame.
+  Configuration poseAt(double t, int* facing = nullptr) const;
 };
 
-// Reads the frames back from motion.json text.
+struct MotionFile {
+  double fps = 0;
+  std::vector<MotionActor> actors;  // in scene order
+
+  // The actor named `name`, or nullptr.
+  const MotionActor* find(const std::string& name) const;
+};
+
+// Reads motion.json text back.
 StatusOr<MotionFile> motionFileFromJson(const std::string& text);
+// Reads one actor's entry (motionActorJson's text); `what` names it in messages.
+StatusOr<MotionActor> motionActorFromJson(const std::string& text, const std::string& what);
 
 }  // namespace sp

@@ -10,6 +10,8 @@ std::string sourceMapJson(const Scene& scene) {
     nlohmann::json frames = nlohmann::json::array();
     for (auto& k : actor.keyframes) frames.push_back(k.where);
     map["actors"][actor.name]["keyframes"] = frames;
+    map["actors"][actor.name]["where"] = actor.where;
+    map["actors"][actor.name]["avoid"] = actor.avoidWhere;
   }
   return map.dump(1) + "\n";
 }
@@ -24,9 +26,15 @@ StatusOr<Scene> loadParsedScene(StageContext& ctx) {
     auto j = nlohmann::json::parse(*map, nullptr, false);
     for (auto& actor : scene->actors) {
       if (j.is_discarded() || !j.contains("actors") || !j["actors"].contains(actor.name)) continue;
-      auto& frames = j["actors"][actor.name]["keyframes"];
+      const auto& entry = j["actors"][actor.name];
+      const auto frames = entry.value("keyframes", nlohmann::json::array());
       for (size_t i = 0; i < actor.keyframes.size() && i < frames.size(); ++i)
-        actor.keyframes[i].where = frames[i].get<std::string>();
+        if (frames[i].is_string()) actor.keyframes[i].where = frames[i].get<std::string>();
+      if (entry.contains("where") && entry["where"].is_string()) actor.where = entry["where"].get<std::string>();
+      const auto avoid = entry.value("avoid", nlohmann::json::array());
+      actor.avoidWhere.clear();
+      for (size_t i = 0; i < actor.avoid.size(); ++i)
+        actor.avoidWhere.push_back(i < avoid.size() && avoid[i].is_string() ? avoid[i].get<std::string>() : "");
     }
   }
   return scene;

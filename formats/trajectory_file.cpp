@@ -32,6 +32,10 @@ std::string trajectoryToJson(const Trajectory& t) {
   return out;
 }
 
+std::string trajectoryFilePath(int actorIndex, const std::string& actorName) {
+  return actorIndex == 0 ? std::string(kTrajectoryFile) : "trajectory-" + actorName + ".json";
+}
+
 StatusOr<Trajectory> trajectoryFromJson(const std::string& text) {
   json j = json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return Status::ioError("trajectory: not JSON");

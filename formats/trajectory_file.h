@@ -1,5 +1,5 @@
 // The secondary stage's output, trajectory.json: the timed per-frame upper-body motion of the
-// scene's first actor (format in docs/trajectory-format.md). The legs stage reads it.
+// scene's actors, one file each (format in docs/trajectory-format.md). The legs stage reads them.
 #pragma once
 
 #include <string>
@@ -11,6 +11,10 @@ namespace sp {
 
 inline constexpr const char* kTrajectoryFile = "trajectory.json";
 inline constexpr const char* kTrajectoryFormat = "shadowplay-trajectory/1";
+
+// The trajectory file of the actor at `actorIndex` in the scene: trajectory.json for the first,
+// trajectory-<name>.json for the others.
+std::string trajectoryFilePath(int actorIndex, const std::string& actorName);
 
 // One output frame.
 struct TrajectoryFrame {

@@ -126,9 +126,36 @@ static void from_json(const json& j, KeyFrame& k) {
   k.stance = j.value("stance", std::string());
 }
 
+static void to_json(json& j, const SwingGroup& g) {
+  json limits = json::array();
+  for (auto& [lo, hi] : g.limits) limits.push_back({lo, hi});
+  j = {{"name", g.name}, {"joints", g.joints}, {"limits", limits},
+       {"start", g.startForward ? "forward" : "back"}};
+}
+static void from_json(const json& j, SwingGroup& g) {
+  g.name = j.at("name");
+  g.joints = j.at("joints").get<std::vector<int>>();
+  g.limits.clear();
+  for (auto& l : j.at("limits")) g.limits.emplace_back(l.at(0).get<double>(), l.at(1).get<double>());
+  g.startForward = j.at("start") == "forward";
+}
+
+static json patternJson(const MotionPattern& p) {
+  return {{"enabled", p.enabled}, {"stride", p.stride}, {"groups", p.groups}};
+}
+static MotionPattern patternFromJson(const json& j) {
+  MotionPattern p;
+  p.enabled = j.at("enabled");
+  p.stride = j.at("stride");
+  p.groups = j.at("groups").get<std::vector<SwingGroup>>();
+  return p;
+}
+
 static void to_json(json& j, const Actor& a) {
   j = {{"name", a.name}, {"layer", a.layer}, {"draw_order", a.drawOrder},
        {"facing", a.facing},    {"stance", a.stance},    {"puppet", a.puppet}, {"keyframes", a.keyframes}};
+  if (a.pattern) j["pattern"] = patternJson(*a.pattern);
+  if (!a.avoid.empty()) j["avoid"] = a.avoid;
 }
 static void from_json(const json& j, Actor& a) {
   a.name = j.at("name");
@@ -138,6 +165,8 @@ static void from_json(const json& j, Actor& a) {
   a.stance = j.value("stance", std::string("ground"));
   a.puppet = j.at("puppet").get<Puppet>();
   a.keyframes = j.at("keyframes").get<std::vector<KeyFrame>>();
+  if (j.contains("pattern")) a.pattern = patternFromJson(j.at("pattern"));
+  a.avoid = j.value("avoid", std::vector<std::string>());
 }
 
 static void to_json(json& j, const SceneObject& o) {
@@ -165,20 +194,6 @@ static void from_json(const json& j, SceneObject& o) {
   }
 }
 
-static void to_json(json& j, const SwingGroup& g) {
-  json limits = json::array();
-  for (auto& [lo, hi] : g.limits) limits.push_back({lo, hi});
-  j = {{"name", g.name}, {"joints", g.joints}, {"limits", limits},
-       {"start", g.startForward ? "forward" : "back"}};
-}
-static void from_json(const json& j, SwingGroup& g) {
-  g.name = j.at("name");
-  g.joints = j.at("joints").get<std::vector<int>>();
-  g.limits.clear();
-  for (auto& l : j.at("limits")) g.limits.emplace_back(l.at(0).get<double>(), l.at(1).get<double>());
-  g.startForward = j.at("start") == "forward";
-}
-
 json sceneJsonValue(const Scene& s) {
   json j;
   j["format"] = "shadowplay-scene/1";
@@ -194,8 +209,7 @@ json sceneJsonValue(const Scene& s) {
   j["layers"] = layers;
   j["objects"] = s.objects;
   j["actors"] = s.actors;
-  j["pattern"] = {{"enabled", s.pattern.enabled}, {"stride", s.pattern.stride},
-                  {"groups", s.pattern.groups}};
+  j["pattern"] = patternJson(s.pattern);
   j["planner"] = {{"seed", s.planner.seed}, {"step", s.planner.step},
                   {"iterations", s.planner.iterations}, {"restarts", s.planner.restarts}};
   j["timing"] = {{"easing", s.timing.easing}};
@@ -243,9 +257,7 @@ StatusOr<Scene> sceneFromJson(const std::string& text) {
     for (auto& layer : j.at("layers")) s.layers.push_back({layer.at("name"), layer.at("depth")});
     s.objects = j.at("objects").get<std::vector<SceneObject>>();
     s.actors = j.at("actors").get<std::vector<Actor>>();
-    s.pattern.enabled = j.at("pattern").at("enabled");
-    s.pattern.stride = j.at("pattern").at("stride");
-    s.pattern.groups = j.at("pattern").at("groups").get<std::vector<SwingGroup>>();
+    s.pattern = patternFromJson(j.at("pattern"));
     const json& p = j.at("planner");
     s.planner.seed = p.at("seed");
     s.planner.step = p.at("step");

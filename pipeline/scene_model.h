@@ -146,6 +146,10 @@ struct Actor {
   std::string stance = "ground";  // ground (the legs stage stands it on the surface) | free: key frames that name none
   Puppet puppet;
   std::vector<KeyFrame> keyframes;
+  std::optional<MotionPattern> pattern;  // the actor's own swing pattern; none: the scene's
+  std::vector<std::string> avoid;        // actors this one must never touch (planned before it)
+  std::string where;                     // "file:line:col" of the actor; kept out of scene.json
+  std::vector<std::string> avoidWhere;   // where each `avoid` entry was written (idem)
 };
 
 struct PlannerSettings {
@@ -205,6 +209,8 @@ struct Scene {
   std::vector<Caption> captions;    // in time order, never overlapping
 
   const Layer* findLayer(const std::string& name) const;
+  // The swing pattern `actor` moves by: its own, or the scene's.
+  const MotionPattern& patternOf(const Actor& actor) const { return actor.pattern ? *actor.pattern : pattern; }
 };
 
 // Canonical JSON text of a scene (stable key order, fixed number format).

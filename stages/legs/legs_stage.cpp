@@ -1,12 +1,18 @@
 #include "stages/legs/legs_stage.h"
 
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "formats/motion_file.h"
 #include "formats/scene_file.h"
 #include "formats/trajectory_file.h"
 #include "pipeline/hash.h"
+#include "pipeline/diagnostic.h"
+#include "pipeline/parallel.h"
+#include "pipeline/unit_cache.h"
+#include "stages/legs/avoidance.h"
+#include "stages/legs/cast_order.h"
 #include "stages/legs/walk_metrics.h"
 
 namespace sp {
@@ -33,13 +39,6 @@ std::string settingsText(const LegMotionSettings& s) {
       .dump();
 }
 
-// The actor the trajectory is about.
-StatusOr<size_t> actorIndex(const Scene& scene, const std::string& name) {
-  for (size_t a = 0; a < scene.actors.size(); ++a)
-    if (scene.actors[a].name == name) return a;
-  return Status::badInput("trajectory.json: actor '" + name + "' is not in the scene");
-}
-
 std::string statsNote(const std::string& actor, const LegMotionStats& s) {
   std::ostringstream note;
   note << actor << " legs: " << s.frames << " frames, " << s.framesCorrected << " corrected, mean BFS depth "
@@ -56,29 +55,43 @@ std::string statsNote(const std::string& actor, const LegMotionStats& s) {
   return note.str();
 }
 
-// What the stage reads: the trajectory (and its text, for the key), the scene, which actor.
-struct LegsInputs {
-  std::string trajectoryText;
-  Trajectory trajectory;
-  Scene scene;
-  size_t actor = 0;
-};
+// One actor's unit file: its entry of motion.json.
+std::string legsUnitPath(const std::string& actor) { return "legs/" + actor + ".json"; }
 
-StatusOr<LegsInputs> loadInputs(StageContext& ctx) {
-  LegsInputs in;
-  auto text = ctx.fs.readFile(ctx.outPath(kTrajectoryFile));
+// The parts of the key of actor `a`: its trajectory, what of the scene its legs read.
+StatusOr<KeyParts> actorKeyParts(StageContext& ctx, const json& scene, size_t a) {
+  const json& actor = scene["actors"][a];
+  const std::string name = actor["name"].get<std::string>();
+  const std::string file = trajectoryFilePath(static_cast<int>(a), name);
+  auto text = ctx.fs.readFile(ctx.outPath(file));
   if (!text.isOk()) return text.status();
-  in.trajectoryText = *text;
-  auto trajectory = trajectoryFromJson(*text);
-  if (!trajectory.isOk()) return trajectory.status();
-  in.trajectory = *trajectory;
-  auto scene = loadParsedScene(ctx);
-  if (!scene.isOk()) return scene.status();
-  in.scene = *scene;
-  auto a = actorIndex(in.scene, in.trajectory.actor);
-  if (!a.isOk()) return a.status();
-  in.actor = *a;
-  return in;
+  const std::string layer = actor["layer"].get<std::string>();
+  json obstacles = json::array();
+  for (const json& o : scene["objects"])
+    if (o["layer"] == layer) obstacles.push_back(o);
+  return KeyParts{{file, sha256Hex(*text)},
+                  {"puppet", sha256Hex(actor["puppet"].dump())},
+                  {"layer", layer},
+                  {"obstacles", sha256Hex(obstacles.dump())},
+                  {"keyframes", sha256Hex(actor["keyframes"].dump())},
+                  {"stance", actor.value("stance", std::string("ground"))},
+                  {"avoid", actor.value("avoid", json::array()).dump()},
+                  {"settings", settingsText(legsStageSettings())}};
+}
+
+// "file:line:col: error: ..." for an actor that cannot keep clear of `other` at time t.
+Status blockedError(const Scene& scene, const Actor& actor, const AvoidanceResult& r, const std::string& sourceText) {
+  std::string where;
+  for (size_t k = 0; k < actor.avoid.size(); ++k)
+    if (actor.avoid[k] == r.blockedBy && k < actor.avoidWhere.size()) where = actor.avoidWhere[k];
+  if (where.empty()) where = actor.where;
+  std::ostringstream m;
+  m << "actor '" << actor.name << "' cannot keep clear of '" << r.blockedBy << "' at t = " << r.blockedTime
+    << " s: waiting, slowing down or hurrying (up to twice its pace) along its path does not get it past '"
+    << r.blockedBy << "' and to its next key frame on time; hint: give '" << actor.name
+    << "' more time (a later key frame), a key frame that waits, or a path that goes round";
+  const SourceLocation location = where.empty() ? SourceLocation{scene.file, 0, 0} : parseLocation(where);
+  return Status::failed(formatDiagnostic(location, m.str(), sourceText));
 }
 
 class LegsStage : public Stage {
@@ -87,51 +100,148 @@ class LegsStage : public Stage {
   std::string codeVersion() const override { return kLegsCodeVersion; }
   std::vector<std::string> dependsOn() const override { return {"secondary"}; }
 
+  // Every actor's parts, prefixed by its name (the first actor's bare, as before).
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {
-    auto in = loadInputs(ctx);
-    if (!in.isOk()) return in.status();
-    const json sceneJson = sceneJsonValue(in->scene);
-    const size_t a = in->actor;
-    const std::string layer = in->scene.actors[a].layer;
-    json obstacles = json::array();
-    for (const json& o : sceneJson["objects"])
-      if (o["layer"] == layer) obstacles.push_back(o);
-    return KeyParts{{kTrajectoryFile, sha256Hex(in->trajectoryText)},
-                    {"puppet", sha256Hex(sceneJson["actors"][a]["puppet"].dump())},
-                    {"layer", layer},
-                    {"obstacles", sha256Hex(obstacles.dump())},
-                    {"keyframes", sha256Hex(sceneJson["actors"][a]["keyframes"].dump())},
-                    {"stance", sceneJson["actors"][a].value("stance", std::string("ground"))},
-                    {"settings", settingsText(legsStageSettings())}};
+    auto scene = readSceneJson(ctx);
+    if (!scene.isOk()) return scene.status();
+    KeyParts parts;
+    for (size_t a = 0; a < (*scene)["actors"].size(); ++a) {
+      auto actorParts = actorKeyParts(ctx, *scene, a);
+      if (!actorParts.isOk()) return actorParts.status();
+      const std::string prefix = a == 0 ? "" : (*scene)["actors"][a]["name"].get<std::string>() + " ";
+      for (auto& [name, value] : *actorParts) parts[prefix + name] = value;
+    }
+    return parts;
   }
 
-  std::vector<std::string> outputs(StageContext&) override { return {kMotionJson}; }
+  std::vector<std::string> outputs(StageContext& ctx) override {
+    std::vector<std::string> files{kMotionJson};
+    auto scene = readSceneJson(ctx);
+    if (!scene.isOk()) return files;
+    for (const json& actor : (*scene)["actors"]) files.push_back(legsUnitPath(actor["name"].get<std::string>()));
+    return files;
+  }
 
+  // Actors in cast order (an actor after those it avoids); each actor's entry is a unit, kept
+  // while its own inputs and the entries of the actors it avoids are unchanged. The actors of
+  // one level are independent: with -j they run side by side.
   Status run(StageContext& ctx) override {
-    auto in = loadInputs(ctx);
-    if (!in.isOk()) return in.status();
-    const Scene& scene = in->scene;
-    const Trajectory& trajectory = in->trajectory;
-    const Actor& actor = scene.actors[in->actor];
-    ctx.progress.start("legs " + actor.name, 1);
+    auto scene = loadParsedScene(ctx);
+    if (!scene.isOk()) return scene.status();
+    if (scene->actors.empty()) return Status::badInput("legs: the scene has no actor");
+    const json sceneJson = sceneJsonValue(*scene);
+    SP_RETURN_IF_ERROR(ctx.fs.makeDirs(ctx.outPath("legs")));
+    UnitCache cache(ctx.fs, ctx.outDir, "legs");
+    auto sceneText = ctx.fs.readFile(scene->file);
+    const std::string sourceText = sceneText.isOk() ? *sceneText : "";
+    std::vector<std::string> entries(scene->actors.size());
+    std::vector<std::vector<std::string>> notes(scene->actors.size());
+    double fps = scene->screen.fps;
+    SharedProgress progress(ctx.progress, "legs", static_cast<long>(scene->actors.size()));
+    Status done = Status::ok();
+    for (const std::vector<size_t>& level : castLevels(*scene)) {
+      done = forEachInParallel(level.size(), ctx.options.jobs, [&](size_t k) -> Status {
+        const size_t a = level[k];
+        Status s = runActor(ctx, *scene, sceneJson, sourceText, a, cache, entries, notes[a], fps);
+        progress.step();
+        return s;
+      });
+      if (!done.isOk()) break;
+    }
+    for (auto& lines : notes) ctx.notes.insert(ctx.notes.end(), lines.begin(), lines.end());
+    SP_RETURN_IF_ERROR(done);
+    // Entries of actors no longer in the scene.
+    std::set<std::string> keep;
+    for (const Actor& actor : scene->actors) keep.insert(actor.name + ".json");
+    for (const std::string& name : ctx.fs.listDir(ctx.outPath("legs")))
+      if (!keep.count(name)) SP_RETURN_IF_ERROR(ctx.fs.removeFile(ctx.outPath("legs/" + name)));
+    return ctx.fs.writeFileAtomic(ctx.outPath(kMotionJson), motionFileJson(fps, entries));
+  }
+
+ private:
+  static StatusOr<json> readSceneJson(StageContext& ctx) {
+    auto text = ctx.fs.readFile(ctx.outPath(kSceneJson));
+    if (!text.isOk()) return text.status();
+    json scene = json::parse(*text, nullptr, false);
+    if (scene.is_discarded() || !scene.contains("actors") || scene["actors"].empty())
+      return Status::ioError("legs: scene.json is unreadable");
+    return scene;
+  }
+
+  // Actor `a`'s entry: reused, or its legs rebuilt (retimed clear of the actors it avoids,
+  // whose entries are already in `entries`).
+  static Status runActor(StageContext& ctx, const Scene& scene, const json& sceneJson, const std::string& sourceText,
+                         size_t a, UnitCache& cache, std::vector<std::string>& entries, std::vector<std::string>& notes,
+                         double& fps) {
+    const Actor& actor = scene.actors[a];
+    auto parts = actorKeyParts(ctx, sceneJson, a);
+    if (!parts.isOk()) return parts.status();
+    KeyHasher key;
+    key.add("code", kLegsCodeVersion);
+    for (auto& [name, value] : *parts) key.add(name, value);
+    std::vector<AvoidedActor> avoided;
+    for (const std::string& other : actor.avoid)
+      for (size_t b = 0; b < scene.actors.size(); ++b) {
+        if (scene.actors[b].name != other) continue;
+        key.add("avoided " + other, sha256Hex(entries[b]));
+        auto motion = motionActorFromJson(entries[b], legsUnitPath(other));
+        if (!motion.isOk()) return motion.status();
+        avoided.push_back({other, scene.actors[b].puppet, std::move(*motion)});
+      }
+    const std::string unit = legsUnitPath(actor.name);
+    if (cache.fresh(unit, key.hex(), unit)) {
+      auto text = ctx.fs.readFile(ctx.outPath(unit));
+      if (!text.isOk()) return text.status();
+      entries[a] = *text;
+      notes.push_back(actor.name + " legs reused");
+      return Status::ok();
+    }
+
+    auto trajectoryText = ctx.fs.readFile(ctx.outPath(trajectoryFilePath(static_cast<int>(a), actor.name)));
+    if (!trajectoryText.isOk()) return trajectoryText.status();
+    auto trajectory = trajectoryFromJson(*trajectoryText);
+    if (!trajectory.isOk()) return trajectory.status();
+    if (a == 0) fps = trajectory->fps;
     std::vector<TimedConfiguration> frames;
     std::vector<int> facings;
-    for (const TrajectoryFrame& frame : trajectory.frames) frames.push_back({frame.t, frame.q}), facings.push_back(frame.facing);
+    for (const TrajectoryFrame& frame : trajectory->frames) frames.push_back({frame.t, frame.q}), facings.push_back(frame.facing);
     const NamedPolygons obstacles = sameLayerObstacles(scene, actor.layer);
     std::vector<KeyFrame> keys = actor.keyframes;  // each with its stance (the actor's where it names none)
-    for (KeyFrame& key : keys)
-      if (key.stance.empty()) key.stance = actor.stance;
-    auto motion = computeLegMotion(actor.puppet, obstacles, frames, legsStageSettings(), keys, facings);
-    if (!motion.isOk()) return motion.status();
-    motion->walk = measureWalk(actor.puppet, obstacles, motion->frames, facings);
-    ctx.progress.update(1);
-    ctx.progress.finish();
-    SP_RETURN_IF_ERROR(
-        ctx.fs.writeFileAtomic(ctx.outPath(kMotionJson), motionFileJson(scene, actor, trajectory.fps, motion->frames,
-                                                                   legMotionStatsJson(motion->stats),
-                                                                   walkMetricsJson(motion->walk), facings)));
-    ctx.notes.push_back(statsNote(actor.name, motion->stats));
-    ctx.notes.push_back(actor.name + " " + walkMetricsLine(motion->walk));
+    for (KeyFrame& k : keys)
+      if (k.stance.empty()) k.stance = actor.stance;
+
+    LegMotion motion;
+    if (avoided.empty()) {
+      auto legs = computeLegMotion(actor.puppet, obstacles, frames, legsStageSettings(), keys, facings);
+      if (!legs.isOk()) return legs.status();
+      motion = std::move(*legs);
+    } else {
+      AvoidanceRequest request;
+      request.puppet = &actor.puppet;
+      request.obstacles = &obstacles;
+      request.frames = frames;
+      request.facings = facings;
+      request.keys = keys;
+      request.avoided = std::move(avoided);
+      request.settings = legsStageSettings();
+      auto result = legMotionAvoiding(request);
+      if (!result.isOk()) return result.status();
+      if (result->outcome == AvoidanceOutcome::kBlocked) return blockedError(scene, actor, *result, sourceText);
+      motion = std::move(result->motion);
+      facings = std::move(result->facings);
+      std::ostringstream note;
+      note << actor.name << " keeps clear of";
+      for (const std::string& other : actor.avoid) note << " " << other;
+      note << ": " << result->framesRetimed << " of " << frames.size() << " frames retimed (" << result->rounds
+           << " round" << (result->rounds == 1 ? "" : "s") << ")";
+      notes.push_back(note.str());
+    }
+    motion.walk = measureWalk(actor.puppet, obstacles, motion.frames, facings);
+    entries[a] = motionActorJson(scene, actor, motion.frames, legMotionStatsJson(motion.stats),
+                                 walkMetricsJson(motion.walk), facings);
+    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(unit), entries[a]));
+    SP_RETURN_IF_ERROR(cache.record(unit, key.hex(), unit));
+    notes.insert(notes.begin(), {statsNote(actor.name, motion.stats), actor.name + " " + walkMetricsLine(motion.walk)});
     return Status::ok();
   }
 };

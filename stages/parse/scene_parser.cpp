@@ -1,6 +1,9 @@
 #include "stages/parse/scene_parser.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -292,15 +295,77 @@ Status parseKeyframes(const YamlMap& am, const Scene& scene, Actor& actor) {
   return Status::ok();
 }
 
+Status parsePatternNode(const YAML::Node& node, const YamlSource& src, const std::string& path, const Puppet& puppet,
+                        MotionPattern& p);
+
+const std::vector<std::string> kActorKeys{"name",      "puppet",  "layer", "draw_order", "facing",
+                                          "stance",    "keyframes", "pattern", "avoid"};
+
+// An actor's `avoid`: names of other actors, each written once.
+Status parseAvoid(const YamlMap& m, const Scene& scene, Actor& actor) {
+  if (!m.has("avoid")) return Status::ok();
+  const YamlSource& src = m.source();
+  YAML::Node list = m.node("avoid");
+  if (!list.IsSequence()) return src.error(list, m.pathOf("avoid") + " must be a list of actor names, e.g. [lady]");
+  std::vector<std::string> names;
+  for (const Actor& other : scene.actors) names.push_back(other.name);
+  for (size_t k = 0; k < list.size(); ++k) {
+    const YAML::Node entry = list[k];
+    if (!entry.IsScalar()) return src.error(entry, m.pathOf("avoid") + "[" + std::to_string(k) + "] must be an actor's name");
+    const std::string name = entry.Scalar();
+    if (name == actor.name) return src.error(entry, "actor '" + actor.name + "' cannot avoid itself");
+    if (std::find(names.begin(), names.end(), name) == names.end())
+      return src.error(entry, "actor '" + actor.name + "' avoids '" + name + "', which is not an actor of the scene" +
+                                  didYouMean(name, names));
+    if (std::find(actor.avoid.begin(), actor.avoid.end(), name) != actor.avoid.end())
+      return src.error(entry, "actor '" + actor.name + "' names '" + name + "' twice in avoid");
+    actor.avoid.push_back(name);
+    actor.avoidWhere.push_back(src.locate(entry).str());
+  }
+  return Status::ok();
+}
+
+// Avoidance is prioritised planning: an actor is planned after those it avoids, so `avoid` may
+// not go round in a circle.
+Status checkAvoidOrder(const YAML::Node& list, const YamlSource& src, const Scene& scene) {
+  std::map<std::string, size_t> byName;
+  for (size_t i = 0; i < scene.actors.size(); ++i) byName[scene.actors[i].name] = i;
+  std::map<std::string, int> state;  // 0 unseen, 1 on the path, 2 done
+  std::vector<std::string> path;
+  std::function<Status(const Actor&)> visit = [&](const Actor& a) -> Status {
+    state[a.name] = 1;
+    path.push_back(a.name);
+    for (size_t k = 0; k < a.avoid.size(); ++k) {
+      const std::string& next = a.avoid[k];
+      if (state[next] == 1) {
+        std::string circle;
+        for (auto it = std::find(path.begin(), path.end(), next); it != path.end(); ++it) circle += *it + " -> ";
+        return src.error(list[byName[a.name]]["avoid"][k],
+                         "'avoid' goes round in a circle (" + circle + next +
+                             "): an actor is planned after the actors it avoids, so one of them must not avoid the "
+                             "other; remove one of these entries");
+      }
+      if (state[next] == 0) SP_RETURN_IF_ERROR(visit(scene.actors[byName[next]]));
+    }
+    path.pop_back();
+    state[a.name] = 2;
+    return Status::ok();
+  };
+  for (const Actor& a : scene.actors)
+    if (state[a.name] == 0) SP_RETURN_IF_ERROR(visit(a));
+  return Status::ok();
+}
+
 Status parseActors(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps& deps) {
   if (!top.has("actors")) return top.missing("actors");
   YAML::Node list = top.node("actors");
   const YamlSource& src = top.source();
   if (!list.IsSequence() || list.size() == 0) return src.error(list, "'actors' must be a non-empty list");
   for (size_t i = 0; i < list.size(); ++i) {
-    YamlMap m(list[i], src, "actors[" + std::to_string(i) + "]", {"name", "puppet", "layer", "draw_order", "facing", "stance", "keyframes"});
+    YamlMap m(list[i], src, "actors[" + std::to_string(i) + "]", kActorKeys);
     SP_RETURN_IF_ERROR(m.status());
     Actor a;
+    a.where = src.locate(list[i]).str();
     SP_RETURN_IF_ERROR(m.string("name", a.name));
     for (auto& other : scene.actors)
       if (other.name == a.name) return src.error(m.node("name"), "actor '" + a.name + "' is defined twice");
@@ -324,47 +389,49 @@ Status parseActors(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps& 
     if (!puppet.isOk()) return puppet.status();
     a.puppet = *puppet;
     SP_RETURN_IF_ERROR(parseKeyframes(m, scene, a));
+    if (m.has("pattern")) {
+      a.pattern = MotionPattern{};
+      SP_RETURN_IF_ERROR(parsePatternNode(m.node("pattern"), src, m.pathOf("pattern"), a.puppet, *a.pattern));
+    }
     scene.actors.push_back(a);
   }
-  return Status::ok();
+  for (size_t i = 0; i < list.size(); ++i)
+    SP_RETURN_IF_ERROR(parseAvoid(YamlMap(list[i], src, "actors[" + std::to_string(i) + "]", kActorKeys), scene,
+                                  scene.actors[i]));
+  return checkAvoidOrder(list, src, scene);
 }
 
-Status parsePattern(const YamlMap& top, Scene& scene) {
-  MotionPattern& p = scene.pattern;
-  if (!top.has("pattern")) {
-    p.enabled = false;
-    return Status::ok();
-  }
-  const YamlSource& src = top.source();
-  YamlMap m(top.node("pattern"), src, "pattern", {"enabled", "stride", "groups"});
+// A `pattern` mapping at `node` (named `path` in messages), its limits checked against `puppet`.
+Status parsePatternNode(const YAML::Node& node, const YamlSource& src, const std::string& path, const Puppet& puppet,
+                        MotionPattern& p) {
+  YamlMap m(node, src, path, {"enabled", "stride", "groups"});
   SP_RETURN_IF_ERROR(m.status());
   SP_RETURN_IF_ERROR(m.boolean("enabled", p.enabled, true));
   SP_RETURN_IF_ERROR(m.number("stride", p.stride, Range{0, 100, "m", true}));
   if (!m.has("groups")) return m.missing("groups");
   YAML::Node groups = m.node("groups");
-  if (!groups.IsSequence() || groups.size() == 0) return src.error(groups, "pattern.groups must be a non-empty list");
-  const Puppet& puppet = scene.actors.front().puppet;
+  if (!groups.IsSequence() || groups.size() == 0) return src.error(groups, path + ".groups must be a non-empty list");
   std::set<int> used;
   for (size_t i = 0; i < groups.size(); ++i) {
-    std::string path = "pattern.groups[" + std::to_string(i) + "]";
-    YamlMap g(groups[i], src, path, {"name", "joints", "limits", "start"});
+    std::string gpath = path + ".groups[" + std::to_string(i) + "]";
+    YamlMap g(groups[i], src, gpath, {"name", "joints", "limits", "start"});
     SP_RETURN_IF_ERROR(g.status());
     SwingGroup group;
     SP_RETURN_IF_ERROR(g.string("name", group.name));
     if (!g.has("joints")) return g.missing("joints");
     if (!g.has("limits")) return g.missing("limits");
     YAML::Node joints = g.node("joints"), limits = g.node("limits");
-    if (!joints.IsSequence() || joints.size() == 0) return src.error(joints, path + ".joints must be a list of joint ids");
+    if (!joints.IsSequence() || joints.size() == 0) return src.error(joints, gpath + ".joints must be a list of joint ids");
     if (!limits.IsSequence() || limits.size() != joints.size())
-      return src.error(limits, path + ".limits must hold one [min, max] per joint (" + std::to_string(joints.size()) + ")");
+      return src.error(limits, gpath + ".limits must hold one [min, max] per joint (" + std::to_string(joints.size()) + ")");
     for (size_t k = 0; k < joints.size(); ++k) {
       double id = 0;
-      SP_RETURN_IF_ERROR(readNumber(joints[k], src, path + ".joints[" + std::to_string(k) + "]", Range{2, 10, ""}, id));
+      SP_RETURN_IF_ERROR(readNumber(joints[k], src, gpath + ".joints[" + std::to_string(k) + "]", Range{2, 10, ""}, id));
       int jointId = static_cast<int>(id);
       if (id != jointId) return src.error(joints[k], "joint ids are whole numbers");
       if (!used.insert(jointId).second) return src.error(joints[k], "joint " + std::to_string(jointId) + " is in two swing groups");
       Eigen::Vector2d lim;
-      SP_RETURN_IF_ERROR(readVec2(limits[k], src, path + ".limits[" + std::to_string(k) + "]", Range{-180, 180, "deg"}, lim));
+      SP_RETURN_IF_ERROR(readVec2(limits[k], src, gpath + ".limits[" + std::to_string(k) + "]", Range{-180, 180, "deg"}, lim));
       const Joint& joint = puppet.joint(jointId);
       if (lim[0] >= lim[1]) return src.error(limits[k], "swing limits must be [min, max] with min < max");
       if (lim[0] * kDegToRad < joint.minAngle - 1e-9 || lim[1] * kDegToRad > joint.maxAngle + 1e-9)
@@ -378,6 +445,25 @@ Status parsePattern(const YamlMap& top, Scene& scene) {
     SP_RETURN_IF_ERROR(g.choice("start", start, {"forward", "back"}, std::string("forward")));
     group.startForward = start == "forward";
     p.groups.push_back(group);
+  }
+  return Status::ok();
+}
+
+// The scene's `pattern`: the default of every actor that names none of its own, so its limits
+// are checked against each such actor's puppet (the first actor's when every actor has its own).
+Status parsePattern(const YamlMap& top, Scene& scene) {
+  MotionPattern& p = scene.pattern;
+  if (!top.has("pattern")) {
+    p.enabled = false;
+    return Status::ok();
+  }
+  std::vector<const Puppet*> users;
+  for (const Actor& actor : scene.actors)
+    if (!actor.pattern) users.push_back(&actor.puppet);
+  if (users.empty()) users.push_back(&scene.actors.front().puppet);
+  for (const Puppet* puppet : users) {
+    p = MotionPattern{};
+    SP_RETURN_IF_ERROR(parsePatternNode(top.node("pattern"), top.source(), "pattern", *puppet, p));
   }
   return Status::ok();
 }

@@ -47,7 +47,7 @@ std::vector<Waypoint> planThrough(const Setup& setup, const std::vector<Configur
   for (size_t k = 0; k + 1 < poses.size(); ++k) {
     PhaseRequest r;
     r.validator = setup.validator.get();
-    r.pattern = SwingPattern::fromScene(setup.scene.pattern);
+    r.pattern = SwingPattern::fromScene(setup.scene.patternOf(setup.scene.actors.front()));
     r.settings = setup.scene.planner;
     r.settings.seed = seed;
     r.kind = kind;
@@ -100,7 +100,7 @@ std::vector<Configuration> sevenKeyPoses(const Setup& setup) {
   const Configuration& first = setup.poses.front();
   const Configuration& last = setup.poses.back();
   std::vector<Configuration> poses{first};
-  const auto& groups = setup.scene.pattern.groups;
+  const auto& groups = setup.scene.patternOf(setup.scene.actors.front()).groups;
   for (int i = 1; i <= 5; ++i) {
     double f = i / 6.0;
     Configuration q = first;
@@ -184,8 +184,8 @@ Status runFig8Experiment(FileSystem& fs, const Scene& scene, const Fig8Options& 
   std::vector<std::vector<std::vector<Configuration>>> runs(names.size());
   std::ostringstream out;
   out << "fig8 on " << sceneFile << ": joint 5 along the path, " << options.seeds << " seeds per experiment\n";
-  out << "pattern pace: one full swing per " << setup.scene.pattern.stride << " m = "
-      << 1.0 / setup.scene.pattern.stride << " cycles/m\n";
+  out << "pattern pace: one full swing per " << setup.scene.patternOf(setup.scene.actors.front()).stride << " m = "
+      << 1.0 / setup.scene.patternOf(setup.scene.actors.front()).stride << " cycles/m\n";
   char line[256];
   std::snprintf(line, sizeof line, "%-9s %7s %10s %13s %11s %10s %9s\n", "exp", "solved", "cycles/m", "dominant c/m",
                 "power share", "amplitude", "periodic");

@@ -63,23 +63,39 @@ std::vector<FramePoses> poseSource(const Scene& scene) {
   return frames;
 }
 
-std::vector<FramePoses> posesFromMotion(const Scene& scene, const std::string& actor,
-                                        const std::vector<TimedConfiguration>& motion,
-                                        const std::vector<int>& facings) {
+std::vector<FramePoses> posesFromMotion(const Scene& scene, const MotionFile& motion) {
   std::vector<std::vector<Configuration>> keys;
   std::vector<std::vector<int>> keyFacings;
-  for (const Actor& a : scene.actors) keys.push_back(completedKeyFrames(a)), keyFacings.push_back(keyFrameFacings(a));
+  std::vector<const MotionActor*> moved;
+  for (const Actor& a : scene.actors) {
+    keys.push_back(completedKeyFrames(a)), keyFacings.push_back(keyFrameFacings(a));
+    moved.push_back(motion.find(a.name));
+  }
+  // The time line: the frames of the motion that ends last (the first such in scene order).
+  const MotionActor* clock = nullptr;
+  for (const MotionActor& m : motion.actors)
+    if (!m.frames.empty() && (!clock || m.frames.back().t > clock->frames.back().t + 1e-9)) clock = &m;
   std::vector<FramePoses> frames;
-  frames.reserve(motion.size());
-  for (size_t i = 0; i < motion.size(); ++i) {
-    const TimedConfiguration& m = motion[i];
+  if (!clock) return frames;
+  // Frames before the clock actor's first: the film starts at t = 0 (at the fps's grid).
+  std::vector<double> times;
+  const double fps = motion.fps;
+  for (long i = 0; static_cast<double>(i) / fps < clock->frames.front().t - 1e-9; ++i)
+    times.push_back(static_cast<double>(i) / fps);
+  for (const TimedConfiguration& f : clock->frames) times.push_back(f.t);
+  frames.reserve(times.size());
+  for (double t : times) {
     FramePoses frame;
-    frame.time = m.t;
+    frame.time = t;
     for (size_t a = 0; a < scene.actors.size(); ++a) {
-      const bool moved = scene.actors[a].name == actor;
-      frame.actors.push_back(moved ? m.q : poseAt(scene.actors[a], keys[a], m.t));
-      frame.facings.push_back(moved ? (i < facings.size() && facings[i] < 0 ? -1 : 1)
-                                    : facingAtTime(scene.actors[a], keyFacings[a], m.t));
+      if (moved[a]) {
+        int facing = 1;
+        frame.actors.push_back(moved[a]->poseAt(t, &facing));
+        frame.facings.push_back(facing);
+      } else {
+        frame.actors.push_back(poseAt(scene.actors[a], keys[a], t));
+        frame.facings.push_back(facingAtTime(scene.actors[a], keyFacings[a], t));
+      }
     }
     frames.push_back(std::move(frame));
   }

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "formats/motion_file.h"
 #include "motion/timed_path.h"
 #include "pipeline/scene_model.h"
 
@@ -20,11 +21,10 @@ struct FramePoses {
 // frame leaves free take the previous key frame's value (the rest angle before the first).
 std::vector<FramePoses> poseSource(const Scene& scene);
 
-// The frames of a final motion (one per motion frame) for the actor named `actor`, facing as
-// `facings` says (per frame; empty: right); any other actor follows its key frames, facing as
-// they resolve (motion/facing.h).
-std::vector<FramePoses> posesFromMotion(const Scene& scene, const std::string& actor,
-                                        const std::vector<TimedConfiguration>& motion,
-                                        const std::vector<int>& facings = {});
+// The frames of the final motion: one per frame of the longest actor motion (the film's time
+// line, t = i / fps and the last key frame's time), each actor at its motion's pose then
+// (held at its first and last frame outside its own time span), facing as its motion says. An
+// actor missing from `motion` follows its key frames, facing as they resolve (motion/facing.h).
+std::vector<FramePoses> posesFromMotion(const Scene& scene, const MotionFile& motion);
 
 }  // namespace sp

@@ -75,7 +75,7 @@ class RenderStage : public Stage {
     if (!text.isOk()) return text.status();
     auto motion = motionFileFromJson(*text);
     if (!motion.isOk()) return motion.status();
-    return posesFromMotion(scene, motion->actor, motion->frames, motion->facings);
+    return posesFromMotion(scene, *motion);
   }
 
   // Refuses to start when the frames to write would not fit in the free space of the output

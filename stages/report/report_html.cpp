@@ -119,15 +119,20 @@ std::string reportHtml(const ReportInputs& in, const std::string& contactSheet) 
   h << "</section>\n";
 
   h << "<section><h2>Arm joints over time (cf. the paper's Figure 8)</h2>\n";
-  if (in.motion && !in.motion->frames.empty())
-    h << "<p>From <code>" << escapeXml(in.motion->source) << "</code> (" << escapeXml(in.motion->actor)
+  bool anyMotion = false;
+  for (const ActorMotion& motion : in.motions) {
+    if (motion.frames.empty()) continue;
+    anyMotion = true;
+    if (in.motions.size() > 1) h << "<h3>" << escapeXml(motion.actor) << "</h3>\n";
+    h << "<p>From <code>" << escapeXml(motion.source) << "</code> (" << escapeXml(motion.actor)
       << "); joint 5 bold, its swing limits dashed red; dotted lines: key frames.</p>\n"
-      << jointPlotSvg(scene, *in.motion, 5);
-  else
-    h << "<p class=\"note\">No per-frame motion yet (secondary and legs stages have not run).</p>\n";
+      << jointPlotSvg(scene, motion, 5);
+  }
+  if (!anyMotion) h << "<p class=\"note\">No per-frame motion yet (secondary and legs stages have not run).</p>\n";
   if (in.sound && !in.sound->peaks.empty()) {
     double t0 = 0, t1 = in.sound->seconds;
-    if (in.motion && !in.motion->frames.empty()) t0 = in.motion->frames.front().t, t1 = in.motion->frames.back().t;
+    if (!in.motions.empty() && !in.motions.front().frames.empty())
+      t0 = in.motions.front().frames.front().t, t1 = in.motions.front().frames.back().t;
     h << "<p>Soundtrack (<code>mix.wav</code>, " << in.sound->clips << " clip(s)), on the same time axis: peak "
       << fixed(in.sound->peakDbfs, 1) << " dBFS after the limiter (" << fixed(in.sound->peakBeforeLimiterDbfs, 1)
       << " dBFS before); shaded: captions.</p>\n"
@@ -135,8 +140,10 @@ std::string reportHtml(const ReportInputs& in, const std::string& contactSheet) 
   }
   h << "</section>\n";
   captionsSection(h, in);
-  if (in.motion && !in.motion->walk.empty()) {
-    // The walking figures of issue 13 against their targets.
+  bool anyWalk = false;
+  for (const ActorMotion& motion : in.motions) anyWalk = anyWalk || !motion.walk.empty();
+  if (anyWalk) {
+    // The walking figures of issue 13 against their targets, per actor.
     struct Row {
       const char* key;
       const char* what;
@@ -154,22 +161,27 @@ std::string reportHtml(const ReportInputs& in, const std::string& contactSheet) 
         {"near_thigh_range", "near thigh's range while moving", 180 / M_PI, "deg", "&ge; 15", false, 15},
         {"leg_second_difference_p99", "leg joints' second difference, 99th percentile", 1, "rad/frame&sup2;", "&le; 0.08", true, 0.08},
         {"pelvis_step_ratio_p99", "pelvis |step &minus; previous| / median step, 99th percentile", 1, "", "&le; 0.5", true, 0.5}};
-    h << "<section><h2>Walking</h2>\n<p>Measured on <code>motion.json</code> (issue 13's targets).</p>\n<table>"
-      << "<tr><th>figure</th><th>value</th><th>target</th><th>met</th></tr>\n";
-    for (const Row& row : rows) {
-      auto it = in.motion->walk.find(row.key);
-      if (it == in.motion->walk.end()) continue;
-      const double v = it->second * row.scale;
-      const bool met = row.atMost ? v <= row.limit : v >= row.limit;
-      char value[64];
-      std::snprintf(value, sizeof value, "%.3g", v);
-      h << "<tr><td>" << row.what << "</td><td>" << value << " " << row.unit << "</td><td>" << row.target
-        << "</td><td>" << (met ? "yes" : "no") << "</td></tr>\n";
+    h << "<section><h2>Walking</h2>\n<p>Measured on <code>motion.json</code> (issue 13's targets).</p>\n";
+    for (const ActorMotion& motion : in.motions) {
+      if (motion.walk.empty()) continue;
+      if (in.motions.size() > 1) h << "<h3>" << escapeXml(motion.actor) << "</h3>\n";
+      h << "<table><tr><th>figure</th><th>value</th><th>target</th><th>met</th></tr>\n";
+      for (const Row& row : rows) {
+        auto it = motion.walk.find(row.key);
+        if (it == motion.walk.end()) continue;
+        const double v = it->second * row.scale;
+        const bool met = row.atMost ? v <= row.limit : v >= row.limit;
+        char value[64];
+        std::snprintf(value, sizeof value, "%.3g", v);
+        h << "<tr><td>" << row.what << "</td><td>" << value << " " << row.unit << "</td><td>" << row.target
+          << "</td><td>" << (met ? "yes" : "no") << "</td></tr>\n";
+      }
+      h << "</table>\n";
     }
-    h << "</table></section>\n";
+    h << "</section>\n";
   }
-  h << "<section><h2>Pelvis path</h2>\n<p>The actor's pelvis track over the scene; circles: key frames.</p>\n"
-    << pelvisPathSvg(scene, in.motion ? &*in.motion : nullptr) << "</section>\n";
+  h << "<section><h2>Pelvis path</h2>\n<p>Each actor's pelvis track over the scene; circles: key frames.</p>\n"
+    << pelvisPathSvg(scene, in.motions) << "</section>\n";
 
   plannerSection(h, in);
   stagesSection(h, in);

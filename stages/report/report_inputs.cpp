@@ -67,24 +67,30 @@ std::vector<TimedPose> timedPoses(const std::vector<Frame>& frames) {
 
 }  // namespace
 
-StatusOr<std::optional<ActorMotion>> readActorMotion(FileSystem& fs, const std::string& outDir) {
+StatusOr<std::vector<ActorMotion>> readActorMotions(FileSystem& fs, const std::string& outDir, const Scene& scene) {
+  std::vector<ActorMotion> motions;
   if (fs.exists(joinPath(outDir, kMotionJson))) {
     auto text = fs.readFile(joinPath(outDir, kMotionJson));
     if (!text.isOk()) return text.status();
     auto motion = motionFileFromJson(*text);
     if (!motion.isOk()) return Status::failed("report: " + motion.status().message());
-    ActorMotion actor{motion->actor, kMotionJson, timedPoses(motion->frames), {}};
-    actor.walk = motion->walk;
-    return std::optional<ActorMotion>(std::move(actor));
+    for (const MotionActor& a : motion->actors) {
+      ActorMotion actor{a.actor, kMotionJson, timedPoses(a.frames), {}};
+      actor.walk = a.walk;
+      motions.push_back(std::move(actor));
+    }
+    return motions;
   }
-  if (fs.exists(joinPath(outDir, kTrajectoryFile))) {
-    auto text = fs.readFile(joinPath(outDir, kTrajectoryFile));
+  for (size_t a = 0; a < scene.actors.size(); ++a) {
+    const std::string file = trajectoryFilePath(static_cast<int>(a), scene.actors[a].name);
+    if (!fs.exists(joinPath(outDir, file))) continue;
+    auto text = fs.readFile(joinPath(outDir, file));
     if (!text.isOk()) return text.status();
     auto trajectory = trajectoryFromJson(*text);
-    if (!trajectory.isOk()) return Status::failed("report: trajectory.json: " + trajectory.status().message());
-    return std::optional<ActorMotion>(ActorMotion{trajectory->actor, kTrajectoryFile, timedPoses(trajectory->frames), {}});
+    if (!trajectory.isOk()) return Status::failed("report: " + file + ": " + trajectory.status().message());
+    motions.push_back(ActorMotion{trajectory->actor, file, timedPoses(trajectory->frames), {}});
   }
-  return std::optional<ActorMotion>();
+  return motions;
 }
 
 std::vector<StageRecord> readStageRecords(FileSystem& fs, const std::string& outDir,

@@ -42,7 +42,7 @@ struct TimedPose {
 // The per-frame motion of one actor and which file it came from.
 struct ActorMotion {
   std::string actor;
-  std::string source;  // motion.json or trajectory.json
+  std::string source;  // motion.json or the actor's trajectory file
   std::vector<TimedPose> frames;
   std::map<std::string, double> walk;  // motion.json's walking figures (issue 13), by name
 };
@@ -54,7 +54,7 @@ struct ReportInputs {
   Scene scene;
   std::vector<StageRecord> stages;     // in pipeline order, the report itself left out
   std::vector<PhaseStats> phases;
-  std::optional<ActorMotion> motion;
+  std::vector<ActorMotion> motions;    // per actor, in scene order (empty before secondary)
   std::vector<std::string> frames;     // frame files, relative to the out folder, in order
   std::optional<std::string> video;    // <scene>.mp4 when encode wrote it
   std::optional<SoundSummary> sound;   // when the mix stage mixed clips
@@ -63,8 +63,9 @@ struct ReportInputs {
 
 // Reads the phase files that primary/plan.json lists.
 StatusOr<std::vector<PhaseStats>> readPhaseStats(FileSystem& fs, const std::string& outDir);
-// Reads motion.json, else trajectory.json; nullopt when neither exists.
-StatusOr<std::optional<ActorMotion>> readActorMotion(FileSystem& fs, const std::string& outDir);
+// Every actor's motion from motion.json, else from the trajectory files of `scene`'s actors;
+// empty when neither exists.
+StatusOr<std::vector<ActorMotion>> readActorMotions(FileSystem& fs, const std::string& outDir, const Scene& scene);
 // Reads mix.json; nullopt when it does not exist or the film is silent.
 StatusOr<std::optional<SoundSummary>> readSoundSummary(FileSystem& fs, const std::string& outDir);
 // The stamps of the given stages; `previous` maps stage -> stamp hash as the last report saw it.

@@ -79,9 +79,9 @@ class ReportStage : public Stage {
     auto phases = readPhaseStats(ctx.fs, ctx.outDir);
     if (!phases.isOk()) return phases.status();
     in.phases = *phases;
-    auto motion = readActorMotion(ctx.fs, ctx.outDir);
-    if (!motion.isOk()) return motion.status();
-    in.motion = *motion;
+    auto motions = readActorMotions(ctx.fs, ctx.outDir, in.scene);
+    if (!motions.isOk()) return motions.status();
+    in.motions = std::move(*motions);
     in.frames = renderedFrames(ctx.fs, ctx.outDir);
     in.video = encodedVideo(ctx.fs, ctx.outDir, scene->name);
     auto sound = readSoundSummary(ctx.fs, ctx.outDir);

@@ -26,9 +26,22 @@ std::string rgb(const Eigen::Vector3d& c) {
 
 double degrees(double rad) { return rad * 180.0 / kPi; }
 
+// The actor a motion is of (the first actor when none has its name).
+const Actor* actorOf(const Scene& scene, const std::string& name) {
+  for (const Actor& a : scene.actors)
+    if (a.name == name) return &a;
+  return scene.actors.empty() ? nullptr : &scene.actors.front();
+}
+
+// The swing pattern of the actor named `name`.
+const MotionPattern& patternOfActor(const Scene& scene, const std::string& name) {
+  const Actor* actor = actorOf(scene, name);
+  return actor ? scene.patternOf(*actor) : scene.pattern;
+}
+
 // The arm limits of a joint from the swing groups, if any.
-bool jointLimits(const Scene& scene, int joint, std::pair<double, double>& limits) {
-  for (auto& g : scene.pattern.groups)
+bool jointLimits(const MotionPattern& pattern, int joint, std::pair<double, double>& limits) {
+  for (auto& g : pattern.groups)
     for (size_t i = 0; i < g.joints.size() && i < g.limits.size(); ++i)
       if (g.joints[i] == joint) {
         limits = g.limits[i];
@@ -54,9 +67,11 @@ std::string escapeXml(const std::string& text) {
   return out;
 }
 
-std::vector<int> armJoints(const Scene& scene) {
+std::vector<int> armJoints(const Scene& scene) { return armJoints(scene.pattern); }
+
+std::vector<int> armJoints(const MotionPattern& pattern) {
   std::vector<int> joints;
-  for (auto& g : scene.pattern.groups)
+  for (auto& g : pattern.groups)
     for (int j : g.joints)
       if (std::find(joints.begin(), joints.end(), j) == joints.end()) joints.push_back(j);
   if (joints.empty()) joints = {3, 4, 5, 6};
@@ -104,7 +119,9 @@ std::string waveformSvg(const std::vector<double>& peaks, double seconds, double
 std::string jointPlotSvg(const Scene& scene, const ActorMotion& motion, int highlight) {
   const double width = 760, height = 300, left = 56, right = 110, top = 16, bottom = 40;
   const double plotW = width - left - right, plotH = height - top - bottom;
-  std::vector<int> joints = armJoints(scene);
+  const MotionPattern& pattern = patternOfActor(scene, motion.actor);
+  const Actor* actor = actorOf(scene, motion.actor);
+  std::vector<int> joints = armJoints(pattern);
   double t0 = motion.frames.empty() ? 0 : motion.frames.front().t;
   double t1 = motion.frames.empty() ? 1 : motion.frames.back().t;
   if (t1 <= t0) t1 = t0 + 1;
@@ -116,7 +133,7 @@ std::string jointPlotSvg(const Scene& scene, const ActorMotion& motion, int high
       hi = std::max(hi, a);
     }
   std::pair<double, double> limits;
-  bool hasLimits = jointLimits(scene, highlight, limits);
+  bool hasLimits = jointLimits(pattern, highlight, limits);
   if (hasLimits) {
     lo = std::min(lo, degrees(limits.first));
     hi = std::max(hi, degrees(limits.second));
@@ -143,8 +160,8 @@ std::string jointPlotSvg(const Scene& scene, const ActorMotion& motion, int high
   s << "<text x=\"" << num(left + plotW / 2) << "\" y=\"" << height - 4 << "\" text-anchor=\"middle\" font-size=\"12\">time (s)</text>\n";
   s << "<text x=\"14\" y=\"" << num(top + plotH / 2) << "\" font-size=\"12\" transform=\"rotate(-90 14 "
     << num(top + plotH / 2) << ")\" text-anchor=\"middle\">angle (deg)</text>\n";
-  if (!scene.actors.empty())
-    for (auto& k : scene.actors.front().keyframes)
+  if (actor)
+    for (auto& k : actor->keyframes)
       s << "<line class=\"keyframe\" x1=\"" << num(x(k.time)) << "\" x2=\"" << num(x(k.time)) << "\" y1=\"" << top
         << "\" y2=\"" << num(top + plotH) << "\" stroke=\"#555\" stroke-dasharray=\"2 3\"/>\n";
   if (hasLimits)
@@ -170,7 +187,7 @@ std::string jointPlotSvg(const Scene& scene, const ActorMotion& motion, int high
   return s.str();
 }
 
-std::string pelvisPathSvg(const Scene& scene, const ActorMotion* motion) {
+std::string pelvisPathSvg(const Scene& scene, const std::vector<ActorMotion>& motions) {
   const double width = 760;
   double worldW = std::max(scene.screen.size.x(), 1e-6), worldH = std::max(scene.screen.size.y(), 1e-6);
   const double scale = width / worldW, height = worldH * scale;
@@ -197,19 +214,24 @@ std::string pelvisPathSvg(const Scene& scene, const ActorMotion* motion) {
       for (auto& p : outline) s << px(p.x()) << "," << py(p.y()) << " ";
       s << "\"><title>" << escapeXml(o->name + " (" + o->layer + ")") << "</title></polygon>\n";
     }
-  if (motion && !motion->frames.empty()) {
-    s << "<polyline class=\"pelvis-path\" fill=\"none\" stroke=\"#c00000\" stroke-width=\"2\" points=\"";
-    for (auto& f : motion->frames) s << px(f.q[0]) << "," << py(f.q[1]) << " ";
-    s << "\"/>\n";
+  const char* const pathColours[] = {"#c00000", "#1f4fb4", "#2c7a2c", "#8a4fa8"};
+  for (size_t m = 0; m < motions.size(); ++m) {
+    if (motions[m].frames.empty()) continue;
+    s << "<polyline class=\"pelvis-path\" data-actor=\"" << escapeXml(motions[m].actor) << "\" fill=\"none\" stroke=\""
+      << pathColours[m % 4] << "\" stroke-width=\"2\" points=\"";
+    for (auto& f : motions[m].frames) s << px(f.q[0]) << "," << py(f.q[1]) << " ";
+    s << "\"><title>" << escapeXml(motions[m].actor) << "</title></polyline>\n";
   }
-  if (!scene.actors.empty()) {
+  for (size_t a = 0; a < scene.actors.size(); ++a) {
     int n = 0;
-    for (auto& k : scene.actors.front().keyframes) {
+    const std::string label = scene.actors.size() > 1 ? scene.actors[a].name + ", " : "";
+    for (auto& k : scene.actors[a].keyframes) {
       ++n;
       if (!k.q[0] || !k.q[1]) continue;
       s << "<circle class=\"keyframe\" cx=\"" << px(*k.q[0]) << "\" cy=\"" << py(*k.q[1])
-        << "\" r=\"7\" fill=\"#fff\" stroke=\"#000\" stroke-width=\"2\"><title>key frame " << n << ", t = "
-        << num(k.time) << " s</title></circle><text x=\"" << px(*k.q[0]) << "\" y=\"" << num(height - *k.q[1] * scale + 4)
+        << "\" r=\"7\" fill=\"#fff\" stroke=\"" << (scene.actors.size() > 1 ? pathColours[a % 4] : "#000")
+        << "\" stroke-width=\"2\"><title>" << escapeXml(label) << "key frame " << n << ", t = " << num(k.time)
+        << " s</title></circle><text x=\"" << px(*k.q[0]) << "\" y=\"" << num(height - *k.q[1] * scale + 4)
         << "\" text-anchor=\"middle\" font-size=\"10\" font-weight=\"bold\">" << n << "</text>\n";
     }
   }

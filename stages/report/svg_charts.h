@@ -11,14 +11,17 @@ namespace sp {
 
 // The joints the report plots: every joint of the scene's swing groups, in group order.
 std::vector<int> armJoints(const Scene& scene);
+// The same for one swing pattern (an actor's own).
+std::vector<int> armJoints(const MotionPattern& pattern);
 
-// A line chart of the arm joints' angles (degrees) over time; `highlight` is drawn thick, with
-// its swing limits dashed, and the first actor's key frame times as vertical lines.
+// A line chart of the arm joints' angles (degrees) over time of the actor `motion` is of (its
+// swing pattern's joints); `highlight` is drawn thick, with its swing limits dashed, and the
+// actor's key frame times as vertical lines.
 std::string jointPlotSvg(const Scene& scene, const ActorMotion& motion, int highlight = 5);
 
-// The screen with its objects (world space, y up), the pelvis track of `motion` when given and
-// the first actor's key frames as numbered circles.
-std::string pelvisPathSvg(const Scene& scene, const ActorMotion* motion);
+// The screen with its objects (world space, y up), the pelvis track of each of `motions` (a
+// colour per actor) and every actor's key frames as numbered circles.
+std::string pelvisPathSvg(const Scene& scene, const std::vector<ActorMotion>& motions);
 
 // The soundtrack's waveform (`peaks` over `seconds`) on the same time axis as jointPlotSvg for a
 // motion from t0 to t1 (same width and margins, so it lines up under the arm plot), with the

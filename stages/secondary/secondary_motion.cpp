@@ -107,8 +107,9 @@ StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
   Trajectory out;
   out.actor = actor.name;
   out.fps = fps;
-  if (scene.pattern.enabled)
-    for (auto& g : scene.pattern.groups) out.groups.push_back(g.name);
+  const MotionPattern& pattern = scene.patternOf(actor);
+  if (pattern.enabled)
+    for (auto& g : pattern.groups) out.groups.push_back(g.name);
 
   std::vector<Configuration> before, base;
   for (size_t k = 0; k < request.phases.size(); ++k) {
@@ -165,7 +166,7 @@ StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
   swing.validator = &validator;
   swing.frameValidators = frameValidators;
   swing.interpolator = &interpolator;
-  swing.pattern = SwingPattern::fromScene(scene.pattern);
+  swing.pattern = SwingPattern::fromScene(pattern);
   swing.initial = swing.pattern.initialState();
   const std::vector<bool>& first = request.phases.front().waypoints.front().swingForward;
   if (first.size() == swing.pattern.groups().size()) {

@@ -8,7 +8,7 @@
 
 namespace sp {
 
-inline constexpr const char* kSecondaryCodeVersion = "secondary-2";
+inline constexpr const char* kSecondaryCodeVersion = "secondary-3";
 
 std::unique_ptr<Stage> makeSecondaryStage();
 

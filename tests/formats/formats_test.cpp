@@ -183,23 +183,68 @@ TEST(MotionFile, FacingIsWrittenPerFrameWithTheMirroredOutlines) {
   Configuration q{};
   q[0] = 1.0, q[1] = 0.5;
   const std::vector<TimedConfiguration> frames{{0.0, q}, {0.04, q}};
-  const std::string text = motionFileJson(scene, actor, 25, frames, nlohmann::json::object(),
-                                          nlohmann::json::object(), {1, -1});
+  const std::string text = motionFileJson(
+      25, {motionActorJson(scene, actor, frames, nlohmann::json::object(), nlohmann::json::object(), {1, -1})});
   const nlohmann::json file = nlohmann::json::parse(text);
-  EXPECT_EQ(file["frames"][0]["facing"], 1);
-  EXPECT_EQ(file["frames"][1]["facing"], -1);
+  const nlohmann::json& entry = file["actors"][0];
+  EXPECT_EQ(entry["frames"][0]["facing"], 1);
+  EXPECT_EQ(entry["frames"][1]["facing"], -1);
   // Facing right the triangle lies right of the pelvis (x 1.1 .. 1.3); facing left, mirrored
   // about x = 1 and in reverse order: (0.7, 0.7), (0.7, 0.5), (0.9, 0.5).
-  EXPECT_NEAR(file["frames"][0]["parts"]["j1"][1][0].get<double>(), 1.3, 1e-12);
-  const nlohmann::json mirrored = file["frames"][1]["parts"]["j1"];
+  EXPECT_NEAR(entry["frames"][0]["parts"]["j1"][1][0].get<double>(), 1.3, 1e-12);
+  const nlohmann::json mirrored = entry["frames"][1]["parts"]["j1"];
   ASSERT_EQ(mirrored.size(), 3u);
   EXPECT_NEAR(mirrored[0][0].get<double>(), 0.7, 1e-12);
   EXPECT_NEAR(mirrored[0][1].get<double>(), 0.7, 1e-12);
   EXPECT_NEAR(mirrored[2][0].get<double>(), 0.9, 1e-12);
   auto back = motionFileFromJson(text);
   ASSERT_TRUE(back.isOk()) << back.status().message();
-  EXPECT_EQ(back->facings, (std::vector<int>{1, -1}));
-  EXPECT_EQ(back->frames[1].q, q);  // the puppet's own angles, whatever the facing
+  EXPECT_EQ(back->actors[0].facings, (std::vector<int>{1, -1}));
+  EXPECT_EQ(back->actors[0].frames[1].q, q);  // the puppet's own angles, whatever the facing
+}
+
+TEST(MotionFile, Version2HoldsEveryActorAndIsWhatDumpingTheWholeObjectGives) {
+  Scene scene;
+  Actor first = oneTriangleActor(), second = oneTriangleActor();
+  second.name = "other";
+  Configuration q{};
+  q[0] = 1.0, q[1] = 0.5;
+  const std::vector<TimedConfiguration> frames{{0.0, q}, {0.1, q}};
+  const std::string a = motionActorJson(scene, first, frames, nlohmann::json::object(), nlohmann::json::object());
+  const std::string b = motionActorJson(scene, second, frames, nlohmann::json::object(), {{"x", 1.5}});
+  const std::string text = motionFileJson(10, {a, b});
+  const nlohmann::json file = nlohmann::json::parse(text);
+  EXPECT_EQ(file["format"], "shadowplay-motion/2");
+  EXPECT_EQ(file["fps"], 10);
+  ASSERT_EQ(file["actors"].size(), 2u);
+  EXPECT_EQ(file.dump() + "\n", text);  // canonical: the same bytes as dumping the parsed object
+  auto back = motionFileFromJson(text);
+  ASSERT_TRUE(back.isOk()) << back.status().message();
+  ASSERT_EQ(back->actors.size(), 2u);
+  EXPECT_EQ(back->find("other")->walk.at("x"), 1.5);
+  EXPECT_EQ(back->find("nobody"), nullptr);
+  // Version 1 (one actor at the top level) is refused with the format named.
+  auto old = motionFileFromJson(R"({"format":"shadowplay-motion/1","actor":"tri","fps":10,"frames":[]})");
+  ASSERT_FALSE(old.isOk());
+  EXPECT_NE(old.status().message().find("shadowplay-motion/2"), std::string::npos);
+}
+
+TEST(MotionFile, PoseAtInterpolatesBetweenFramesAndHoldsTheEnds) {
+  MotionActor m;
+  Configuration q0{}, q1{};
+  q1[0] = 1.0;
+  m.frames = {{1.0, q0}, {2.0, q1}};
+  m.facings = {1, -1};
+  int facing = 0;
+  EXPECT_EQ(m.poseAt(0.0, &facing)[0], 0.0);
+  EXPECT_EQ(facing, 1);
+  EXPECT_DOUBLE_EQ(m.poseAt(1.25, &facing)[0], 0.25);
+  EXPECT_EQ(facing, 1);
+  EXPECT_DOUBLE_EQ(m.poseAt(1.75, &facing)[0], 0.75);
+  EXPECT_EQ(facing, -1);
+  EXPECT_EQ(m.poseAt(2.0)[0], 1.0);
+  EXPECT_EQ(m.poseAt(9.0, &facing)[0], 1.0);
+  EXPECT_EQ(facing, -1);
 }
 
 }  // namespace

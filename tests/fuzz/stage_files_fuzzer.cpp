@@ -20,7 +20,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!again.isOk() || again->frames.size() != trajectory->frames.size()) __builtin_trap();
   } else {
     auto motion = sp::motionFileFromJson(text);
-    if (motion.isOk() && (motion->fps <= 0 || motion->frames.size() > sp::kMaxFilmFrames)) __builtin_trap();
+    if (!motion.isOk()) return 0;
+    if (motion->fps <= 0 || motion->actors.empty()) __builtin_trap();
+    for (const sp::MotionActor& actor : motion->actors) {
+      if (actor.frames.size() > sp::kMaxFilmFrames || actor.facings.size() != actor.frames.size()) __builtin_trap();
+      if (!actor.frames.empty()) (void)actor.poseAt(actor.frames.front().t + 0.5);  // interpolation must not crash
+    }
   }
   return 0;
 }

@@ -1,4 +1,4 @@
-foreach(scene bridge boiler terrain stairs there-and-back)
+foreach(scene bridge boiler terrain stairs there-and-back meeting)
   add_test(NAME build_scene_${scene}
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/golden/build_scenes.sh $<TARGET_FILE:shadowplay> scenes/${scene}.yaml
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -12,7 +12,7 @@ add_executable(golden_check golden_check.cpp golden_data.cpp golden_frames.cpp)
 target_link_libraries(golden_check PRIVATE sp_stages sp_cli)
 set(golden_work ${CMAKE_BINARY_DIR}/golden)
 set(golden_expected ${CMAKE_SOURCE_DIR}/tests/golden/expected)
-foreach(scene bridge boiler terrain stairs there-and-back)
+foreach(scene bridge boiler terrain stairs there-and-back meeting)
   set(args tests/golden/scenes/${scene}.yaml ${golden_work} ${golden_expected})
   add_test(NAME golden_build_${scene} COMMAND golden_check build ${args} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(golden_build_${scene} PROPERTIES FIXTURES_SETUP golden_${scene} TIMEOUT 300)

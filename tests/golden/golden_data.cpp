@@ -64,21 +64,20 @@ std::vector<std::string> comparePlans(const nlohmann::json& expected, const nloh
   return diffs;
 }
 
-StatusOr<nlohmann::json> motionDigest(FileSystem& fs, const std::string& outDir) {
-  auto text = readText(fs, joinPath(outDir, "motion.json"));
-  if (!text.isOk()) return text.status();
-  auto j = nlohmann::json::parse(*text, nullptr, false);
-  if (j.is_discarded()) return Status::failed("golden: motion.json is not JSON");
-  nlohmann::json digest = {{"actor", j.value("actor", "")}, {"fps", j.value("fps", 0.0)}, {"frames", nlohmann::json::array()}};
-  // The facing per frame, recorded only for a film where the puppet turns left at some point.
+namespace {
+
+// One actor's entry: its name, its frames as [t, q...] rows, and its facing per frame when it
+// turns left at some point.
+StatusOr<nlohmann::json> actorDigest(const nlohmann::json& entry) {
+  nlohmann::json digest = {{"actor", entry.value("actor", "")}, {"frames", nlohmann::json::array()}};
   std::vector<int> facings;
   bool turns = false;
-  for (auto& frame : j.value("frames", nlohmann::json::array())) {
+  for (auto& frame : entry.value("frames", nlohmann::json::array())) {
     facings.push_back(frame.value("facing", 1));
     turns = turns || facings.back() != 1;
   }
   if (turns) digest["facing"] = facings;
-  for (auto& frame : j.value("frames", nlohmann::json::array())) {
+  for (auto& frame : entry.value("frames", nlohmann::json::array())) {
     auto q = frame.value("q", std::vector<double>{});
     if (q.size() != static_cast<size_t>(kDof)) return Status::failed("golden: a motion.json frame lacks 12 values");
     std::vector<double> row{frame.value("t", 0.0)};
@@ -88,8 +87,8 @@ StatusOr<nlohmann::json> motionDigest(FileSystem& fs, const std::string& outDir)
   return digest;
 }
 
-std::vector<std::string> compareMotions(const nlohmann::json& expected, const nlohmann::json& actual,
-                                        const MotionTolerance& tolerance) {
+std::vector<std::string> compareActor(const nlohmann::json& expected, const nlohmann::json& actual,
+                                      const MotionTolerance& tolerance) {
   std::vector<std::string> diffs;
   const auto& want = expected.at("frames");
   const auto& got = actual.at("frames");
@@ -117,6 +116,38 @@ std::vector<std::string> compareMotions(const nlohmann::json& expected, const nl
       diffs.push_back(name + ": off by up to " + format("%.6g (frame %.0f; tolerance %.1g)", worst,
                                                          static_cast<double>(worstFrame + 1), limit));
     }
+  }
+  return diffs;
+}
+
+}  // namespace
+
+StatusOr<nlohmann::json> motionDigest(FileSystem& fs, const std::string& outDir) {
+  auto text = readText(fs, joinPath(outDir, "motion.json"));
+  if (!text.isOk()) return text.status();
+  auto j = nlohmann::json::parse(*text, nullptr, false);
+  if (j.is_discarded()) return Status::failed("golden: motion.json is not JSON");
+  nlohmann::json digest = {{"fps", j.value("fps", 0.0)}, {"actors", nlohmann::json::array()}};
+  for (auto& entry : j.value("actors", nlohmann::json::array())) {
+    auto actor = actorDigest(entry);
+    if (!actor.isOk()) return actor.status();
+    digest["actors"].push_back(*actor);
+  }
+  return digest;
+}
+
+std::vector<std::string> compareMotions(const nlohmann::json& expected, const nlohmann::json& actual,
+                                        const MotionTolerance& tolerance) {
+  std::vector<std::string> diffs;
+  const auto none = nlohmann::json::array();
+  const auto& want = expected.contains("actors") ? expected.at("actors") : none;
+  const auto& got = actual.contains("actors") ? actual.at("actors") : none;
+  if (want.size() != got.size())
+    diffs.push_back("actor count " + std::to_string(want.size()) + " -> " + std::to_string(got.size()));
+  for (size_t a = 0; a < std::min(want.size(), got.size()); ++a) {
+    const std::string name = want[a].value("actor", "");
+    if (name != got[a].value("actor", "")) diffs.push_back("actor " + std::to_string(a + 1) + " is now '" + got[a].value("actor", "") + "', was '" + name + "'");
+    for (const std::string& d : compareActor(want[a], got[a], tolerance)) diffs.push_back(name + ": " + d);
   }
   return diffs;
 }

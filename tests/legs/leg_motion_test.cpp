@@ -121,13 +121,16 @@ TEST(LegMotion, SameInputGivesTheSameBytes) {
   auto a = computeLegMotion(actor.puppet, sameLayerObstacles(scene, actor.layer), frames);
   auto b = computeLegMotion(actor.puppet, sameLayerObstacles(scene, actor.layer), frames);
   ASSERT_TRUE(a.isOk() && b.isOk());
-  const std::string bytes = motionFileJson(scene, actor, 25, a->frames, legMotionStatsJson(a->stats), walkMetricsJson(a->walk));
-  EXPECT_EQ(bytes, motionFileJson(scene, actor, 25, b->frames, legMotionStatsJson(b->stats), walkMetricsJson(b->walk)));
+  const std::string bytes = motionFileJson(
+      25, {motionActorJson(scene, actor, a->frames, legMotionStatsJson(a->stats), walkMetricsJson(a->walk))});
+  EXPECT_EQ(bytes, motionFileJson(25, {motionActorJson(scene, actor, b->frames, legMotionStatsJson(b->stats),
+                                                       walkMetricsJson(b->walk))}));
   auto back = motionFileFromJson(bytes);
   ASSERT_TRUE(back.isOk()) << back.status().message();
-  ASSERT_EQ(back->frames.size(), frames.size());
-  EXPECT_EQ(back->frames[40].q, a->frames[40].q);
-  EXPECT_EQ(back->actor, "scholar");
+  ASSERT_EQ(back->actors.size(), 1u);
+  ASSERT_EQ(back->actors[0].frames.size(), frames.size());
+  EXPECT_EQ(back->actors[0].frames[40].q, a->frames[40].q);
+  EXPECT_EQ(back->actors[0].actor, "scholar");
 }
 
 TEST(LegMotion, RejectsFramesOutOfOrder) {

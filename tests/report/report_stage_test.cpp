@@ -133,7 +133,7 @@ TEST_F(ReportStageTest, KeyFollowsTheUpstreamRecords) {
 }
 
 TEST_F(ReportStageTest, RefusesAMotionFileWithShortFrames) {
-  ASSERT_TRUE(fs.writeFileAtomic("out/tiny/motion.json", R"({"format":"shadowplay-motion/1","actor":"scholar","fps":10,"frames":[{"t":0,"q":[1,2]}]})").isOk());
+  ASSERT_TRUE(fs.writeFileAtomic("out/tiny/motion.json", R"({"format":"shadowplay-motion/2","fps":10,"actors":[{"actor":"scholar","frames":[{"t":0,"q":[1,2]}]}]})").isOk());
   StageContext ctx{fs, "tiny.yaml", "out/tiny", options, *progress, {}, {}};
   Status s = stage->run(ctx);
   EXPECT_FALSE(s.isOk());

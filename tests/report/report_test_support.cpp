@@ -48,15 +48,16 @@ std::string stampJson(const std::string& stage, const std::vector<std::string>& 
 }
 
 std::string motionJson(int frames) {
-  nlohmann::json j = {{"format", "shadowplay-motion/1"}, {"actor", "scholar"}, {"fps", 10}};
-  j["frames"] = nlohmann::json::array();
+  nlohmann::json j = {{"format", "shadowplay-motion/2"}, {"fps", 10}};
+  nlohmann::json actor = {{"actor", "scholar"}, {"frames", nlohmann::json::array()}};
   for (int i = 0; i < frames; ++i) {
     std::vector<double> q(kDof, 0.0);
     q[0] = 0.4 + 0.1 * i;
     q[1] = 0.6;
     q[configIndexOfJoint(5)] = 0.1 * i;
-    j["frames"].push_back({{"t", i / 10.0}, {"q", q}});
+    actor["frames"].push_back({{"t", i / 10.0}, {"q", q}});
   }
+  j["actors"] = nlohmann::json::array({actor});
   return j.dump();
 }
 

@@ -62,13 +62,13 @@ TEST(JointPlot, DrawsEveryArmJointOneVertexPerFrameJointFiveBold) {
 
 TEST(PelvisPath, MapsWorldToPixelsWithYUp) {
   ActorMotion m = rampMotion(3);
-  std::string svg = pelvisPathSvg(testing::smallScene(), &m);
+  std::string svg = pelvisPathSvg(testing::smallScene(), {m});
   // 760 px for 3.2 m: x 0.4 -> 95, y 0.6 -> 427.5 - 142.5 = 285.
   EXPECT_EQ(pointsOf(svg, "pelvis-path").substr(0, 12), "95.00,285.00");
   EXPECT_NE(svg.find("<circle class=\"keyframe\" cx=\"95.00\" cy=\"285.00\""), std::string::npos);
   EXPECT_NE(svg.find("<circle class=\"keyframe\" cx=\"570.00\" cy=\"285.00\""), std::string::npos);
   EXPECT_NE(svg.find("<title>ground (stage)</title>"), std::string::npos);
-  EXPECT_EQ(pelvisPathSvg(testing::smallScene(), nullptr).find("pelvis-path"), std::string::npos);
+  EXPECT_EQ(pelvisPathSvg(testing::smallScene(), {}).find("pelvis-path"), std::string::npos);
 }
 
 }  // namespace

@@ -62,6 +62,12 @@ StatusOr<AvoidanceResult> legMotionAvoiding(const AvoidanceRequest& request) {
       result.outcome = AvoidanceOutcome::kBlocked;
       const long at = std::clamp<long>(timing.blockedFrame, 0, n - 1);
       result.blockedTime = times[static_cast<size_t>(at)];
+      result.meetTime = result.blockedTime;
+      for (long i = 0; i < n; ++i)
+        if (!retiming.clear(i, static_cast<double>(i))) {
+          result.meetTime = times[static_cast<size_t>(i)];
+          break;
+        }
       int facing = 1;
       const Configuration q = configurationAtPosition(frames, request.facings, static_cast<double>(at), &facing);
       auto who = others.touching(at, q, facing);
@@ -103,7 +109,7 @@ StatusOr<AvoidanceResult> legMotionAvoiding(const AvoidanceRequest& request) {
     auto who = others.touching(i, result.motion.frames[static_cast<size_t>(i)].q, result.facings[static_cast<size_t>(i)]);
     if (!who) continue;
     result.outcome = AvoidanceOutcome::kBlocked;
-    result.blockedTime = times[static_cast<size_t>(i)];
+    result.blockedTime = result.meetTime = times[static_cast<size_t>(i)];
     result.blockedBy = *who;
     break;
   }

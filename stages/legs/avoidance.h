@@ -32,7 +32,8 @@ struct AvoidanceResult {
   std::vector<int> facings;  // per frame of motion
   long framesRetimed = 0;    // frames not at their original path position
   int rounds = 0;            // retimings run
-  double blockedTime = 0;    // when blocked: the first moment no timing keeps clear
+  double meetTime = 0;       // when blocked: the first moment its own timing would touch (or come too near)
+  double blockedTime = 0;    // ... and the first moment no timing keeps clear
   std::string blockedBy;     // ... and the actor in the way
 };
 

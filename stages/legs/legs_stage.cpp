@@ -86,9 +86,10 @@ Status blockedError(const Scene& scene, const Actor& actor, const AvoidanceResul
     if (actor.avoid[k] == r.blockedBy && k < actor.avoidWhere.size()) where = actor.avoidWhere[k];
   if (where.empty()) where = actor.where;
   std::ostringstream m;
-  m << "actor '" << actor.name << "' cannot keep clear of '" << r.blockedBy << "' at t = " << r.blockedTime
+  m << "actor '" << actor.name << "' cannot keep clear of '" << r.blockedBy << "' at t = " << r.meetTime
     << " s: waiting, slowing down or hurrying (up to twice its pace) along its path does not get it past '"
-    << r.blockedBy << "' and to its next key frame on time; hint: give '" << actor.name
+    << r.blockedBy << "' and to its next key frame on time (no timing is clear after t = " << r.blockedTime
+    << " s); hint: give '" << actor.name
     << "' more time (a later key frame), a key frame that waits, or a path that goes round";
   const SourceLocation location = where.empty() ? SourceLocation{scene.file, 0, 0} : parseLocation(where);
   return Status::failed(formatDiagnostic(location, m.str(), sourceText));

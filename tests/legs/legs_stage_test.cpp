@@ -54,8 +54,9 @@ TEST_P(ShippedSceneLegs, NoLegEverOverlapsASameLayerObstacle) {
   std::vector<StageOutcome> outcomes;
   Status status = buildLegs(GetParam(), dir, outcomes);
   ASSERT_TRUE(status.isOk()) << status.message();
-  json motion = json::parse(readAll(dir + "/motion.json"));
-  ASSERT_EQ(motion["format"], kMotionFormat);
+  const json file = json::parse(readAll(dir + "/motion.json"));
+  ASSERT_EQ(file["format"], kMotionFormat);
+  const json& motion = file["actors"][0];
   ASSERT_FALSE(motion["obstacles"].empty());
   const std::vector<std::string> legParts{"near_thigh", "near_shin", "far_thigh", "far_shin"};
   long overlaps = 0;
@@ -92,7 +93,7 @@ TEST(LegsStage, TerrainKneesBendOnTheStep) {
   std::vector<StageOutcome> outcomes;
   Status status = buildLegs("terrain", dir, outcomes);
   ASSERT_TRUE(status.isOk()) << status.message();
-  json motion = json::parse(readAll(dir + "/motion.json"));
+  const json motion = json::parse(readAll(dir + "/motion.json"))["actors"][0];
   EXPECT_GT(motion["stats"]["frames_corrected"].get<long>(), 20);
   double deepestKneeOnStep = 0;
   for (auto& frame : motion["frames"]) {

@@ -364,3 +364,39 @@ TEST(ShippedScenes, BridgeHasItsSoundtrackAndCaptions) {
 }
 
 }  // namespace sp
+
+namespace sp {
+
+// A second actor with its own pattern and an avoid; the first keeps the scene's pattern. The
+// avoid's location goes to sourcemap.json, not scene.json, and survives the JSON round trip.
+TEST_F(ParseTest, AnActorsOwnPatternAndAvoidAreKept) {
+  const std::string second =
+      "  - name: pupil\n    puppet: ../puppets/scholar/puppet.yaml\n    layer: stage\n    avoid: [scholar]\n"
+      "    pattern:\n      stride: 0.4\n      groups:\n"
+      "        - {name: near_arm, joints: [3, 4], limits: [[-10, 10], [0, 20]]}\n"
+      "    keyframes:\n      - {t: 0, x: 2.9, y: 0.76}\n      - {t: 9, x: 2.9, y: 0.76}\npattern:";
+  fs.files["scenes/t.yaml"] = edit("pattern:", second);
+  ParseDeps deps;
+  auto scene = parseSceneFile(fs, "scenes/t.yaml", deps);
+  ASSERT_TRUE(scene.isOk()) << scene.status().message();
+  ASSERT_EQ(scene->actors.size(), 2u);
+  const Actor &scholar = scene->actors[0], &pupil = scene->actors[1];
+  EXPECT_FALSE(scholar.pattern.has_value());
+  EXPECT_EQ(scene->patternOf(scholar).stride, 0.7);
+  ASSERT_TRUE(pupil.pattern.has_value());
+  EXPECT_EQ(scene->patternOf(pupil).stride, 0.4);
+  ASSERT_EQ(scene->patternOf(pupil).groups.size(), 1u);
+  EXPECT_NEAR(scene->patternOf(pupil).groups[0].limits[0].second, 10 * M_PI / 180, 1e-12);
+  EXPECT_EQ(pupil.avoid, (std::vector<std::string>{"scholar"}));
+  ASSERT_EQ(pupil.avoidWhere.size(), 1u);
+  EXPECT_EQ(pupil.avoidWhere[0].substr(0, 14), "scenes/t.yaml:");
+  auto back = sceneFromJson(sceneToJson(*scene));
+  ASSERT_TRUE(back.isOk()) << back.status().message();
+  EXPECT_EQ(back->actors[1].avoid, pupil.avoid);
+  EXPECT_TRUE(back->actors[1].avoidWhere.empty());  // locations live in sourcemap.json
+  EXPECT_EQ(back->patternOf(back->actors[1]).stride, 0.4);
+  EXPECT_FALSE(back->actors[0].pattern.has_value());
+  EXPECT_EQ(sceneToJson(*back), sceneToJson(*scene));
+}
+
+}  // namespace sp

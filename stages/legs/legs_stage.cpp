@@ -137,13 +137,13 @@ class LegsStage : public Stage {
     const std::string sourceText = sceneText.isOk() ? *sceneText : "";
     std::vector<std::string> entries(scene->actors.size());
     std::vector<std::vector<std::string>> notes(scene->actors.size());
-    double fps = scene->screen.fps;
+    const double fps = scene->screen.fps;  // the trajectories' rate (secondary times every actor at it)
     SharedProgress progress(ctx.progress, "legs", static_cast<long>(scene->actors.size()));
     Status done = Status::ok();
     for (const std::vector<size_t>& level : castLevels(*scene)) {
       done = forEachInParallel(level.size(), ctx.options.jobs, [&](size_t k) -> Status {
         const size_t a = level[k];
-        Status s = runActor(ctx, *scene, sceneJson, sourceText, a, cache, entries, notes[a], fps);
+        Status s = runActor(ctx, *scene, sceneJson, sourceText, a, cache, entries, notes[a]);
         progress.step();
         return s;
       });
@@ -172,8 +172,7 @@ class LegsStage : public Stage {
   // Actor `a`'s entry: reused, or its legs rebuilt (retimed clear of the actors it avoids,
   // whose entries are already in `entries`).
   static Status runActor(StageContext& ctx, const Scene& scene, const json& sceneJson, const std::string& sourceText,
-                         size_t a, UnitCache& cache, std::vector<std::string>& entries, std::vector<std::string>& notes,
-                         double& fps) {
+                         size_t a, UnitCache& cache, std::vector<std::string>& entries, std::vector<std::string>& notes) {
     const Actor& actor = scene.actors[a];
     auto parts = actorKeyParts(ctx, sceneJson, a);
     if (!parts.isOk()) return parts.status();
@@ -202,7 +201,6 @@ class LegsStage : public Stage {
     if (!trajectoryText.isOk()) return trajectoryText.status();
     auto trajectory = trajectoryFromJson(*trajectoryText);
     if (!trajectory.isOk()) return trajectory.status();
-    if (a == 0) fps = trajectory->fps;
     std::vector<TimedConfiguration> frames;
     std::vector<int> facings;
     for (const TrajectoryFrame& frame : trajectory->frames) frames.push_back({frame.t, frame.q}), facings.push_back(frame.facing);

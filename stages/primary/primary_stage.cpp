@@ -95,14 +95,22 @@ class PrimaryStage : public Stage {
     auto sceneText = ctx.fs.readFile(scene->file);
     const std::string sourceText = sceneText.isOk() ? *sceneText : "";
 
-    // Actors plan independently (another actor is never an obstacle of the primary plan), so
-    // with -j they plan side by side; what each produces is gathered in actor order.
+    // Every actor's key frames are checked before anything is planned, so a bad key frame is
+    // the first thing said. Actors plan independently (another actor is never an obstacle of
+    // the primary plan), so with -j they plan side by side; what each produces is gathered in
+    // actor order.
+    std::vector<std::unique_ptr<ActorWorld>> worlds;
+    for (const Actor& actor : scene->actors) {
+      worlds.push_back(std::make_unique<ActorWorld>(*scene, actor));
+      SP_RETURN_IF_ERROR(checkKeyFrames(actor, worlds.back()->poses, worlds.back()->validators(),
+                                        worlds.back()->facings, scene->file, sourceText));
+    }
     std::vector<ActorPlan> plans(scene->actors.size());
     long phaseCount = 0;
     for (const Actor& actor : scene->actors) phaseCount += static_cast<long>(actor.keyframes.size()) - 1;
     SharedProgress progress(ctx.progress, "primary", phaseCount);
     Status planned = forEachInParallel(scene->actors.size(), ctx.options.jobs, [&](size_t a) {
-      return planActor(ctx, *scene, sceneJson, sourceText, a, *kind, cache, progress, plans[a]);
+      return planActor(ctx, *scene, sceneJson, *worlds[a], a, *kind, cache, progress, plans[a]);
     });
     PlanIndex index;
     index.planner = ctx.options.planner;
@@ -135,28 +143,43 @@ class PrimaryStage : public Stage {
     std::map<std::string, double> timings;
   };
 
+  // One actor's collision worlds (facing right, and left where it turns), validators, key frame
+  // poses and facings.
+  struct ActorWorld {
+    ActorWorld(const Scene& scene, const Actor& actor)
+        : facings(keyFrameFacings(actor)),
+          world(scene, actor.layer, actor.puppet),
+          validator(world, scene.screen.size),
+          poses(resolveKeyFrames(actor)) {
+      // A phase is planned for the facing of its first key frame (the puppet turns at key frames).
+      if (anyFacingLeft(facings)) {
+        leftWorld = std::make_unique<CollisionWorld>(scene, actor.layer, actor.puppet, kFacingLeft);
+        leftValidator = std::make_unique<ConfigurationValidator>(*leftWorld, scene.screen.size);
+      }
+    }
+    FacedValidators validators() const {
+      return FacedValidators{&validator, leftValidator ? leftValidator.get() : &validator};
+    }
+    std::vector<int> facings;
+    CollisionWorld world;
+    ConfigurationValidator validator;
+    std::unique_ptr<CollisionWorld> leftWorld;
+    std::unique_ptr<ConfigurationValidator> leftValidator;
+    std::vector<Configuration> poses;
+  };
+
   // Plans (or reuses) every phase of actor `a`; touches only its own files, unit records and `out`.
-  static Status planActor(StageContext& ctx, const Scene& scene, const json& sceneJson, const std::string& sourceText,
-                          size_t a, PlannerKind kind, UnitCache& cache, SharedProgress& progress, ActorPlan& out) {
+  static Status planActor(StageContext& ctx, const Scene& scene, const json& sceneJson, const ActorWorld& w, size_t a,
+                          PlannerKind kind, UnitCache& cache, SharedProgress& progress, ActorPlan& out) {
     const Actor& actor = scene.actors[a];
     const MotionPattern& actorPattern = scene.patternOf(actor);
     const SwingPattern pattern = SwingPattern::fromScene(actorPattern);
     std::vector<std::string> groupNames;
     for (auto& g : actorPattern.groups) groupNames.push_back(g.name);
-    // A phase is planned for the facing of its first key frame (the puppet turns at key frames).
-    const std::vector<int> facings = keyFrameFacings(actor);
-    CollisionWorld world(scene, actor.layer, actor.puppet);
-    ConfigurationValidator validator(world, scene.screen.size);
-    std::unique_ptr<CollisionWorld> leftWorld;
-    std::unique_ptr<ConfigurationValidator> leftValidator;
-    if (anyFacingLeft(facings)) {
-      leftWorld = std::make_unique<CollisionWorld>(scene, actor.layer, actor.puppet, kFacingLeft);
-      leftValidator = std::make_unique<ConfigurationValidator>(*leftWorld, scene.screen.size);
-    }
-    const FacedValidators validators{&validator, leftValidator ? leftValidator.get() : &validator};
-    auto poses = resolveKeyFrames(actor);
+    const std::vector<int>& facings = w.facings;
+    const FacedValidators validators = w.validators();
+    const std::vector<Configuration>& poses = w.poses;
     out.phases = PlanIndex::ActorPhases{actor.name, {}};
-    SP_RETURN_IF_ERROR(checkKeyFrames(actor, poses, validators, facings, scene.file, sourceText));
     const size_t count = poses.size() - 1;
     for (size_t k = 0; k < count; ++k) {
       const std::string file = phaseFilePath(static_cast<int>(a), actor.name, static_cast<int>(k));

@@ -25,6 +25,8 @@ for scene in tests/bad-input/*.yaml; do
   want=$(sed -n 's/^# expect: //p' "$scene")
   stderr=$(timeout $limit_s "$bin" build "$scene" --out "$out" 2>&1 >/dev/null)
   code=$?
+  # Stages that ran before the failing one report progress ("primary: 1/2 (50%)"); the error follows.
+  stderr=$(printf '%s\n' "$stderr" | grep -v -E '^[a-z]+: [0-9]+/[0-9]+ \([0-9]+%\)$')
   first=$(printf '%s\n' "$stderr" | head -n 1)
   if [ "$code" != "$want_code" ]; then check no "$scene: exit $code, expected $want_code ($first)"; continue; fi
   if [[ "$want" == MATCH* ]]; then

@@ -17,11 +17,26 @@ json pointsJson(const Polygon& polygon) {
   return points;
 }
 
+// The outlines of the puppet's props and dangling parts (at the frame's angles, else their rest).
+void addExtraParts(const Puppet& puppet, const Configuration& q, int facing, const std::map<std::string, double>* angles,
+                   json& parts) {
+  if (puppet.props.empty() && puppet.dangling.empty()) return;
+  const auto frames = Kinematics(puppet).jointFrames(q, facing);
+  for (const ExtraPart& prop : puppet.props)
+    parts[prop.part.name] = pointsJson(extraPartOutline(prop, extraPartFrame(frames, prop, prop.angle)));
+  for (const ExtraPart& part : puppet.dangling) {
+    double angle = part.angle;
+    if (angles && angles->count(part.part.name)) angle = angles->at(part.part.name);
+    parts[part.part.name] = pointsJson(extraPartOutline(part, extraPartFrame(frames, part, angle)));
+  }
+}
+
 }  // namespace
 
 std::string motionFileJson(const Scene& scene, const Actor& actor, double fps,
                            const std::vector<TimedConfiguration>& motionFrames, const json& stats,
-                           const json& walk, const std::vector<int>& facings) {
+                           const json& walk, const std::vector<int>& facings,
+                           const std::vector<std::map<std::string, double>>& dangling) {
   const Kinematics kinematics(actor.puppet);
   json frames = json::array();
   for (size_t i = 0; i < motionFrames.size(); ++i) {
@@ -31,7 +46,9 @@ std::string motionFileJson(const Scene& scene, const Actor& actor, double fps,
     const std::vector<Polygon> outlines = kinematics.worldOutlines(frame.q, facing);
     for (const Joint& joint : actor.puppet.joints)
       parts[joint.part.name.empty() ? joint.name : joint.part.name] = pointsJson(outlines[static_cast<size_t>(joint.id - 1)]);
+    addExtraParts(actor.puppet, frame.q, facing, i < dangling.size() ? &dangling[i] : nullptr, parts);
     frames.push_back({{"t", frame.t}, {"q", frame.q}, {"facing", facing}, {"parts", parts}});
+    if (!actor.puppet.dangling.empty() && i < dangling.size()) frames.back()["dangling"] = dangling[i];
   }
   json obstacles = json::array();
   for (const SceneObject& object : scene.objects) {
@@ -73,8 +90,16 @@ StatusOr<MotionFile> motionFileFromJson(const std::string& text) {
       if (!finite) return Status::badInput("motion.json: a frame holds a number that is not finite");
       const int facing = frame.value("facing", 1);
       if (facing != 1 && facing != -1) return Status::badInput("motion.json: a frame's facing is not 1 or -1");
+      std::map<std::string, double> dangling;
+      if (frame.contains("dangling"))
+        for (auto& [name, value] : frame.at("dangling").items()) {
+          const double angle = value.get<double>();
+          if (!std::isfinite(angle)) return Status::badInput("motion.json: a dangling angle is not finite");
+          dangling[name] = angle;
+        }
       motion.frames.push_back(f);
       motion.facings.push_back(facing);
+      motion.dangling.push_back(std::move(dangling));
     }
     const json walk = file.value("walk", json::object());
     if (walk.is_object())

@@ -114,21 +114,34 @@ CollisionWorld::CollisionWorld(const Scene& scene, const std::string& layer, con
     : kinematics_(puppet), facing_(facing < 0 ? -1 : 1) {
   for (auto& object : scene.objects)
     if (object.layer == layer) addObstacle(object.name, object.outlines);
-  for (auto& joint : kinematics_.puppet().joints) {
-    std::vector<ConvexPiece> pieces;
-    for (auto& t : triangulatePolygon(joint.part.outline)) pieces.push_back(pieceOf(t));
-    parts_.push_back(std::move(pieces));
-  }
+  addParts();
 }
 
 CollisionWorld::CollisionWorld(const std::vector<std::pair<std::string, Polygon>>& obstacles, const Puppet& puppet,
                                int facing)
     : kinematics_(puppet), facing_(facing < 0 ? -1 : 1) {
   for (auto& [name, polygon] : obstacles) addObstacle(name, {polygon});
-  for (auto& joint : kinematics_.puppet().joints) {
+  addParts();
+}
+
+void CollisionWorld::addParts() {
+  const Puppet& puppet = kinematics_.puppet();
+  for (auto& joint : puppet.joints) {
     std::vector<ConvexPiece> pieces;
+    Polygon points = joint.part.outline;
     for (auto& t : triangulatePolygon(joint.part.outline)) pieces.push_back(pieceOf(t));
+    // A prop collides as a piece of the part that holds it (docs/puppet-format.md, Props).
+    for (const ExtraPart& prop : puppet.props) {
+      if (prop.joint != joint.id) continue;
+      std::array<Frame2, kJointCount> identity;
+      identity.fill(Frame2::Identity());
+      const Frame2 local = extraPartFrame(identity, prop, prop.angle);
+      for (auto& t : triangulatePolygon(prop.part.outline))
+        pieces.push_back(pieceOf({local * t[0], local * t[1], local * t[2]}));
+      for (const Eigen::Vector2d& p : prop.part.outline) points.push_back(local * p);
+    }
     parts_.push_back(std::move(pieces));
+    partPoints_.push_back(std::move(points));
   }
 }
 
@@ -160,7 +173,7 @@ std::pair<int, int> CollisionWorld::firstTouch(const Configuration& q) const {
   auto frames = kinematics_.jointFrames(own(q));
   const auto& joints = kinematics_.puppet().joints;
   for (size_t j = 0; j < joints.size(); ++j) {
-    if (joints[j].part.outline.empty()) continue;
+    if (partPoints_[j].empty()) continue;
     const int o = partTouch(j, frames[static_cast<size_t>(joints[j].id - 1)], nullptr);
     if (o >= 0) return {static_cast<int>(j), o};
   }
@@ -168,7 +181,7 @@ std::pair<int, int> CollisionWorld::firstTouch(const Configuration& q) const {
 }
 
 int CollisionWorld::partTouch(size_t j, const Frame2& frame, double* clearance) const {
-  const auto& outline = kinematics_.puppet().joints[j].part.outline;
+  const Polygon& outline = partPoints_[j];  // the part's outline and its props'
   if (clearance) *clearance = std::numeric_limits<double>::infinity();
   if (outline.empty()) return -1;
   // Keeps the smaller of the clearance so far and the gap between two boxes (only when asked:

@@ -88,6 +88,8 @@ class CollisionWorld {
 
  private:
   void addObstacle(const std::string& name, const std::vector<Polygon>& outlines);
+  // The pieces of every joint's part, with the props it holds.
+  void addParts();
   // Index of the first part (in joint order) touching an obstacle and that obstacle, or -1.
   std::pair<int, int> firstTouch(const Configuration& q) const;
   // Part `j` at `frame` against the obstacles in order: the index of the first it touches, or -1.
@@ -101,7 +103,8 @@ class CollisionWorld {
   Kinematics kinematics_;
   int facing_ = 1;
   std::vector<Obstacle> obstacles_;
-  std::vector<std::vector<ConvexPiece>> parts_;  // per joint id - 1, in the joint's frame
+  std::vector<std::vector<ConvexPiece>> parts_;  // per joint id - 1, in the joint's frame (props included)
+  std::vector<Polygon> partPoints_;              // per joint id - 1: its outline's and its props' points
 };
 
 // Largest separation of two triangles along their six edge normals: positive means disjoint and

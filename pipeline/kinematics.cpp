@@ -1,5 +1,6 @@
 #include "pipeline/kinematics.h"
 
+#include <algorithm>
 #include <functional>
 #include <set>
 
@@ -86,6 +87,21 @@ double Kinematics::worldAngle(const Configuration& q, int jointId) const {
   double angle = 0;
   for (int id = jointId; id != 0; id = puppet_.joint(id).parent) angle += q[static_cast<size_t>(configIndexOfJoint(id))];
   return angle;
+}
+
+Frame2 extraPartFrame(const std::array<Frame2, kJointCount>& jointFrames, const ExtraPart& extra, double angle) {
+  Frame2 frame = jointFrames[static_cast<size_t>(extra.joint - 1)];
+  frame.translate(extra.at);
+  frame.rotate(angle);
+  return frame;
+}
+
+Polygon extraPartOutline(const ExtraPart& extra, const Frame2& frame) {
+  Polygon world;
+  world.reserve(extra.part.outline.size());
+  for (const Eigen::Vector2d& p : extra.part.outline) world.push_back(frame * p);
+  if (frame.linear().determinant() < 0) std::reverse(world.begin(), world.end());
+  return world;
 }
 
 Configuration restConfiguration(const Puppet& puppet, double x, double y) {

@@ -42,6 +42,13 @@ Frame2 mirroredAbout(const Frame2& frame, double axisX);
 // A polygon mirrored about x = axisX, its points in reverse order (the winding kept).
 Polygon mirroredAbout(const Polygon& polygon, double axisX);
 
+// The frame of an extra part (a prop or a dangling part) turned by `angle` in the frame of the
+// joint that carries it: that joint's world frame (from `jointFrames`), moved to `at`, turned.
+Frame2 extraPartFrame(const std::array<Frame2, kJointCount>& jointFrames, const ExtraPart& extra, double angle);
+// The world outline of an extra part at `frame` (a mirrored frame gives the mirrored outline,
+// its points in reverse order so the winding is kept).
+Polygon extraPartOutline(const ExtraPart& extra, const Frame2& frame);
+
 // A configuration with every joint at its rest angle and the pelvis at (x, y, 0).
 Configuration restConfiguration(const Puppet& puppet, double x, double y);
 

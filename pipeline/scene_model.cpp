@@ -95,8 +95,25 @@ static void from_json(const json& j, FootContact& c) {
   c.landing = j.at("landing");
 }
 
+static void to_json(json& j, const ExtraPart& e) {
+  j = {{"joint", e.joint}, {"at", e.at}, {"angle", e.angle}, {"min_angle", e.minAngle},
+       {"max_angle", e.maxAngle}, {"pendulum", e.pendulum}, {"part", e.part}};
+}
+static void from_json(const json& j, ExtraPart& e) {
+  e.joint = j.at("joint");
+  e.at = j.at("at").get<Eigen::Vector2d>();
+  e.angle = j.at("angle");
+  e.minAngle = j.at("min_angle");
+  e.maxAngle = j.at("max_angle");
+  e.pendulum = j.at("pendulum").get<Pendulum>();
+  e.part = j.at("part").get<Part>();
+}
+
 static void to_json(json& j, const Puppet& p) {
   j = {{"name", p.name}, {"file", p.file}, {"joints", p.joints}, {"rods", p.rods}, {"contact", p.contact}};
+  // Only puppets that have them carry the keys (a puppet without keeps its scene.json bytes).
+  if (!p.props.empty()) j["props"] = p.props;
+  if (!p.dangling.empty()) j["dangling"] = p.dangling;
 }
 static void from_json(const json& j, Puppet& p) {
   p.name = j.at("name");
@@ -104,6 +121,8 @@ static void from_json(const json& j, Puppet& p) {
   p.joints = j.at("joints").get<std::vector<Joint>>();
   p.rods = j.at("rods").get<std::vector<Rod>>();
   p.contact = j.at("contact").get<FootContact>();
+  if (j.contains("props")) p.props = j.at("props").get<std::vector<ExtraPart>>();
+  if (j.contains("dangling")) p.dangling = j.at("dangling").get<std::vector<ExtraPart>>();
 }
 
 static void to_json(json& j, const KeyFrame& k) {

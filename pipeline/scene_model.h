@@ -64,6 +64,17 @@ struct Joint {
   Part part;
 };
 
+// A part beyond the ten joints (issue 14): a prop fixed to a joint's part (a fan in the hand, a
+// sword), or a dangling part hanging from it that swings as a damped pendulum (a tassel, a plume).
+struct ExtraPart {
+  int joint = 0;                      // the joint whose frame carries it (1-10)
+  Eigen::Vector2d at{0, 0};           // its pivot in that joint's frame, m
+  double angle = 0;                   // rad: a prop's fixed angle in the joint's frame; a dangling part's rest angle
+  double minAngle = 0, maxAngle = 0;  // rad, dangling only: its angle's limits in the joint's frame
+  Pendulum pendulum;                  // dangling only: pivot to centre of mass, damping
+  Part part;                          // outline, image and draw order in its own frame (origin at `at`)
+};
+
 // A control rod: where the puppeteer's stick meets the puppet.
 struct Rod {
   int joint = 0;
@@ -76,6 +87,8 @@ struct Puppet {
   std::vector<Joint> joints;  // sorted by id, ids 1..10
   std::vector<Rod> rods;
   FootContact contact;
+  std::vector<ExtraPart> props;     // rigid parts fixed to a joint's part
+  std::vector<ExtraPart> dangling;  // parts that swing from a joint's part (the legs stage moves them)
 
   const Joint& joint(int id) const { return joints.at(static_cast<size_t>(id - 1)); }
 };

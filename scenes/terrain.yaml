@@ -14,25 +14,27 @@ lantern:
 layers:
   - {name: sky, depth: 0.5}
   - {name: stage, depth: 0.0}
+  - {name: decor, depth: 0.0}   # the carved look of the stage's obstacles: on the screen, no obstacle
 objects:
-  - name: moon
-    layer: sky
-    polygon: [[2.6, 1.45], [2.68, 1.52], [2.7, 1.6], [2.66, 1.68], [2.58, 1.72], [2.63, 1.62], [2.63, 1.52]]
-    colour: [0.85, 0.8, 0.55]
-    opacity: 0.5
+  # Carved scenery drawn by tools/make_puppet_images.cpp (`build/make_puppet_images --scenery
+  # scenes/scenery`). A stage obstacle keeps its polygon as its collision outline, drawn with
+  # opacity 0; its look is the carved image of the same silhouette on the decor layer.
+  - {name: moon, layer: sky, image: scenery/moon.png, pixels_per_metre: 200, position: [2.536, 1.476]}
   - name: ground
     layer: stage
     # Uneven ground rising to a step at x = 2.0.
     polygon: [[0.0, 0.0], [3.2, 0.0], [3.2, 0.38], [2.0, 0.38], [2.0, 0.27], [1.7, 0.26], [1.4, 0.23],
               [1.1, 0.24], [0.8, 0.21], [0.5, 0.22], [0.2, 0.2], [0.0, 0.21]]
-    colour: [0.35, 0.22, 0.1]
+    opacity: 0    # collision outline only: drawn by its carved image on the decor layer
   - name: rocks
     layer: stage
     polygons:
       - [[0.95, 0.23], [1.0, 0.28], [1.07, 0.3], [1.13, 0.27], [1.16, 0.235]]
       - [[1.55, 0.24], [1.6, 0.3], [1.68, 0.31], [1.72, 0.26]]
-    colour: [0.3, 0.28, 0.25]
+    opacity: 0    # collision outline only: drawn by its carved image on the decor layer
     draw_order: 1
+  - {name: ground_look, layer: decor, image: scenery/terrain_ground.png, pixels_per_metre: 500, position: [-0.004, -0.004]}
+  - {name: rocks_look, layer: decor, image: scenery/rocks.png, pixels_per_metre: 500, position: [0.946, 0.226]}
 actors:
   - name: scholar
     puppet: ../puppets/scholar/puppet.yaml

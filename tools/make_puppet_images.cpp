@@ -3,7 +3,7 @@
 //
 //   make_puppet_images puppets            # writes puppets/{scholar,lady,general}/
 //   make_puppet_images puppets scholar    # only the scholar
-//   make_puppet_images --scenery scenes/scenery   # the bridge scene's carved scenery
+//   make_puppet_images --scenery scenes/scenery   # the shipped scenes' carved scenery
 //
 // Each part is drawn in its joint's frame (metres), then rasterised at kPixelsPerMetre: the
 // silhouette of the hide (alpha = how much light it stops), its dyes, and openwork panels
@@ -281,10 +281,23 @@ struct JointSpec {
   PartSpec part;
 };
 
+// A prop (rigid on its joint's part) or a dangling part (a pendulum hanging from it).
+struct ExtraSpec {
+  std::string name, comment;
+  int joint;
+  P at;                  // its pivot in the joint's frame, m
+  double angleDeg;       // a prop's fixed angle
+  double minDeg, maxDeg; // a dangling part's limits (dangling only)
+  double length, damping;  // a dangling part's pendulum (length 0: a prop)
+  int drawOrder;
+  PartSpec part;         // drawn in its own frame: origin at the pivot, hanging along -y
+};
+
 struct PuppetSpec {
   std::string name, header;
   std::vector<JointSpec> joints;
   std::string rods, contact;
+  std::vector<ExtraSpec> props, dangling;
 };
 
 Bgr bgr(int r, int g, int b) { return Bgr(b, g, r); }
@@ -567,6 +580,60 @@ PuppetSpec lady() {
   };
   s.rods = "rods:\n  - {joint: 2, at: [0.0, 0.19]}\n  - {joint: 4, at: [0.0, -0.18]}\n  - {joint: 6, at: [0.0, -0.18]}\n";
   s.contact = "# Small steps: she rides high on her legs and lands softly.\ncontact: {friction: 0.25, min_swing: 0.25, landing: 0.15}\n";
+  // A folding fan in her near hand, opened upwards and forwards out of the water sleeve.
+  PartSpec fan{"fan", [=](Hide& h) {
+    const double r = 0.1, inner = 0.022, spread = 62 * kPi / 180;
+    Poly leaf, guard;
+    for (int i = 0; i <= 40; ++i) {
+      double a = -spread + 2 * spread * i / 40.0;
+      leaf.push_back({r * std::sin(a), r * std::cos(a)});
+    }
+    for (int i = 40; i >= 0; --i) {
+      double a = -spread + 2 * spread * i / 40.0;
+      leaf.push_back({inner * std::sin(a), inner * std::cos(a)});
+    }
+    h.body(leaf, collar, 215);
+    h.body({{-0.007, 0.03}, {0.007, 0.03}, {0.005, -0.035}, {-0.005, -0.035}}, bgr(120, 70, 40), 235);  // the guard sticks
+    h.body(Hide::circle({0, -0.037}, 0.007), bgr(120, 70, 40), 235);
+    // The leaf carved between its ribs, a band of scrolls along the rim left in hide.
+    Poly open;
+    for (int i = 0; i <= 40; ++i) {
+      double a = -spread + 0.06 + (2 * spread - 0.12) * i / 40.0;
+      open.push_back({(r - 0.022) * std::sin(a), (r - 0.022) * std::cos(a)});
+    }
+    for (int i = 40; i >= 0; --i) {
+      double a = -spread + 0.06 + (2 * spread - 0.12) * i / 40.0;
+      open.push_back({(inner + 0.01) * std::sin(a), (inner + 0.01) * std::cos(a)});
+    }
+    h.panel(open, [=](Hide& m) {
+      for (int k = 0; k <= 8; ++k) {
+        double a = -spread + 2 * spread * k / 8.0;
+        m.keep({{0, 0}, {r * std::sin(a), r * std::cos(a)}});
+      }
+      m.keepRing({0, 0}, 0.055);
+    });
+    h.paint(Hide::circle({0, 0}, 0.03), skirtDye, 225);
+  }, {-0.095, -0.046}, {0.095, 0.102}};
+  s.props = {{"fan", "a folding fan held in the near hand", 4, {0.012, -0.205}, -35, 0, 0, 0, 0, 7, fan}};
+  // A ribbon from her bun, falling behind her back: it swings as she walks and turns.
+  PartSpec ribbon{"hair_ribbon", [=](Hide& h) {
+    Poly upper, lower;
+    for (int i = 0; i <= 24; ++i) {
+      double t = i / 24.0, y = -0.19 * t, x = 0.008 * std::sin(kPi * 2.2 * t), w = 0.009 + 0.006 * t;
+      upper.push_back({x + w, y});
+      lower.insert(lower.begin(), P(x - w, y));
+    }
+    Poly band = upper;
+    band.insert(band.end(), lower.begin(), lower.end());
+    h.body(band, skirtDye, 215);
+    h.body(Hide::circle({0, 0}, 0.011), collar, 235);  // the knot at the bun
+    for (int i = 5; i <= 21; i += 4) {
+      double t = i / 24.0;
+      P c(0.008 * std::sin(kPi * 2.2 * t), -0.19 * t);
+      h.hole({c + P(0, 0.009), c + P(0.0045, 0), c + P(0, -0.009), c + P(-0.0045, 0)});
+    }
+  }, {-0.03, -0.195}, {0.03, 0.012}};
+  s.dangling = {{"hair_ribbon", "a ribbon hanging from her bun", 2, {-0.075, 0.335}, 0, -75, 75, 0.08, 1.2, 4, ribbon}};
   return s;
 }
 
@@ -654,6 +721,28 @@ PuppetSpec general() {
   };
   s.rods = "rods:\n  - {joint: 2, at: [0.0, 0.23]}\n  - {joint: 4, at: [0.0, -0.21]}\n  - {joint: 6, at: [0.0, -0.21]}\n";
   s.contact = "contact: {friction: 0.4}\n";
+  // A straight sword (剑) in his near hand, its blade rising in front of him.
+  PartSpec sword{"sword", [=](Hide& h) {
+    const Bgr steel = bgr(175, 190, 205), gold = armour;
+    h.body({{-0.0125, 0.045}, {0.0125, 0.045}, {0.0115, 0.33}, {0.0, 0.36}, {-0.0115, 0.33}}, steel, 200);
+    h.body({{-0.034, 0.03}, {0.034, 0.03}, {0.03, 0.048}, {-0.03, 0.048}}, gold, 235);  // the guard
+    h.body({{-0.008, -0.045}, {0.008, -0.045}, {0.008, 0.032}, {-0.008, 0.032}}, red, 235);  // the grip
+    h.body(Hide::circle({0, -0.05}, 0.012), gold, 235);  // the pommel
+    h.hole({{-0.0025, 0.085}, {0.0025, 0.085}, {0.0025, 0.29}, {0.0, 0.3}, {-0.0025, 0.29}});  // the fuller, carved through
+    h.panel(Hide::circle({0, -0.05}, 0.0075), [](Hide&) {});
+  }, {-0.036, -0.064}, {0.036, 0.362}};
+  s.props = {{"sword", "a straight sword held in the near hand", 4, {0.012, -0.2}, -35, 0, 0, 0, 0, 7, sword}};
+  // A red tassel (缨) from the back of his helmet.
+  PartSpec tassel{"helmet_tassel", [=](Hide& h) {
+    h.body({{-0.003, 0.004}, {0.003, 0.004}, {0.003, -0.03}, {-0.003, -0.03}}, red, 230);  // the cord
+    h.body(Hide::circle({0, -0.036}, 0.011), armour, 235);                               // the knot
+    h.body({{-0.009, -0.044}, {0.009, -0.044}, {0.022, -0.13}, {-0.022, -0.13}}, red, 220);
+    h.panel({{-0.008, -0.056}, {0.008, -0.056}, {0.015, -0.12}, {-0.015, -0.12}}, [](Hide& m) {
+      for (double x : {-0.0125, 0.0, 0.0125}) m.keep({{x * 0.5, -0.05}, {x, -0.13}});
+    });
+  }, {-0.024, -0.132}, {0.024, 0.006}};
+  s.dangling = {{"helmet_tassel", "a red tassel hanging from the back of his helmet", 2, {-0.085, 0.40}, 0, -70, 70,
+                 0.07, 1.5, 4, tassel}};
   return s;
 }
 
@@ -692,6 +781,31 @@ int writePuppet(const PuppetSpec& spec, const std::string& dir) {
          << number(pivot.y) << "]\n      draw_order: " << j.drawOrder << "\n";
   }
   yaml << "# Where the puppeteer's rods hold the puppet.\n" << spec.rods << spec.contact;
+  auto writeExtras = [&](const char* key, const char* comment, const std::vector<ExtraSpec>& extras) {
+    if (extras.empty()) return;
+    yaml << comment << key << ":\n";
+    for (const ExtraSpec& e : extras) {
+      Hide hide(e.part.lo, e.part.hi);
+      e.part.draw(hide);
+      std::string file = "parts/" + e.part.name + ".png";
+      hide.write(dir + "/" + file);
+      P pivot = hide.pivotPx();
+      std::printf("%s/%s: carved %.1f %%\n", dir.c_str(), file.c_str(), 100 * hide.carvedShare());
+      yaml << "  - name: " << e.name << "    # " << e.comment << "\n    joint: " << e.joint << "\n    at: ["
+           << number(e.at.x) << ", " << number(e.at.y) << "]\n";
+      if (e.length > 0)
+        yaml << "    limits: [" << e.minDeg << ", " << e.maxDeg << "]\n    pendulum: {length: " << number(e.length)
+             << ", damping: " << number(e.damping) << "}\n";
+      else
+        yaml << "    angle: " << e.angleDeg << "\n";
+      yaml << "    part:\n      image: " << file << "\n      pixels_per_metre: " << kPixelsPerMetre
+           << "\n      pivot_px: [" << number(pivot.x) << ", " << number(pivot.y) << "]\n      draw_order: "
+           << e.drawOrder << "\n";
+    }
+  };
+  writeExtras("props", "# Props: rigid parts fixed to a joint's part (they collide as that part does).\n", spec.props);
+  writeExtras("dangling", "# Dangling parts: they swing as damped pendulums from the point they hang from.\n",
+              spec.dangling);
   std::ofstream(dir + "/puppet.yaml") << yaml.str();
   return 0;
 }
@@ -804,11 +918,152 @@ void bridgeScenery(const std::string& dir) {
   kLine = 0.0065, kRim = 0.0065;
 }
 
+// Brickwork (砖纹): courses of height `course`, joints every `brick`, every other course offset.
+std::function<void(Hide&)> bricks(double brick, double course) {
+  return [=](Hide& h) {
+    int row = 0;
+    for (double y = h.lo().y; y < h.hi().y; y += course, ++row) {
+      h.keep({{h.lo().x, y}, {h.hi().x, y}});
+      for (double x = h.lo().x + (row % 2) * brick / 2; x < h.hi().x; x += brick) h.keep({{x, y}, {x, y + course}});
+    }
+  };
+}
+
+// Rising flames: tongues of hide, waving, between carved gaps.
+std::function<void(Hide&)> flames(double pitch) {
+  return [=](Hide& h) {
+    for (double x = h.lo().x; x < h.hi().x; x += pitch) {
+      Poly tongue;
+      for (int i = 0; i <= 16; ++i) {
+        double t = i / 16.0;
+        tongue.push_back({x + 0.3 * pitch * std::sin(kPi * 2 * t + x * 40), h.lo().y + t * (h.hi().y - h.lo().y)});
+      }
+      h.keep(tongue);
+    }
+  };
+}
+
+// The lowest and highest corner of polygons.
+void boundsOfPolys(const std::vector<Poly>& polys, P& lo, P& hi) {
+  lo = hi = polys.front().front();
+  for (const Poly& poly : polys)
+    for (const P& p : poly) lo = P(std::min(lo.x, p.x), std::min(lo.y, p.y)), hi = P(std::max(hi.x, p.x), std::max(hi.y, p.y));
+}
+
+// A carved piece of scenery whose silhouette is exactly `polys` (world m): each one hide dyed
+// `dye`, carved through inside its rim with `motif`, then `extra` drawn over it.
+void carvedScenery(const std::string& dir, const std::string& name, const std::string& layer,
+                   const std::vector<Poly>& polys, Bgr dye, int opacity, const std::function<void(Hide&)>& motif,
+                   const std::function<void(Hide&)>& extra = {}) {
+  P lo, hi;
+  boundsOfPolys(polys, lo, hi);
+  writeScenery(dir, name, layer, lo, hi, [&](Hide& h) {
+    for (const Poly& poly : polys) h.body(poly, dye, opacity);
+    for (const Poly& poly : polys) h.panel(poly, motif);
+    if (extra) extra(h);
+  });
+}
+
+// Line widths and resolution for a layer at `depth` behind the screen: its penumbra blurs fine
+// lines away, so deeper scenery is carved coarser (and drawn at fewer pixels per metre).
+void carveFor(double depth) {
+  if (depth <= 0) kPixelsPerMetre = 500, kLine = 0.007, kRim = 0.007;
+  else if (depth < 0.35) kPixelsPerMetre = 300, kLine = 0.014, kRim = 0.014;
+  else kPixelsPerMetre = 200, kLine = 0.022, kRim = 0.022;
+}
+
+// The carved scenery of the other shipped scenes (issue 14, item 5). A stage-layer obstacle
+// keeps its polygon in the scene file as its collision outline (drawn with opacity 0); its look
+// is the image below, whose silhouette is that polygon, on a depth-0 layer of its own.
+void otherScenery(const std::string& dir) {
+  const Bgr earth = bgr(110, 70, 35), stone = bgr(85, 80, 72), iron = bgr(62, 62, 70), hill = bgr(115, 90, 65),
+            brick = bgr(120, 85, 55), fire = bgr(235, 120, 30), moon = bgr(225, 210, 150), step = bgr(120, 85, 45),
+            red = bgr(160, 50, 35), reed = bgr(80, 105, 40);
+  // Far hills (there-and-back, stairs): ridges of scales, soft behind the penumbra.
+  carveFor(0.45);
+  const Poly hills = {{0.0, 0.2}, {0.6, 0.7}, {1.2, 0.5}, {1.9, 0.9}, {2.5, 0.6}, {3.2, 0.8}, {3.2, 0.2}};
+  carvedScenery(dir, "far_hills", "hills", {hills}, hill, 150, scales(0.11));
+  const Poly bridgeHills = {{0.0, 0.2}, {0.5, 0.75}, {0.9, 0.55}, {1.5, 0.95}, {2.1, 0.6}, {2.6, 0.85}, {3.2, 0.5},
+                            {3.2, 0.2}};
+  carvedScenery(dir, "bridge_hills", "hills", {bridgeHills}, hill, 150, scales(0.11));
+  // The moon (terrain): a disc with a band of carved clouds across it.
+  carvedScenery(dir, "moon", "sky", {Hide::circle({2.64, 1.58}, 0.1)}, moon, 130, scrolls(0.06));
+  // The kitchen (boiler): a brick stove wall and its fire.
+  carveFor(0.3);
+  carvedScenery(dir, "stove_wall", "kitchen", {{{0.6, 0.2}, {2.0, 0.2}, {2.0, 1.0}, {1.8, 1.3}, {0.8, 1.3}, {0.6, 1.0}}},
+                brick, 130, bricks(0.16, 0.08));
+  carvedScenery(dir, "fire", "kitchen",
+                {{{1.0, 0.2}, {1.5, 0.2}, {1.4, 0.35}, {1.3, 0.28}, {1.25, 0.4}, {1.18, 0.28}, {1.1, 0.36}}}, fire, 180,
+                flames(0.05));
+  // Reeds by the bridge's water: stems with long leaves.
+  writeScenery(dir, "reeds", "trees", {1.05, 0.1}, {2.05, 0.5}, [&](Hide& h) {
+    for (double x0 : {1.16, 1.95}) {
+      const double lean = x0 < 1.5 ? 0.03 : -0.03;
+      h.body({{x0 - 0.01, 0.1}, {x0 + 0.01, 0.1}, {x0 + lean + 0.008, 0.44}, {x0 + lean - 0.008, 0.44}}, reed, 200);
+      h.body(Hide::ellipse({x0 + lean, 0.46}, 0.012, 0.035), bgr(120, 80, 40), 220);  // the reed's head
+      for (int k = 0; k < 4; ++k) {
+        const double y = 0.14 + 0.07 * k, side = k % 2 ? 1 : -1;
+        const P c(x0 + side * 0.045 + lean * (y - 0.1) / 0.34, y + 0.04);
+        Poly leaf = Hide::ellipse(c, 0.055, 0.011, side * 0.9, 24);
+        h.body(leaf, reed, 200);
+        h.hole(Hide::ellipse(c, 0.03, 0.0035, side * 0.9, 16));  // the carved midrib
+      }
+    }
+  });
+  // The stage's obstacles, drawn to their collision polygons.
+  carveFor(0.0);
+  auto groundBand = [&](Hide& h, const Poly& top) {  // a red border just under the walking line
+    Poly band = top;
+    for (auto it = top.rbegin(); it != top.rend(); ++it) band.push_back(*it + P(0, -0.03));
+    h.paint(band, red, 220);
+  };
+  carvedScenery(dir, "ground", "decor", {{{0.0, 0.0}, {3.2, 0.0}, {3.2, 0.2}, {0.0, 0.2}}}, earth, 230,
+                scrolls(0.07), [&](Hide& h) { groundBand(h, {{0.0, 0.2}, {3.2, 0.2}}); });
+  carvedScenery(dir, "boiler_ground", "decor", {{{0.0, 0.0}, {3.2, 0.0}, {3.2, 0.22}, {0.0, 0.22}}}, earth, 230,
+                scrolls(0.07), [&](Hide& h) { groundBand(h, {{0.0, 0.22}, {3.2, 0.22}}); });
+  const Poly boiler = {{1.02, 0.22}, {1.48, 0.22}, {1.48, 0.72}, {1.51, 0.76}, {1.41, 0.76}, {1.41, 0.3},
+                       {1.09, 0.3},  {1.09, 0.76}, {0.99, 0.76}, {1.02, 0.72}};
+  writeScenery(dir, "boiler", "decor", {0.99, 0.22}, {1.51, 0.76}, [&](Hide& h) {
+    h.body(boiler, iron, 240);
+    // Riveted bands, coin-carved walls, a lattice in the floor.
+    for (double x : {1.055, 1.445}) {
+      h.panel({{x - 0.021, 0.32}, {x + 0.021, 0.32}, {x + 0.021, 0.69}, {x - 0.021, 0.69}}, coins(0.035));
+      for (double y = 0.34; y < 0.7; y += 0.06) h.holeDisc({x, y}, 0.0035);
+    }
+    h.panel({{1.1, 0.235}, {1.4, 0.235}, {1.4, 0.288}, {1.1, 0.288}}, lattice(0.03, 45));
+    h.paint({{0.99, 0.72}, {1.09, 0.72}, {1.09, 0.76}, {0.99, 0.76}}, bgr(150, 110, 50), 240);  // brass rims
+    h.paint({{1.41, 0.72}, {1.51, 0.72}, {1.51, 0.76}, {1.41, 0.76}}, bgr(150, 110, 50), 240);
+  });
+  const Poly terrainGround = {{0.0, 0.0}, {3.2, 0.0}, {3.2, 0.38}, {2.0, 0.38}, {2.0, 0.27}, {1.7, 0.26}, {1.4, 0.23},
+                              {1.1, 0.24}, {0.8, 0.21}, {0.5, 0.22}, {0.2, 0.2}, {0.0, 0.21}};
+  carvedScenery(dir, "terrain_ground", "decor", {terrainGround}, earth, 230, lattice(0.06, 60), [&](Hide& h) {
+    groundBand(h, {{0.0, 0.21}, {0.2, 0.2}, {0.5, 0.22}, {0.8, 0.21}, {1.1, 0.24}, {1.4, 0.23}, {1.7, 0.26},
+                   {2.0, 0.27}, {2.0, 0.38}, {3.2, 0.38}});
+  });
+  carvedScenery(dir, "rocks", "decor",
+                {{{0.95, 0.23}, {1.0, 0.28}, {1.07, 0.3}, {1.13, 0.27}, {1.16, 0.235}},
+                 {{1.55, 0.24}, {1.6, 0.3}, {1.68, 0.31}, {1.72, 0.26}}},
+                stone, 235, lattice(0.03, 60));
+  const Poly stairs = {{0.0, 0.0}, {3.2, 0.0}, {3.2, 0.2}, {2.5, 0.2}, {2.5, 0.25}, {2.3, 0.25}, {2.3, 0.3},
+                       {2.1, 0.3}, {2.1, 0.35}, {1.9, 0.35}, {1.9, 0.4}, {1.4, 0.4}, {1.4, 0.35}, {1.2, 0.35},
+                       {1.2, 0.3}, {1.0, 0.3},  {1.0, 0.25}, {0.8, 0.25}, {0.8, 0.2}, {0.0, 0.2}};
+  carvedScenery(dir, "stairs", "decor", {stairs}, step, 230, bricks(0.1, 0.05));
+  carvedScenery(dir, "bridge_ground", "decor",
+                {{{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.25}, {0.0, 0.25}}, {{2.2, 0.0}, {3.2, 0.0}, {3.2, 0.25}, {2.2, 0.25}}},
+                earth, 230, scrolls(0.07), [&](Hide& h) {
+                  groundBand(h, {{0.0, 0.25}, {1.0, 0.25}});
+                  groundBand(h, {{2.2, 0.25}, {3.2, 0.25}});
+                });
+  kPixelsPerMetre = 1200;
+  kLine = 0.0065, kRim = 0.0065;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--scenery") {
     bridgeScenery(argv[2]);
+    otherScenery(argv[2]);
     return 0;
   }
   if (argc < 2 || argc > 3) {

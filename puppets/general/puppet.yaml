@@ -117,3 +117,26 @@ rods:
   - {joint: 4, at: [0.0, -0.21]}
   - {joint: 6, at: [0.0, -0.21]}
 contact: {friction: 0.4}
+# Props: rigid parts fixed to a joint's part (they collide as that part does).
+props:
+  - name: sword    # a straight sword held in the near hand
+    joint: 4
+    at: [0.012, -0.2]
+    angle: -35
+    part:
+      image: parts/sword.png
+      pixels_per_metre: 1200
+      pivot_px: [48, 439.2]
+      draw_order: 7
+# Dangling parts: they swing as damped pendulums from the point they hang from.
+dangling:
+  - name: helmet_tassel    # a red tassel hanging from the back of his helmet
+    joint: 2
+    at: [-0.085, 0.4]
+    limits: [-70, 70]
+    pendulum: {length: 0.07, damping: 1.5}
+    part:
+      image: parts/helmet_tassel.png
+      pixels_per_metre: 1200
+      pivot_px: [33.6, 12]
+      draw_order: 4

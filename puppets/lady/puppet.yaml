@@ -119,3 +119,26 @@ rods:
   - {joint: 6, at: [0.0, -0.18]}
 # Small steps: she rides high on her legs and lands softly.
 contact: {friction: 0.25, min_swing: 0.25, landing: 0.15}
+# Props: rigid parts fixed to a joint's part (they collide as that part does).
+props:
+  - name: fan    # a folding fan held in the near hand
+    joint: 4
+    at: [0.012, -0.205]
+    angle: -35
+    part:
+      image: parts/fan.png
+      pixels_per_metre: 1200
+      pivot_px: [118.8, 127.2]
+      draw_order: 7
+# Dangling parts: they swing as damped pendulums from the point they hang from.
+dangling:
+  - name: hair_ribbon    # a ribbon hanging from her bun
+    joint: 2
+    at: [-0.075, 0.335]
+    limits: [-75, 75]
+    pendulum: {length: 0.08, damping: 1.2}
+    part:
+      image: parts/hair_ribbon.png
+      pixels_per_metre: 1200
+      pivot_px: [40.8, 19.2]
+      draw_order: 4

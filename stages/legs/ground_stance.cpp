@@ -25,6 +25,9 @@ Puppet bodyOnlyPuppet(const Puppet& puppet) {
   Puppet copy = puppet;
   for (Joint& joint : copy.joints)
     if (joint.pendulum) joint.part.outline.clear();
+  copy.props.erase(std::remove_if(copy.props.begin(), copy.props.end(),
+                                  [&](const ExtraPart& p) { return copy.joint(p.joint).pendulum.has_value(); }),
+                   copy.props.end());
   return copy;
 }
 

@@ -31,11 +31,15 @@ NamedPolygons sameLayerObstacles(const Scene& scene, const std::string& layer) {
 
 namespace {
 
-// A copy of the puppet whose parts have outlines only on the leg's two joints.
+// A copy of the puppet whose parts (and props) have outlines only on the leg's two joints.
 Puppet legOnlyPuppet(const Puppet& puppet, const Leg& leg) {
   Puppet copy = puppet;
   for (Joint& joint : copy.joints)
     if (joint.id != leg.thigh && joint.id != leg.shin) joint.part.outline.clear();
+  copy.props.erase(std::remove_if(copy.props.begin(), copy.props.end(),
+                                  [&](const ExtraPart& p) { return p.joint != leg.thigh && p.joint != leg.shin; }),
+                   copy.props.end());
+  copy.dangling.clear();
   return copy;
 }
 

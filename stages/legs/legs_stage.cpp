@@ -7,6 +7,7 @@
 #include "formats/scene_file.h"
 #include "formats/trajectory_file.h"
 #include "pipeline/hash.h"
+#include "stages/legs/dangling_parts.h"
 #include "stages/legs/walk_metrics.h"
 
 namespace sp {
@@ -124,12 +125,16 @@ class LegsStage : public Stage {
     auto motion = computeLegMotion(actor.puppet, obstacles, frames, legsStageSettings(), keys, facings);
     if (!motion.isOk()) return motion.status();
     motion->walk = measureWalk(actor.puppet, obstacles, motion->frames, facings);
+    auto dangling = computeDanglingMotion(actor.puppet, obstacles, motion->frames, facings);  // after the legs: a part may hang from one
+    if (!dangling.isOk()) return dangling.status();
+    json stats = legMotionStatsJson(motion->stats);
+    if (!actor.puppet.dangling.empty()) stats["dangling"] = danglingStatsJson(dangling->stats);
     ctx.progress.update(1);
     ctx.progress.finish();
     SP_RETURN_IF_ERROR(
         ctx.fs.writeFileAtomic(ctx.outPath(kMotionJson), motionFileJson(scene, actor, trajectory.fps, motion->frames,
-                                                                   legMotionStatsJson(motion->stats),
-                                                                   walkMetricsJson(motion->walk), facings)));
+                                                                   stats, walkMetricsJson(motion->walk), facings,
+                                                                   danglingByName(actor.puppet, *dangling))));
     ctx.notes.push_back(statsNote(actor.name, motion->stats));
     ctx.notes.push_back(actor.name + " " + walkMetricsLine(motion->walk));
     return Status::ok();

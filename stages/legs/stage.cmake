@@ -1,6 +1,7 @@
 # The legs stage (issue 5): pendulum legs and breadth-first collision correction, on the shared
 # collision world (FCL); reads trajectory.json, writes motion.json (both in sp_formats).
 add_library(sp_stage_legs STATIC
+  ${CMAKE_SOURCE_DIR}/stages/legs/dangling_parts.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/foot_contact.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/ground_stance.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/ground_surface.cpp

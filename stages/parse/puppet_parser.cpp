@@ -105,6 +105,44 @@ Status readImagePart(const YamlMap& part, const YamlSource& src, FileSystem& fs,
   return Status::ok();
 }
 
+// A part in either form (explicit or one image), `defaultName` when it names none.
+Status parsePart(const YAML::Node& node, const YamlSource& src, const std::string& path,
+                 const std::string& defaultName, FileSystem& fs, ParseDeps& deps, Part& out) {
+  YamlMap part(node, src, path,
+               {"name", "outline", "mesh", "texture", "image", "pixels_per_metre", "pivot_px", "draw_order"});
+  SP_RETURN_IF_ERROR(part.status());
+  SP_RETURN_IF_ERROR(part.string("name", out.name, defaultName));
+  if (part.has("image")) {
+    for (const char* key : {"outline", "mesh", "texture"})
+      if (part.has(key))
+        return src.error(part.node(key), "'" + std::string(key) +
+                                             "' cannot go with 'image': a part is either one image or an "
+                                             "outline with a mesh and a texture");
+    SP_RETURN_IF_ERROR(readImagePart(part, src, fs, deps, out));
+  } else {
+    for (const char* key : {"pixels_per_metre", "pivot_px"})
+      if (part.has(key))
+        return src.error(part.node(key), "'" + std::string(key) + "' applies only to a part given by 'image'");
+    if (!part.has("outline")) return part.missing("outline");
+    SP_RETURN_IF_ERROR(readPolygon(part.node("outline"), src, part.pathOf("outline"), out.outline));
+    SP_RETURN_IF_ERROR(readAsset(part, "mesh", src.file, fs, deps, true, out.mesh, out.meshHash));
+    SP_RETURN_IF_ERROR(readAsset(part, "texture", src.file, fs, deps, false, out.texture, out.textureHash));
+  }
+  long order = 0;
+  SP_RETURN_IF_ERROR(part.integer("draw_order", order, Range{-1000, 1000, ""}, 0L));
+  out.drawOrder = static_cast<int>(order);
+  return Status::ok();
+}
+
+// The pendulum of a leg joint or a dangling part: {length, damping}.
+Status parsePendulum(const YAML::Node& node, const YamlSource& src, const std::string& path, Pendulum& out) {
+  YamlMap pend(node, src, path, {"length", "damping"});
+  SP_RETURN_IF_ERROR(pend.status());
+  SP_RETURN_IF_ERROR(pend.number("length", out.length, Range{0, 10, "m", true}));
+  SP_RETURN_IF_ERROR(pend.number("damping", out.damping, Range{0, 100, "1/s"}, 1.0));
+  return Status::ok();
+}
+
 Status parseJoint(const YAML::Node& node, const YamlSource& src, const std::string& path, FileSystem& fs,
                   ParseDeps& deps, Joint& joint) {
   YamlMap map(node, src, path, {"id", "name", "parent", "pivot", "limits", "rest", "part", "pendulum"});
@@ -146,41 +184,77 @@ Status parseJoint(const YAML::Node& node, const YamlSource& src, const std::stri
   bool isLeg = joint.id >= 7;
   if (map.has("pendulum")) {
     if (!isLeg) return src.error(map.node("pendulum"), "only the leg joints 7-10 swing as pendulums");
-    YamlMap pend(map.node("pendulum"), src, map.pathOf("pendulum"), {"length", "damping"});
-    SP_RETURN_IF_ERROR(pend.status());
     Pendulum p;
-    SP_RETURN_IF_ERROR(pend.number("length", p.length, Range{0, 10, "m", true}));
-    SP_RETURN_IF_ERROR(pend.number("damping", p.damping, Range{0, 100, "1/s"}, 1.0));
+    SP_RETURN_IF_ERROR(parsePendulum(map.node("pendulum"), src, map.pathOf("pendulum"), p));
     joint.pendulum = p;
   } else if (isLeg) {
     return map.missing("pendulum");
   }
 
   if (!map.has("part")) return map.missing("part");
-  YamlMap part(map.node("part"), src, map.pathOf("part"),
-               {"name", "outline", "mesh", "texture", "image", "pixels_per_metre", "pivot_px", "draw_order"});
-  SP_RETURN_IF_ERROR(part.status());
-  SP_RETURN_IF_ERROR(part.string("name", joint.part.name, joint.name));
-  if (part.has("image")) {
-    for (const char* key : {"outline", "mesh", "texture"})
-      if (part.has(key))
-        return src.error(part.node(key), "'" + std::string(key) +
-                                             "' cannot go with 'image': a part is either one image or an "
-                                             "outline with a mesh and a texture");
-    SP_RETURN_IF_ERROR(readImagePart(part, src, fs, deps, joint.part));
+  return parsePart(map.node("part"), src, map.pathOf("part"), joint.name, fs, deps, joint.part);
+}
+
+// One entry of `props` (dangling false) or `dangling`: the joint it is carried by, where, and
+// its part; a dangling part also has limits, a rest angle and a pendulum.
+Status parseExtraPart(const YAML::Node& node, const YamlSource& src, const std::string& path, bool dangling,
+                      FileSystem& fs, ParseDeps& deps, ExtraPart& out) {
+  std::vector<std::string> keys = {"name", "joint", "at", "part"};
+  if (dangling) keys.insert(keys.end(), {"limits", "rest", "pendulum"});
+  else keys.push_back("angle");
+  YamlMap map(node, src, path, keys);
+  SP_RETURN_IF_ERROR(map.status());
+  std::string name;
+  SP_RETURN_IF_ERROR(map.string("name", name));
+  long joint = 0;
+  SP_RETURN_IF_ERROR(map.integer("joint", joint, Range{-1e9, 1e9, ""}));
+  if (joint < 1 || joint > kJointCount)
+    return src.error(map.node("joint"), map.pathOf("joint") + ": the puppet has no joint " + std::to_string(joint) +
+                                            " to carry '" + name + "'; a " + (dangling ? "dangling part" : "prop") +
+                                            " hangs on the part of one of the joints 1-10");
+  out.joint = static_cast<int>(joint);
+  SP_RETURN_IF_ERROR(map.vec2("at", out.at, Range{-10, 10, "m"}, Eigen::Vector2d(0, 0)));
+  if (dangling) {
+    Eigen::Vector2d limits;
+    SP_RETURN_IF_ERROR(map.vec2("limits", limits, Range{-180, 180, "deg"}));
+    if (limits[0] >= limits[1])
+      return src.error(map.node("limits"), map.pathOf("limits") + " must be [min, max] with min < max; got [" +
+                                               formatDegrees(limits[0]) + ", " + formatDegrees(limits[1]) + "]");
+    double rest = 0;
+    SP_RETURN_IF_ERROR(map.number("rest", rest, Range{limits[0], limits[1], "deg"}, 0.0));
+    if (!map.has("rest") && (0 < limits[0] || 0 > limits[1]))
+      return src.error(map.node("limits"), "the limits of '" + name + "' exclude 0 deg; give a 'rest' angle inside them");
+    out.minAngle = limits[0] * kDegToRad;
+    out.maxAngle = limits[1] * kDegToRad;
+    out.angle = rest * kDegToRad;
+    if (!map.has("pendulum")) return map.missing("pendulum");
+    SP_RETURN_IF_ERROR(parsePendulum(map.node("pendulum"), src, map.pathOf("pendulum"), out.pendulum));
   } else {
-    for (const char* key : {"pixels_per_metre", "pivot_px"})
-      if (part.has(key))
-        return src.error(part.node(key), "'" + std::string(key) + "' applies only to a part given by 'image'");
-    if (!part.has("outline")) return part.missing("outline");
-    SP_RETURN_IF_ERROR(readPolygon(part.node("outline"), src, part.pathOf("outline"), joint.part.outline));
-    SP_RETURN_IF_ERROR(readAsset(part, "mesh", src.file, fs, deps, true, joint.part.mesh, joint.part.meshHash));
-    SP_RETURN_IF_ERROR(
-        readAsset(part, "texture", src.file, fs, deps, false, joint.part.texture, joint.part.textureHash));
+    double angle = 0;
+    SP_RETURN_IF_ERROR(map.number("angle", angle, Range{-180, 180, "deg"}, 0.0));
+    out.angle = angle * kDegToRad;
   }
-  long order = 0;
-  SP_RETURN_IF_ERROR(part.integer("draw_order", order, Range{-1000, 1000, ""}, 0L));
-  joint.part.drawOrder = static_cast<int>(order);
+  if (!map.has("part")) return map.missing("part");
+  SP_RETURN_IF_ERROR(parsePart(map.node("part"), src, map.pathOf("part"), name, fs, deps, out.part));
+  out.part.name = name;  // the entry's name is the part's (motion.json keys its outline by it)
+  return Status::ok();
+}
+
+// `props` or `dangling`: a list of extra parts, each named apart from every other part.
+Status parseExtraParts(const YamlMap& top, const std::string& key, bool dangling, const YamlSource& src,
+                       FileSystem& fs, ParseDeps& deps, std::set<std::string>& names,
+                       std::vector<ExtraPart>& out) {
+  if (!top.has(key)) return Status::ok();
+  YAML::Node list = top.node(key);
+  if (!list.IsSequence()) return src.error(list, "'" + key + "' must be a list");
+  for (size_t i = 0; i < list.size(); ++i) {
+    ExtraPart extra;
+    SP_RETURN_IF_ERROR(parseExtraPart(list[i], src, key + "[" + std::to_string(i) + "]", dangling, fs, deps, extra));
+    if (!names.insert(extra.part.name).second)
+      return src.error(list[i]["name"], "'" + extra.part.name + "' is already the name of another part of the "
+                                        "puppet; every part needs its own name (motion.json keys them by it)");
+    out.push_back(std::move(extra));
+  }
   return Status::ok();
 }
 
@@ -199,7 +273,7 @@ StatusOr<Puppet> parsePuppetFile(FileSystem& fs, const std::string& path, ParseD
   YamlSource src{path, *text};
   auto root = src.load();
   if (!root.isOk()) return root.status();
-  YamlMap top(*root, src, "", {"name", "joints", "rods", "contact"});
+  YamlMap top(*root, src, "", {"name", "joints", "rods", "contact", "props", "dangling"});
   SP_RETURN_IF_ERROR(top.status());
   Puppet puppet;
   puppet.file = path;
@@ -261,6 +335,10 @@ StatusOr<Puppet> parsePuppetFile(FileSystem& fs, const std::string& path, ParseD
     SP_RETURN_IF_ERROR(c.number("min_swing", puppet.contact.minSwing, Range{0, 10, "s"}, defaults.minSwing));
     SP_RETURN_IF_ERROR(c.number("landing", puppet.contact.landing, Range{0, 10, "s"}, defaults.landing));
   }
+  std::set<std::string> names;
+  for (const Joint& joint : puppet.joints) names.insert(joint.part.name);
+  SP_RETURN_IF_ERROR(parseExtraParts(top, "props", false, src, fs, deps, names, puppet.props));
+  SP_RETURN_IF_ERROR(parseExtraParts(top, "dangling", true, src, fs, deps, names, puppet.dangling));
   return puppet;
 }
 

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 
+#include <Eigen/Geometry>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 namespace sp {
@@ -36,6 +37,10 @@ WorkspaceReach::WorkspaceReach(const Puppet& puppet) {
   for (auto& joint : puppet.joints) {
     double radius = 0;
     for (auto& p : joint.part.outline) radius = std::max(radius, p.norm());
+    for (const ExtraPart& prop : puppet.props)  // a prop reaches as far as the part holding it
+      if (prop.joint == joint.id)
+        for (auto& p : prop.part.outline)
+          radius = std::max(radius, (prop.at + Eigen::Rotation2Dd(prop.angle) * p).norm());
     Chain chain;
     double offset = 0;  // from the current ancestor's pivot down to this part's pivot
     for (const Joint* k = &joint;;) {

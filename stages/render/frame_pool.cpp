@@ -118,7 +118,8 @@ void renderWorker(const Scene& scene, const RenderAssets& assets, const std::vec
     RenderedFrame out;
     out.index = index;
     auto t0 = std::chrono::steady_clock::now();
-    Status drawn = (*renderer)->draw(index, frames[static_cast<size_t>(index)].actors, frames[static_cast<size_t>(index)].facings);
+    Status drawn = (*renderer)->draw(index, frames[static_cast<size_t>(index)].actors, frames[static_cast<size_t>(index)].facings,
+                                     frames[static_cast<size_t>(index)].dangling);
     if (!drawn.isOk()) return state.fail(drawn);
     auto t1 = std::chrono::steady_clock::now();
     Status read = (*renderer)->readBackBottomUpRgb(out.image);

@@ -39,6 +39,16 @@ Configuration poseAt(const Actor& actor, const std::vector<Configuration>& keys,
   return keys.back();
 }
 
+// The angles of the puppet's dangling parts, in its order, from angles by name (rest if unnamed).
+std::vector<double> danglingAngles(const Puppet& puppet, const std::map<std::string, double>& byName) {
+  std::vector<double> angles;
+  for (const ExtraPart& part : puppet.dangling) {
+    auto it = byName.find(part.part.name);
+    angles.push_back(it != byName.end() ? it->second : part.angle);
+  }
+  return angles;
+}
+
 }  // namespace
 
 std::vector<FramePoses> poseSource(const Scene& scene) {
@@ -65,7 +75,8 @@ std::vector<FramePoses> poseSource(const Scene& scene) {
 
 std::vector<FramePoses> posesFromMotion(const Scene& scene, const std::string& actor,
                                         const std::vector<TimedConfiguration>& motion,
-                                        const std::vector<int>& facings) {
+                                        const std::vector<int>& facings,
+                                        const std::vector<std::map<std::string, double>>& dangling) {
   std::vector<std::vector<Configuration>> keys;
   std::vector<std::vector<int>> keyFacings;
   for (const Actor& a : scene.actors) keys.push_back(completedKeyFrames(a)), keyFacings.push_back(keyFrameFacings(a));
@@ -80,6 +91,8 @@ std::vector<FramePoses> posesFromMotion(const Scene& scene, const std::string& a
       frame.actors.push_back(moved ? m.q : poseAt(scene.actors[a], keys[a], m.t));
       frame.facings.push_back(moved ? (i < facings.size() && facings[i] < 0 ? -1 : 1)
                                     : facingAtTime(scene.actors[a], keyFacings[a], m.t));
+      frame.dangling.push_back(moved && i < dangling.size() ? danglingAngles(scene.actors[a].puppet, dangling[i])
+                                                             : std::vector<double>{});
     }
     frames.push_back(std::move(frame));
   }

@@ -2,6 +2,8 @@
 // tests) the key frames interpolated linearly in time at the scene's frame rate.
 #pragma once
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "motion/timed_path.h"
@@ -14,6 +16,7 @@ struct FramePoses {
   double time = 0;                    // s
   std::vector<Configuration> actors;  // q of each actor
   std::vector<int> facings;           // each actor's facing: 1, or -1 mirrored (empty: all 1)
+  std::vector<std::vector<double>> dangling;  // each actor's dangling-part angles, puppet order (empty: rest)
 };
 
 // Every frame of the film, t = i / fps for i = 0 .. floor(lastKeyTime * fps). Entries a key
@@ -21,10 +24,12 @@ struct FramePoses {
 std::vector<FramePoses> poseSource(const Scene& scene);
 
 // The frames of a final motion (one per motion frame) for the actor named `actor`, facing as
-// `facings` says (per frame; empty: right); any other actor follows its key frames, facing as
+// `facings` says (per frame; empty: right), its dangling parts at `dangling`'s angles (per frame,
+// by name; empty or unnamed: their rest angles); any other actor follows its key frames, facing as
 // they resolve (motion/facing.h).
 std::vector<FramePoses> posesFromMotion(const Scene& scene, const std::string& actor,
                                         const std::vector<TimedConfiguration>& motion,
-                                        const std::vector<int>& facings = {});
+                                        const std::vector<int>& facings = {},
+                                        const std::vector<std::map<std::string, double>>& dangling = {});
 
 }  // namespace sp

@@ -158,6 +158,12 @@ StatusOr<RenderAssets> loadRenderAssets(FileSystem& fs, const Scene& scene, cons
       SP_RETURN_IF_ERROR(addTexture(joint.part.texture));
       SP_RETURN_IF_ERROR(addMesh(joint.part.mesh));
     }
+  for (const Actor& actor : scene.actors)
+    for (const auto* extras : {&actor.puppet.props, &actor.puppet.dangling})
+      for (const ExtraPart& extra : *extras) {
+        SP_RETURN_IF_ERROR(addTexture(extra.part.texture));
+        SP_RETURN_IF_ERROR(addMesh(extra.part.mesh));
+      }
   return assets;
 }
 

@@ -18,7 +18,7 @@ namespace {
 
 // 3: frames deflated by libdeflate (same pixels); 4: puppets facing left; 5: parts and scenery
 // given as images (leather grain, cut edges, rivets at the pivots)
-constexpr const char* kCodeVersion = "render-5";
+constexpr const char* kCodeVersion = "render-6";  // 6: props and dangling parts
 
 class RenderStage : public Stage {
  public:
@@ -75,7 +75,7 @@ class RenderStage : public Stage {
     if (!text.isOk()) return text.status();
     auto motion = motionFileFromJson(*text);
     if (!motion.isOk()) return motion.status();
-    return posesFromMotion(scene, motion->actor, motion->frames, motion->facings);
+    return posesFromMotion(scene, motion->actor, motion->frames, motion->facings, motion->dangling);
   }
 
   // Refuses to start when the frames to write would not fit in the free space of the output
@@ -191,6 +191,11 @@ std::string frameKey(const std::string& lookKey, long index, const FramePoses& p
     }
   for (size_t a = 0; a < poses.facings.size(); ++a)  // a mirrored puppet is another picture
     if (poses.facings[a] < 0) h.add("facing-left " + std::to_string(a));
+  for (size_t a = 0; a < poses.dangling.size(); ++a)  // where the tassels swing
+    for (double v : poses.dangling[a]) {
+      std::snprintf(value, sizeof value, "%.17g", v);
+      h.add("dangling " + std::to_string(a) + " " + value);
+    }
   return h.hex();
 }
 

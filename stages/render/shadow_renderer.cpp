@@ -76,7 +76,10 @@ struct ObjectGeometry {
 
 // A part of an actor's puppet in draw order.
 struct PartDraw {
-  int jointIndex = 0;
+  enum class Kind { kJoint, kProp, kDangling };
+  Kind kind = Kind::kJoint;
+  int jointIndex = 0;                 // kJoint: index in Puppet::joints; else in Puppet::props / dangling
+  int drawOrder = 0;
   const MeshData* mesh = nullptr;
   GLuint texture = 0;
   bool leather = false;               // from an image: grain, thickness, cut edges
@@ -138,6 +141,7 @@ struct ShadowRenderer::Impl {
   std::deque<MeshData> imageMeshes;  // the quads of parts given as images (stable addresses)
   std::vector<Kinematics> kinematics;
   std::vector<int> facings;  // per actor, the frame being drawn (empty: all facing right)
+  std::vector<std::vector<double>> dangling;  // per actor, the frame's dangling-part angles (empty: rest)
   std::map<std::string, GLuint> textures;
   cv::Mat bottomUp;  // read-back scratch
 
@@ -356,28 +360,35 @@ struct ShadowRenderer::Impl {
     for (const Actor& actor : scene.actors) {
       kinematics.emplace_back(actor.puppet);
       std::vector<PartDraw> parts;
-      for (size_t j = 0; j < actor.puppet.joints.size(); ++j) {
-        const Part& part = actor.puppet.joints[j].part;
+      // One part of hide: from an image (the leather model, a rivet at `rivetAtPivot`) or a mesh.
+      auto addPart = [&](PartDraw::Kind kind, size_t index, const Part& part, bool rivetAtPivot) {
         PartDraw d;
-        d.jointIndex = static_cast<int>(j);
+        d.kind = kind;
+        d.jointIndex = static_cast<int>(index);
+        d.drawOrder = part.drawOrder;
         if (part.fromImage) {
           imageMeshes.push_back(imageQuad(part.imageMin, part.imageMax));
           d.mesh = &imageMeshes.back();
           d.leather = true;
           d.span = imageSpan(part.imageMin, part.imageMax);
-          d.rivet = actor.puppet.joints[j].id != 1;  // the pelvis hangs from no joint
+          d.rivet = rivetAtPivot;
           d.rivetUv = (-part.imageMin).cast<float>().cwiseQuotient(d.span);
         } else {
-          if (part.mesh.empty() || !assets.meshes.count(part.mesh)) continue;
+          if (part.mesh.empty() || !assets.meshes.count(part.mesh)) return;
           d.mesh = &assets.meshes.at(part.mesh);
         }
         d.texture = part.texture.empty() ? 0 : uploadTexture(part.texture, false);
         parts.push_back(d);
-      }
-      std::stable_sort(parts.begin(), parts.end(), [&](const PartDraw& a, const PartDraw& b) {
-        return actor.puppet.joints[static_cast<size_t>(a.jointIndex)].part.drawOrder <
-               actor.puppet.joints[static_cast<size_t>(b.jointIndex)].part.drawOrder;
-      });
+      };
+      for (size_t j = 0; j < actor.puppet.joints.size(); ++j)  // the pelvis hangs from no joint: no rivet
+        addPart(PartDraw::Kind::kJoint, j, actor.puppet.joints[j].part, actor.puppet.joints[j].id != 1);
+      // A prop sits in its holder's slot (no rivet); a dangling part hangs from a knotted thread.
+      for (size_t p = 0; p < actor.puppet.props.size(); ++p)
+        addPart(PartDraw::Kind::kProp, p, actor.puppet.props[p].part, false);
+      for (size_t p = 0; p < actor.puppet.dangling.size(); ++p)
+        addPart(PartDraw::Kind::kDangling, p, actor.puppet.dangling[p].part, true);
+      std::stable_sort(parts.begin(), parts.end(),
+                       [](const PartDraw& a, const PartDraw& b) { return a.drawOrder < b.drawOrder; });
       actorParts.push_back(std::move(parts));
     }
   }
@@ -445,13 +456,32 @@ struct ShadowRenderer::Impl {
   // Actor a's facing on the frame being drawn: 1, or -1 mirrored about its pelvis's vertical.
   int facingOf(size_t a) const { return a < facings.size() && facings[a] < 0 ? -1 : 1; }
 
+  // The world frame of a part: its joint's, or that of the prop or dangling part it is.
+  Frame2 partFrame(const Puppet& puppet, size_t actor, const std::array<Frame2, kJointCount>& frames,
+                   const PartDraw& part) const {
+    const size_t i = static_cast<size_t>(part.jointIndex);
+    switch (part.kind) {
+      case PartDraw::Kind::kProp:
+        return extraPartFrame(frames, puppet.props[i], puppet.props[i].angle);
+      case PartDraw::Kind::kDangling: {
+        const ExtraPart& extra = puppet.dangling[i];
+        const bool given = actor < dangling.size() && i < dangling[actor].size();
+        return extraPartFrame(frames, extra, given ? dangling[actor][i] : extra.angle);
+      }
+      case PartDraw::Kind::kJoint:
+        break;
+    }
+    return frames[i];
+  }
+
   void drawActor(int index, const Configuration& q) {
     auto frames = kinematics[static_cast<size_t>(index)].jointFrames(q, facingOf(static_cast<size_t>(index)));
     const auto& parts = actorParts[static_cast<size_t>(index)];
     std::vector<float> vertices;
     std::vector<Range> ranges;
+    const Puppet& puppet = scene.actors[static_cast<size_t>(index)].puppet;
     for (const PartDraw& part : parts) {
-      const Frame2& worldFromJoint = frames[static_cast<size_t>(part.jointIndex)];
+      const Frame2 worldFromJoint = partFrame(puppet, static_cast<size_t>(index), frames, part);
       Range r{static_cast<GLint>(vertices.size() / 4), static_cast<GLsizei>(part.mesh->vertices.size() / 4)};
       for (size_t v = 0; v < part.mesh->vertices.size(); v += 4) {
         Eigen::Vector2d w = worldFromJoint * Eigen::Vector2d(part.mesh->vertices[v], part.mesh->vertices[v + 1]);
@@ -719,9 +749,11 @@ StatusOr<std::unique_ptr<ShadowRenderer>> ShadowRenderer::create(const GlApi& gl
   return std::unique_ptr<ShadowRenderer>(new ShadowRenderer(std::move(impl)));
 }
 
-Status ShadowRenderer::draw(long frame, const std::vector<Configuration>& poses, const std::vector<int>& facings) {
+Status ShadowRenderer::draw(long frame, const std::vector<Configuration>& poses, const std::vector<int>& facings,
+                           const std::vector<std::vector<double>>& dangling) {
   Impl& r = *impl_;
   r.facings = facings;
+  r.dangling = dangling;
   if (poses.size() != r.scene.actors.size())
     return Status::internal("render: " + std::to_string(poses.size()) + " poses for " +
                             std::to_string(r.scene.actors.size()) + " actors");

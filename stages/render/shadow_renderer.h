@@ -24,8 +24,10 @@ class ShadowRenderer {
   ShadowRenderer& operator=(const ShadowRenderer&) = delete;
 
   // Draws frame number `frame` (0-based) with one configuration per actor, each facing as
-  // `facings` says (1, or -1 mirrored about its pelvis's vertical; empty: all 1); waits for the GL.
-  Status draw(long frame, const std::vector<Configuration>& poses, const std::vector<int>& facings = {});
+  // `facings` says (1, or -1 mirrored about its pelvis's vertical; empty: all 1), its dangling
+  // parts at `dangling`'s angles (per actor, puppet order; empty: their rest); waits for the GL.
+  Status draw(long frame, const std::vector<Configuration>& poses, const std::vector<int>& facings = {},
+              const std::vector<std::vector<double>>& dangling = {});
   // Reads the last drawn frame into an 8-bit BGR image, row 0 at the top.
   Status readBack(cv::Mat& bgr);
   // Reads the last drawn frame as GL holds it: 8-bit RGB, row 0 at the bottom (no flip, no

@@ -17,27 +17,25 @@ lantern:
 layers:
   - {name: kitchen, depth: 0.3}
   - {name: stage, depth: 0.0}
+  - {name: decor, depth: 0.0}   # the carved look of the stage's obstacles: on the screen, no obstacle
 objects:
-  - name: stove_wall
-    layer: kitchen
-    polygon: [[0.6, 0.2], [2.0, 0.2], [2.0, 1.0], [1.8, 1.3], [0.8, 1.3], [0.6, 1.0]]
-    colour: [0.4, 0.3, 0.2]
-    opacity: 0.5
-  - name: fire
-    layer: kitchen
-    polygon: [[1.0, 0.2], [1.5, 0.2], [1.4, 0.35], [1.3, 0.28], [1.25, 0.4], [1.18, 0.28], [1.1, 0.36]]
-    colour: [0.9, 0.4, 0.1]
-    opacity: 0.7
+  # Carved scenery drawn by tools/make_puppet_images.cpp (`build/make_puppet_images --scenery
+  # scenes/scenery`). A stage obstacle keeps its polygon as its collision outline, drawn with
+  # opacity 0; its look is the carved image of the same silhouette on the decor layer.
+  - {name: stove_wall, layer: kitchen, image: ../../../scenes/scenery/stove_wall.png, pixels_per_metre: 300, position: [0.596, 0.196]}
+  - {name: fire, layer: kitchen, image: ../../../scenes/scenery/fire.png, pixels_per_metre: 300, position: [0.996, 0.196]}
   - name: ground
     layer: stage
     polygon: [[0.0, 0.0], [3.2, 0.0], [3.2, 0.22], [0.0, 0.22]]
-    colour: [0.35, 0.22, 0.1]
+    opacity: 0    # collision outline only: drawn by its carved image on the decor layer
   - name: boiler
     layer: stage
     polygon: [[1.02, 0.22], [1.48, 0.22], [1.48, 0.72], [1.51, 0.76], [1.41, 0.76], [1.41, 0.3],
               [1.09, 0.3], [1.09, 0.76], [0.99, 0.76], [1.02, 0.72]]
-    colour: [0.25, 0.25, 0.28]
+    opacity: 0    # collision outline only: drawn by its carved image on the decor layer
     draw_order: 2
+  - {name: ground_look, layer: decor, image: ../../../scenes/scenery/boiler_ground.png, pixels_per_metre: 500, position: [-0.004, -0.004]}
+  - {name: boiler_look, layer: decor, image: ../../../scenes/scenery/boiler.png, pixels_per_metre: 500, position: [0.986, 0.216]}
 actors:
   - name: scholar
     puppet: ../../../puppets/scholar/puppet.yaml

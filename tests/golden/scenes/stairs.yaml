@@ -17,18 +17,19 @@ lantern:
 layers:
   - {name: hills, depth: 0.45}
   - {name: stage, depth: 0.0}
+  - {name: decor, depth: 0.0}   # the carved look of the stage's obstacles: on the screen, no obstacle
 objects:
-  - name: far_hills
-    layer: hills
-    polygon: [[0.0, 0.2], [0.6, 0.7], [1.2, 0.5], [1.9, 0.9], [2.5, 0.6], [3.2, 0.8], [3.2, 0.2]]
-    colour: [0.45, 0.35, 0.25]
-    opacity: 0.6
+  # Carved scenery drawn by tools/make_puppet_images.cpp (`build/make_puppet_images --scenery
+  # scenes/scenery`). A stage obstacle keeps its polygon as its collision outline, drawn with
+  # opacity 0; its look is the carved image of the same silhouette on the decor layer.
+  - {name: far_hills, layer: hills, image: ../../../scenes/scenery/far_hills.png, pixels_per_metre: 200, position: [-0.004, 0.196]}
   - name: stairs
     layer: stage
     polygon: [[0.0, 0.0], [3.2, 0.0], [3.2, 0.2], [2.5, 0.2], [2.5, 0.25], [2.3, 0.25], [2.3, 0.3],
               [2.1, 0.3], [2.1, 0.35], [1.9, 0.35], [1.9, 0.4], [1.4, 0.4], [1.4, 0.35], [1.2, 0.35],
               [1.2, 0.3], [1.0, 0.3], [1.0, 0.25], [0.8, 0.25], [0.8, 0.2], [0.0, 0.2]]
-    colour: [0.4, 0.28, 0.15]
+    opacity: 0    # collision outline only: drawn by its carved image on the decor layer
+  - {name: stairs_look, layer: decor, image: ../../../scenes/scenery/stairs.png, pixels_per_metre: 500, position: [-0.004, -0.004]}
 actors:
   - name: scholar
     puppet: ../../../puppets/scholar/puppet.yaml

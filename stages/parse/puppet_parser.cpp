@@ -210,8 +210,9 @@ Status parseExtraPart(const YAML::Node& node, const YamlSource& src, const std::
   SP_RETURN_IF_ERROR(map.integer("joint", joint, Range{-1e9, 1e9, ""}));
   if (joint < 1 || joint > kJointCount)
     return src.error(map.node("joint"), map.pathOf("joint") + ": the puppet has no joint " + std::to_string(joint) +
-                                            " to carry '" + name + "'; a " + (dangling ? "dangling part" : "prop") +
-                                            " hangs on the part of one of the joints 1-10");
+                                            " to carry '" + name + "'; " +
+                                            (dangling ? "a dangling part hangs from" : "a prop is fixed to") +
+                                            " the part of one of the joints 1-10");
   out.joint = static_cast<int>(joint);
   SP_RETURN_IF_ERROR(map.vec2("at", out.at, Range{-10, 10, "m"}, Eigen::Vector2d(0, 0)));
   if (dangling) {

@@ -29,6 +29,7 @@ sp_add_gtest(render_tests LIBS sp_stages
   ${CMAKE_SOURCE_DIR}/tests/render/optics_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/render/shadow_render_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/render/render_stage_test.cpp
+  ${CMAKE_SOURCE_DIR}/tests/render/extra_parts_render_test.cpp
   PROPERTIES TIMEOUT 120)
 
 add_executable(render_bench ${CMAKE_SOURCE_DIR}/tests/bench/render_bench.cpp)

@@ -44,8 +44,9 @@ double pelvisX(double t, double accel, double t1 = 0.3) {
   return 1.0 + 2 * x1;
 }
 
-std::vector<TimedConfiguration> pushedSideways(const Puppet& puppet, double accel, double duration = 4.0) {
-  return sampleTrajectory(25, duration, [&](double t) { return restConfiguration(puppet, pelvisX(t, accel), 0.6); });
+std::vector<TimedConfiguration> pushedSideways(const Puppet& puppet, double accel, double duration = 4.0,
+                                               double fps = 25) {
+  return sampleTrajectory(fps, duration, [&](double t) { return restConfiguration(puppet, pelvisX(t, accel), 0.6); });
 }
 
 std::vector<double> tasselAngles(const DanglingMotion& motion) {
@@ -88,35 +89,40 @@ TEST(DanglingParts, DampingDecaysTheSwing) {
   const std::vector<double> a = tasselAngles(*motion);
   const double early = maxAbs(a, 30, 45), late = maxAbs(a, 85, 100);  // after the pivot stopped at 1.1 s
   EXPECT_GT(early, 5 * kDeg);
-  // Damping 1.5/s over 2.2 s: e^-3.3, about 1/27; allow for the phase of the peaks.
-  EXPECT_LT(late, early / 10);
+  // Damping c = 1.5/s: the amplitude falls as e^(-c t / 2), to about 0.2 over the 2.2 s
+  // between the windows (frames sample the peaks only roughly).
+  EXPECT_LT(late, early / 3);
   // Less damping keeps more of the swing.
   Puppet light = puppet;
   light.dangling[0].pendulum.damping = 0.3;
   auto lightMotion = computeDanglingMotion(light, {}, pushedSideways(light, 3.0));
   ASSERT_TRUE(lightMotion.isOk());
-  EXPECT_GT(maxAbs(tasselAngles(*lightMotion), 85, 100), 3 * late);
+  EXPECT_GT(maxAbs(tasselAngles(*lightMotion), 85, 100), 2 * late);
 }
 
 TEST(DanglingParts, LimitsAreSoftAndHold) {
-  // A hard push that would swing it past 20 deg: with limits [-20, 20] it stays inside them.
+  // The push that swings it to 46 deg when free: with limits [-30, 30] it stays inside them.
+  // Sampled at 200 frames/s to see how the swing turns at the limit.
   DanglingSettings hard;
   hard.softZone = 0;
-  const Puppet puppet = scholarWithTassel(-20, 20);
-  auto soft = computeDanglingMotion(puppet, {}, pushedSideways(puppet, 8.0));
-  auto stopped = computeDanglingMotion(puppet, {}, pushedSideways(puppet, 8.0), {}, hard);
+  const Puppet puppet = scholarWithTassel(-30, 30);
+  const auto frames = pushedSideways(puppet, 3.0, 2.0, 200);
+  auto soft = computeDanglingMotion(puppet, {}, frames);
+  auto stopped = computeDanglingMotion(puppet, {}, frames, {}, hard);
   ASSERT_TRUE(soft.isOk() && stopped.isOk());
   const std::vector<double> s = tasselAngles(*soft), h = tasselAngles(*stopped);
-  EXPECT_LE(maxAbs(s, 0, s.size()), 20 * kDeg + 1e-9);
-  EXPECT_LE(maxAbs(h, 0, h.size()), 20 * kDeg + 1e-9);
-  auto atLimit = [](const std::vector<double>& v) {
-    return std::count_if(v.begin(), v.end(), [](double x) { return std::abs(x) > 20 * kDeg - 1e-6; });
+  EXPECT_LE(maxAbs(s, 0, s.size()), 30 * kDeg + 1e-9);
+  EXPECT_LE(maxAbs(h, 0, h.size()), 30 * kDeg + 1e-9);
+  EXPECT_GT(maxAbs(h, 0, h.size()), 30 * kDeg - 1e-6);  // the hard stop is reached
+  EXPECT_GT(maxAbs(s, 0, s.size()), 15 * kDeg);         // the soft zone still lets it swing far
+  // The hard stop kills the swing's velocity in one step: a spike in the angle's second
+  // difference; the soft limit turns it over several frames.
+  auto jerk = [](const std::vector<double>& v) {
+    double m = 0;
+    for (size_t i = 1; i + 1 < v.size(); ++i) m = std::max(m, std::abs(v[i + 1] - 2 * v[i] + v[i - 1]));
+    return m;
   };
-  // Without the soft zone the swing runs into the stop and sits there; the soft limit turns it
-  // back before (or barely at) the stop.
-  EXPECT_GE(atLimit(h), 3);
-  EXPECT_LT(atLimit(s), atLimit(h));
-  EXPECT_GT(maxAbs(s, 0, s.size()), 10 * kDeg);  // the soft zone still lets it swing far
+  EXPECT_LT(jerk(s), 0.5 * jerk(h)) << jerk(s) << " vs " << jerk(h);
 }
 
 TEST(DanglingParts, KeepsOutOfSameLayerObstacles) {

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     if (motionText.isOk()) {
       auto motion = sp::motionFileFromJson(*motionText);
       if (!motion.isOk()) return std::fprintf(stderr, "%s\n", motion.status().message().c_str()), 1;
-      frames = sp::posesFromMotion(*scene, motion->actor, motion->frames, motion->facings);
+      frames = sp::posesFromMotion(*scene, motion->actor, motion->frames, motion->facings, motion->dangling);
     }
     for (double at : {0.1, 0.5, 0.9}) {
       long index = static_cast<long>(at * (frames.size() - 1));

@@ -1,3 +1,5 @@
+# expect-exit: 1
+# expect: tests/bad-input/puppets/dangling-duplicate-name/puppet.yaml:121:11: error: 'torso_head' is already the name of another part of the puppet; every part needs its own name (motion.json keys them by it)
 # Figure 9(c) of the paper: uneven ground, rocks and a step. The legs swing as pendulums
 # and must comply: knees bend on the step and over the rocks, feet never sink in.
 # Units: metres, degrees, seconds. See docs/scene-format.md.

@@ -1,3 +1,5 @@
+# expect-exit: 1
+# expect: tests/bad-input/puppets/prop-unknown-key/puppet.yaml:123:5: error: unknown key 'angel' in 'props[0]'; did you mean 'angle'?
 # Figure 9(c) of the paper: uneven ground, rocks and a step. The legs swing as pendulums
 # and must comply: knees bend on the step and over the rocks, feet never sink in.
 # Units: metres, degrees, seconds. See docs/scene-format.md.

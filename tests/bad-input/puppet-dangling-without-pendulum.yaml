@@ -1,3 +1,5 @@
+# expect-exit: 1
+# expect: tests/bad-input/puppets/dangling-without-pendulum/puppet.yaml:121:5: error: missing key 'pendulum' in 'dangling[0]'
 # Figure 9(c) of the paper: uneven ground, rocks and a step. The legs swing as pendulums
 # and must comply: knees bend on the step and over the rocks, feet never sink in.
 # Units: metres, degrees, seconds. See docs/scene-format.md.
@@ -35,7 +37,7 @@ objects:
     draw_order: 1
 actors:
   - name: scholar
-    puppet: puppets/prop-unknown-joint/puppet.yaml
+    puppet: puppets/dangling-without-pendulum/puppet.yaml
     layer: stage
     keyframes:
       - {t: 0, x: 0.4, y: 0.56}

@@ -967,7 +967,7 @@ void carvedScenery(const std::string& dir, const std::string& name, const std::s
 // Line widths and resolution for a layer at `depth` behind the screen: its penumbra blurs fine
 // lines away, so deeper scenery is carved coarser (and drawn at fewer pixels per metre).
 void carveFor(double depth) {
-  if (depth <= 0) kPixelsPerMetre = 500, kLine = 0.007, kRim = 0.007;
+  if (depth <= 0) kPixelsPerMetre = 500, kLine = 0.018, kRim = 0.014;  // bold: ground and blocks are big
   else if (depth < 0.35) kPixelsPerMetre = 300, kLine = 0.014, kRim = 0.014;
   else kPixelsPerMetre = 200, kLine = 0.022, kRim = 0.022;
 }
@@ -1018,11 +1018,12 @@ void otherScenery(const std::string& dir) {
     h.paint(band, red, 220);
   };
   carvedScenery(dir, "ground", "decor", {{{0.0, 0.0}, {3.2, 0.0}, {3.2, 0.2}, {0.0, 0.2}}}, earth, 230,
-                scrolls(0.07), [&](Hide& h) { groundBand(h, {{0.0, 0.2}, {3.2, 0.2}}); });
+                scrolls(0.1), [&](Hide& h) { groundBand(h, {{0.0, 0.2}, {3.2, 0.2}}); });
   carvedScenery(dir, "boiler_ground", "decor", {{{0.0, 0.0}, {3.2, 0.0}, {3.2, 0.22}, {0.0, 0.22}}}, earth, 230,
-                scrolls(0.07), [&](Hide& h) { groundBand(h, {{0.0, 0.22}, {3.2, 0.22}}); });
+                scrolls(0.1), [&](Hide& h) { groundBand(h, {{0.0, 0.22}, {3.2, 0.22}}); });
   const Poly boiler = {{1.02, 0.22}, {1.48, 0.22}, {1.48, 0.72}, {1.51, 0.76}, {1.41, 0.76}, {1.41, 0.3},
                        {1.09, 0.3},  {1.09, 0.76}, {0.99, 0.76}, {1.02, 0.72}};
+  kLine = 0.009, kRim = 0.009;  // the boiler's walls and the rocks are narrow: finer carving
   writeScenery(dir, "boiler", "decor", {0.99, 0.22}, {1.51, 0.76}, [&](Hide& h) {
     h.body(boiler, iron, 240);
     // Riveted bands, coin-carved walls, a lattice in the floor.
@@ -1034,23 +1035,26 @@ void otherScenery(const std::string& dir) {
     h.paint({{0.99, 0.72}, {1.09, 0.72}, {1.09, 0.76}, {0.99, 0.76}}, bgr(150, 110, 50), 240);  // brass rims
     h.paint({{1.41, 0.72}, {1.51, 0.72}, {1.51, 0.76}, {1.41, 0.76}}, bgr(150, 110, 50), 240);
   });
+  carveFor(0.0);
   const Poly terrainGround = {{0.0, 0.0}, {3.2, 0.0}, {3.2, 0.38}, {2.0, 0.38}, {2.0, 0.27}, {1.7, 0.26}, {1.4, 0.23},
                               {1.1, 0.24}, {0.8, 0.21}, {0.5, 0.22}, {0.2, 0.2}, {0.0, 0.21}};
   carvedScenery(dir, "terrain_ground", "decor", {terrainGround}, earth, 230, lattice(0.06, 60), [&](Hide& h) {
     groundBand(h, {{0.0, 0.21}, {0.2, 0.2}, {0.5, 0.22}, {0.8, 0.21}, {1.1, 0.24}, {1.4, 0.23}, {1.7, 0.26},
                    {2.0, 0.27}, {2.0, 0.38}, {3.2, 0.38}});
   });
+  kLine = 0.009, kRim = 0.009;
   carvedScenery(dir, "rocks", "decor",
                 {{{0.95, 0.23}, {1.0, 0.28}, {1.07, 0.3}, {1.13, 0.27}, {1.16, 0.235}},
                  {{1.55, 0.24}, {1.6, 0.3}, {1.68, 0.31}, {1.72, 0.26}}},
                 stone, 235, lattice(0.03, 60));
+  carveFor(0.0);
   const Poly stairs = {{0.0, 0.0}, {3.2, 0.0}, {3.2, 0.2}, {2.5, 0.2}, {2.5, 0.25}, {2.3, 0.25}, {2.3, 0.3},
                        {2.1, 0.3}, {2.1, 0.35}, {1.9, 0.35}, {1.9, 0.4}, {1.4, 0.4}, {1.4, 0.35}, {1.2, 0.35},
                        {1.2, 0.3}, {1.0, 0.3},  {1.0, 0.25}, {0.8, 0.25}, {0.8, 0.2}, {0.0, 0.2}};
   carvedScenery(dir, "stairs", "decor", {stairs}, step, 230, bricks(0.1, 0.05));
   carvedScenery(dir, "bridge_ground", "decor",
                 {{{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.25}, {0.0, 0.25}}, {{2.2, 0.0}, {3.2, 0.0}, {3.2, 0.25}, {2.2, 0.25}}},
-                earth, 230, scrolls(0.07), [&](Hide& h) {
+                earth, 230, scrolls(0.1), [&](Hide& h) {
                   groundBand(h, {{0.0, 0.25}, {1.0, 0.25}});
                   groundBand(h, {{2.2, 0.25}, {3.2, 0.25}});
                 });

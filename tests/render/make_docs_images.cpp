@@ -47,7 +47,10 @@ int main(int argc, char** argv) {
     for (double at : {0.1, 0.5, 0.9}) {
       long index = static_cast<long>(at * (frames.size() - 1));
       cv::Mat image, small;
-      if (!(*renderer)->draw(index, frames[index].actors).isOk() || !(*renderer)->readBack(image).isOk()) return 1;
+      const sp::FramePoses& poses = frames[static_cast<size_t>(index)];
+      if (!(*renderer)->draw(index, poses.actors, poses.facings, poses.dangling).isOk() ||
+          !(*renderer)->readBack(image).isOk())
+        return 1;
       cv::resize(image, small, cv::Size(image.cols / 2, image.rows / 2), 0, 0, cv::INTER_AREA);
       char name[256];
       std::snprintf(name, sizeof name, "%s/%s-frame%04ld.png", outDir.c_str(), stem.c_str(), index + 1);

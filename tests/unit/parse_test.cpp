@@ -12,12 +12,13 @@ namespace sp {
 
 namespace {
 
-// The scholar in the explicit form and the scene textures, copied into a fake file system, plus a scene text.
+// The scholar in the explicit form and the scene textures and scenery, copied into a fake file system, plus a
+// scene text.
 class ParseTest : public ::testing::Test {
  protected:
   void SetUp() override {
     RealFileSystem real;
-    for (auto& dir : {"scenes/textures"})
+    for (auto& dir : {"scenes/textures", "scenes/scenery"})
       for (auto& entry : std::filesystem::recursive_directory_iterator(dir))
         if (entry.is_regular_file()) fs.files[entry.path().string()] = *real.readFile(entry.path().string());
     // The scholar in the explicit form (outline, mesh, texture), where the scene expects the puppet.
@@ -160,7 +161,7 @@ TEST_F(ParseTest, KeyFramesMustMoveForwardInTime) {
 
 TEST_F(ParseTest, LayerThatDoesNotExist) {
   EXPECT_EQ(errorOf(edit("    layer: stage\n    keyframes", "    layer: stag\n    keyframes")),
-            "scenes/t.yaml:39:12: error: layer 'stag' does not exist; did you mean 'stage'? (layers: sky, stage)\n"
+            "scenes/t.yaml:39:12: error: layer 'stag' does not exist; did you mean 'stage'? (layers: sky, stage, decor)\n"
             "      layer: stag\n"
             "             ^");
 }
@@ -288,26 +289,26 @@ TEST_F(ParseTest, FilmLongerThanTheLimitsIsRefusedAtItsKeyFrame) {
 }
 
 TEST_F(ParseTest, OutlineFaultsAreNamed) {
-  const std::string moon = "[[2.6, 1.45], [2.68, 1.52], [2.7, 1.6], [2.66, 1.68], [2.58, 1.72], [2.63, 1.62], [2.63, 1.52]]";
-  auto problem = [&](const std::string& outline) { return firstLine(errorOf(edit(moon, outline))); };
+  const std::string rocks = "[[0.95, 0.23], [1.0, 0.28], [1.07, 0.3], [1.13, 0.27], [1.16, 0.235]]";  // the first rock
+  auto problem = [&](const std::string& outline) { return firstLine(errorOf(edit(rocks, outline))); };
   EXPECT_EQ(problem("[[0, 0], [1, 1], [1, 0], [0, 1]]"),
-            "scenes/t.yaml:20:14: error: objects[0].polygon crosses itself: edge 0-1 meets edge 2-3 at (0.5, 0.5)");
+            "scenes/t.yaml:30:9: error: objects[2].polygons[0] crosses itself: edge 0-1 meets edge 2-3 at (0.5, 0.5)");
   EXPECT_EQ(problem("[[0, 0], [1, 0], [1, 0], [0, 1]]"),
-            "scenes/t.yaml:20:14: error: objects[0].polygon repeats a point: points 1 and 2 are both (1, 0)");
+            "scenes/t.yaml:30:9: error: objects[2].polygons[0] repeats a point: points 1 and 2 are both (1, 0)");
   EXPECT_EQ(problem("[[0, 0], [1, 0], [2, 0]]"),
-            "scenes/t.yaml:20:14: error: objects[0].polygon has no area (its points are on a line)");
+            "scenes/t.yaml:30:9: error: objects[2].polygons[0] has no area (its points are on a line)");
   EXPECT_EQ(problem("[[0, 0], [2, 0], [1, 0], [1, 1]]"),
-            "scenes/t.yaml:20:14: error: objects[0].polygon folds back on itself at point 1 (2, 0): the edges on "
+            "scenes/t.yaml:30:9: error: objects[2].polygons[0] folds back on itself at point 1 (2, 0): the edges on "
             "either side of it run along each other");
 }
 
 TEST_F(ParseTest, ClockwiseOutlineIsAcceptedAsWritten) {
-  const std::string moon = "[[2.6, 1.45], [2.68, 1.52], [2.7, 1.6], [2.66, 1.68], [2.58, 1.72], [2.63, 1.62], [2.63, 1.52]]";
-  fs.files["scenes/t.yaml"] = edit(moon, "[[0, 0], [0, 1], [1, 1], [1, 0]]");
+  const std::string rocks = "[[0.95, 0.23], [1.0, 0.28], [1.07, 0.3], [1.13, 0.27], [1.16, 0.235]]";  // the first rock
+  fs.files["scenes/t.yaml"] = edit(rocks, "[[0, 0], [0, 1], [1, 1], [1, 0]]");
   ParseDeps deps;
   auto scene = parseSceneFile(fs, "scenes/t.yaml", deps);
   ASSERT_TRUE(scene.isOk()) << scene.status().message();
-  const Polygon& outline = scene->objects[0].outlines[0];
+  const Polygon& outline = scene->objects[2].outlines[0];
   ASSERT_EQ(outline.size(), 4u);
   double area = 0;
   for (size_t i = 0; i < outline.size(); ++i) {
@@ -328,7 +329,8 @@ TEST_F(ParseTest, TooManyOutlinePointsInTheSceneIsRefusedBeforeReadingThem) {
   const std::string rocks = "      - [[0.95, 0.23], [1.0, 0.28], [1.07, 0.3], [1.13, 0.27], [1.16, 0.235]]";
   std::string text = edit(rocks, "      - " + points + "\n      - " + points);
   std::string message = firstLine(errorOf(text));
-  EXPECT_NE(message.find("error: objects[2].polygons[1] brings the scene's outlines to 100021 points; the limit is "
+  // 2 x 50001 points, the ground's 12 and the moon's 35 (traced from its image) before them.
+  EXPECT_NE(message.find("error: objects[2].polygons[1] brings the scene's outlines to 100049 points; the limit is "
                          "100000"),
             std::string::npos)
       << message.substr(0, 300);

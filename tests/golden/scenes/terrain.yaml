@@ -18,9 +18,7 @@ layers:
   - {name: stage, depth: 0.0}
   - {name: decor, depth: 0.0}   # the carved look of the stage's obstacles: on the screen, no obstacle
 objects:
-  # Carved scenery drawn by tools/make_puppet_images.cpp (`build/make_puppet_images --scenery
-  # scenes/scenery`). A stage obstacle keeps its polygon as its collision outline, drawn with
-  # opacity 0; its look is the carved image of the same silhouette on the decor layer.
+  # Carved scenery (tools/make_puppet_images.cpp; docs/scene-format.md, carved scenery).
   - {name: moon, layer: sky, image: ../../../scenes/scenery/moon.png, pixels_per_metre: 200, position: [2.536, 1.476]}
   - name: ground
     layer: stage

@@ -126,7 +126,7 @@ msg=$(timeout $limit_s "$bin" compare $bomb $bomb 2>&1); code=$?
 
 # A bad edit after a good build: refused, and the good outputs stay as they were.
 cp scenes/terrain.yaml "$out/good.yaml"
-sed -i 's|\.\./puppets|'"$PWD"'/puppets|' "$out/good.yaml"
+sed -i 's|\.\./puppets|'"$PWD"'/puppets|; s|image: scenery/|image: '"$PWD"'/scenes/scenery/|' "$out/good.yaml"
 "$bin" build "$out/good.yaml" --out "$out" --until parse >/dev/null 2>&1 || check no "good scene did not build"
 before=$(sha256sum "$out/good/scene.json" "$out/good/.stamps/parse.json")
 sed -i 's/  fps: 25/  fps: -3/' "$out/good.yaml"
@@ -134,10 +134,10 @@ sed -i 's/  fps: 25/  fps: -3/' "$out/good.yaml"
 after=$(sha256sum "$out/good/scene.json" "$out/good/.stamps/parse.json")
 [ $code = 1 ] && [ "$before" = "$after" ] && check ok || check no "bad edit: exit $code, outputs changed: $before vs $after"
 
-# A hostile edit after a good build (the puppet becomes a device, an outline a bow tie): refused,
+# A hostile edit after a good build (the puppet becomes a device, a rock's outline a bow tie): refused,
 # and the good outputs stay as they were.
 cp "$out/good.yaml" "$out/good.yaml.keep"
-for edit in 's|puppet: .*|puppet: /dev/zero|' 's|polygon: \[\[2.6, 1.45\].*|polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]|'; do
+for edit in 's|puppet: .*|puppet: /dev/zero|' 's|- \[\[0.95, 0.23\].*|- [[0, 0], [1, 1], [1, 0], [0, 1]]|'; do
   sed "$edit; s/  fps: -3/  fps: 25/" "$out/good.yaml.keep" > "$out/good.yaml"
   "$bin" build "$out/good.yaml" --out "$out" --until parse >/dev/null 2>&1; code=$?
   after=$(sha256sum "$out/good/scene.json" "$out/good/.stamps/parse.json")

@@ -125,7 +125,8 @@ class LegsStage : public Stage {
     auto motion = computeLegMotion(actor.puppet, obstacles, frames, legsStageSettings(), keys, facings);
     if (!motion.isOk()) return motion.status();
     motion->walk = measureWalk(actor.puppet, obstacles, motion->frames, facings);
-    auto dangling = computeDanglingMotion(actor.puppet, obstacles, motion->frames, facings);  // after the legs: a part may hang from one
+    // The dangling parts swing after the legs are made: one may hang from a leg.
+    auto dangling = computeDanglingMotion(actor.puppet, obstacles, motion->frames, facings);
     if (!dangling.isOk()) return dangling.status();
     json stats = legMotionStatsJson(motion->stats);
     if (!actor.puppet.dangling.empty()) stats["dangling"] = danglingStatsJson(dangling->stats);

@@ -18,6 +18,20 @@ json pointsJson(const Polygon& polygon) {
   return points;
 }
 
+// The outlines of the puppet's props and dangling parts (at the frame's angles, else their rest).
+void addExtraParts(const Puppet& puppet, const Configuration& q, int facing, const std::map<std::string, double>* angles,
+                   json& parts) {
+  if (puppet.props.empty() && puppet.dangling.empty()) return;
+  const auto frames = Kinematics(puppet).jointFrames(q, facing);
+  for (const ExtraPart& prop : puppet.props)
+    parts[prop.part.name] = pointsJson(extraPartOutline(prop, extraPartFrame(frames, prop, prop.angle)));
+  for (const ExtraPart& part : puppet.dangling) {
+    double angle = part.angle;
+    if (angles && angles->count(part.part.name)) angle = angles->at(part.part.name);
+    parts[part.part.name] = pointsJson(extraPartOutline(part, extraPartFrame(frames, part, angle)));
+  }
+}
+
 // One actor's entry from its JSON value; `what` names it in messages.
 StatusOr<MotionActor> actorFromValue(const json& entry, const std::string& what) {
   if (!entry.is_object()) return Status::badInput(what + ": an actor's entry is not an object");
@@ -44,8 +58,16 @@ StatusOr<MotionActor> actorFromValue(const json& entry, const std::string& what)
         return Status::badInput(what + ": frame times do not increase");
       const int facing = frame.value("facing", 1);
       if (facing != 1 && facing != -1) return Status::badInput(what + ": a frame's facing is not 1 or -1");
+      std::map<std::string, double> dangling;
+      if (frame.contains("dangling"))
+        for (auto& [name, value] : frame.at("dangling").items()) {
+          const double angle = value.get<double>();
+          if (!std::isfinite(angle)) return Status::badInput(what + ": a dangling angle is not finite");
+          dangling[name] = angle;
+        }
       motion.frames.push_back(f);
       motion.facings.push_back(facing);
+      motion.dangling.push_back(std::move(dangling));
     }
     const json walk = entry.value("walk", json::object());
     if (walk.is_object())
@@ -60,7 +82,8 @@ StatusOr<MotionActor> actorFromValue(const json& entry, const std::string& what)
 }  // namespace
 
 std::string motionActorJson(const Scene& scene, const Actor& actor, const std::vector<TimedConfiguration>& motionFrames,
-                            const json& stats, const json& walk, const std::vector<int>& facings) {
+                            const json& stats, const json& walk, const std::vector<int>& facings,
+                            const std::vector<std::map<std::string, double>>& dangling) {
   const Kinematics kinematics(actor.puppet);
   json frames = json::array();
   for (size_t i = 0; i < motionFrames.size(); ++i) {
@@ -70,7 +93,9 @@ std::string motionActorJson(const Scene& scene, const Actor& actor, const std::v
     const std::vector<Polygon> outlines = kinematics.worldOutlines(frame.q, facing);
     for (const Joint& joint : actor.puppet.joints)
       parts[joint.part.name.empty() ? joint.name : joint.part.name] = pointsJson(outlines[static_cast<size_t>(joint.id - 1)]);
+    addExtraParts(actor.puppet, frame.q, facing, i < dangling.size() ? &dangling[i] : nullptr, parts);
     frames.push_back({{"t", frame.t}, {"q", frame.q}, {"facing", facing}, {"parts", parts}});
+    if (!actor.puppet.dangling.empty() && i < dangling.size()) frames.back()["dangling"] = dangling[i];
   }
   json obstacles = json::array();
   for (const SceneObject& object : scene.objects) {
@@ -111,6 +136,16 @@ Configuration MotionActor::poseAt(double t, int* facing) const {
   Configuration q;
   for (int i = 0; i < kDof; ++i) q[i] = a.q[i] + s * (b.q[i] - a.q[i]);
   return q;
+}
+
+std::map<std::string, double> MotionActor::danglingAt(double t) const {
+  if (frames.empty() || dangling.empty()) return {};
+  auto after = std::lower_bound(frames.begin(), frames.end(), t,
+                                [](const TimedConfiguration& f, double time) { return f.t < time; });
+  size_t j = static_cast<size_t>(after - frames.begin());
+  if (j >= frames.size()) j = frames.size() - 1;
+  if (j > 0 && t - frames[j - 1].t < frames[j].t - t) --j;
+  return j < dangling.size() ? dangling[j] : std::map<std::string, double>{};
 }
 
 const MotionActor* MotionFile::find(const std::string& name) const {

@@ -22,9 +22,12 @@ inline constexpr const char* kMotionFormat = "shadowplay-motion/2";
 // 1 or -1, from `facings`; empty: all 1, and the world outlines of the parts of the puppet
 // facing that way), its obstacles being the scene's objects on its layer; `stats` (the legs
 // stage's figures) and `walk` (the walking figures, numbers by name) are written as given.
+// `dangling` gives each frame's dangling-part angles by name (empty: the puppet has none); a
+// frame then holds them as `dangling`, and `parts` holds the props' and dangling parts' outlines too.
 std::string motionActorJson(const Scene& scene, const Actor& actor, const std::vector<TimedConfiguration>& frames,
                             const nlohmann::json& stats, const nlohmann::json& walk,
-                            const std::vector<int>& facings = {});
+                            const std::vector<int>& facings = {},
+                            const std::vector<std::map<std::string, double>>& dangling = {});
 
 // motion.json's text: `fps` and the actors' entries (motionActorJson's texts, in scene order).
 std::string motionFileJson(double fps, const std::vector<std::string>& actorEntries);
@@ -36,7 +39,10 @@ struct MotionActor {
   std::vector<TimedConfiguration> frames;
   std::vector<int> facings;            // per frame: 1 facing +x, -1 facing -x (mirrored)
   std::map<std::string, double> walk;  // the walking figures, by name
+  std::vector<std::map<std::string, double>> dangling;  // per frame: dangling parts' angles by name (rad)
 
+  // The dangling angles at time t (those of the nearer frame; empty when it has none).
+  std::map<std::string, double> danglingAt(double t) const;
   // The pose at time t: linear between the frames around t, the first frame before them and
   // the last after them; `facing` (if given) gets the facing of the nearer frame.
   Configuration poseAt(double t, int* facing = nullptr) const;

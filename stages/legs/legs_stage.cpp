@@ -13,6 +13,7 @@
 #include "pipeline/unit_cache.h"
 #include "stages/legs/avoidance.h"
 #include "stages/legs/cast_order.h"
+#include "stages/legs/dangling_parts.h"
 #include "stages/legs/walk_metrics.h"
 
 namespace sp {
@@ -236,8 +237,13 @@ class LegsStage : public Stage {
       notes.push_back(note.str());
     }
     motion.walk = measureWalk(actor.puppet, obstacles, motion.frames, facings);
-    entries[a] = motionActorJson(scene, actor, motion.frames, legMotionStatsJson(motion.stats),
-                                 walkMetricsJson(motion.walk), facings);
+    // The dangling parts swing after the legs are made: one may hang from a leg.
+    auto dangling = computeDanglingMotion(actor.puppet, obstacles, motion.frames, facings);
+    if (!dangling.isOk()) return dangling.status();
+    json stats = legMotionStatsJson(motion.stats);
+    if (!actor.puppet.dangling.empty()) stats["dangling"] = danglingStatsJson(dangling->stats);
+    entries[a] = motionActorJson(scene, actor, motion.frames, stats, walkMetricsJson(motion.walk), facings,
+                                 danglingByName(actor.puppet, *dangling));
     SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(unit), entries[a]));
     SP_RETURN_IF_ERROR(cache.record(unit, key.hex(), unit));
     notes.insert(notes.begin(), {statsNote(actor.name, motion.stats), actor.name + " " + walkMetricsLine(motion.walk)});

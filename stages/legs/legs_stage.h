@@ -9,7 +9,7 @@
 
 namespace sp {
 
-inline constexpr const char* kLegsCodeVersion = "legs-4";
+inline constexpr const char* kLegsCodeVersion = "legs-5";  // 4: dangling parts, props in the parts; 5: every actor, avoid
 
 std::unique_ptr<Stage> makeLegsStage();
 

@@ -3,6 +3,7 @@
 add_library(sp_stage_legs STATIC
   ${CMAKE_SOURCE_DIR}/stages/legs/avoidance.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/cast_order.cpp
+  ${CMAKE_SOURCE_DIR}/stages/legs/dangling_parts.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/foot_contact.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/ground_stance.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/ground_surface.cpp

@@ -39,6 +39,16 @@ Configuration poseAt(const Actor& actor, const std::vector<Configuration>& keys,
   return keys.back();
 }
 
+// The angles of the puppet's dangling parts, in its order, from angles by name (rest if unnamed).
+std::vector<double> danglingAngles(const Puppet& puppet, const std::map<std::string, double>& byName) {
+  std::vector<double> angles;
+  for (const ExtraPart& part : puppet.dangling) {
+    auto it = byName.find(part.part.name);
+    angles.push_back(it != byName.end() ? it->second : part.angle);
+  }
+  return angles;
+}
+
 }  // namespace
 
 std::vector<FramePoses> poseSource(const Scene& scene) {
@@ -92,9 +102,11 @@ std::vector<FramePoses> posesFromMotion(const Scene& scene, const MotionFile& mo
         int facing = 1;
         frame.actors.push_back(moved[a]->poseAt(t, &facing));
         frame.facings.push_back(facing);
+        frame.dangling.push_back(danglingAngles(scene.actors[a].puppet, moved[a]->danglingAt(t)));
       } else {
         frame.actors.push_back(poseAt(scene.actors[a], keys[a], t));
         frame.facings.push_back(facingAtTime(scene.actors[a], keyFacings[a], t));
+        frame.dangling.push_back({});
       }
     }
     frames.push_back(std::move(frame));

@@ -120,6 +120,11 @@ if(TARGET sp_stage_report)
   target_link_libraries(noop_bench PRIVATE sp_stages)
 endif()
 
+# Benchmark: preparing large traced obstacles, CGAL's triangulation beside the former ear clipping.
+add_executable(obstacle_bench tests/bench/obstacle_bench.cpp)
+target_link_libraries(obstacle_bench PRIVATE sp_stages)
+target_compile_definitions(obstacle_bench PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 # Synthesiser of the bridge scene's soundtrack clips (tools/, scenes/sound/).
 add_executable(make_bridge_sound tools/make_bridge_sound.cpp)
 target_link_libraries(make_bridge_sound PRIVATE PkgConfig::SNDFILE)

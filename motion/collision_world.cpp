@@ -4,6 +4,7 @@
 #include <fcl/geometry/shape/convex.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -24,12 +25,23 @@ std::shared_ptr<fcl::CollisionGeometry<double>> makePrism(const Triangle2& t) {
   auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
   for (double z : {-1.0, 1.0})
     for (auto& p : t) vertices->emplace_back(p.x(), p.y(), z);
-  // Faces: bottom (0 2 1), top (3 4 5), three sides; each face is "count, indices...".
-  auto faces = std::make_shared<std::vector<int>>(std::vector<int>{
+  // Faces: bottom (0 2 1), top (3 4 5), three sides; each face is "count, indices..." (the same
+  // for every prism: one list shared by all).
+  static const auto faces = std::make_shared<const std::vector<int>>(std::vector<int>{
       3, 0, 2, 1, 3, 3, 4, 5, 4, 0, 1, 4, 3, 4, 1, 2, 5, 4, 4, 2, 0, 3, 5});
   auto convex = std::make_shared<fcl::Convexd>(vertices, 5, faces);
   convex->computeLocalAABB();
   return convex;
+}
+
+const fcl::CollisionGeometry<double>* ConvexPiece::geometry() const {
+  std::shared_ptr<fcl::CollisionGeometry<double>> made = std::atomic_load(&geometry_);
+  if (made) return made.get();
+  made = makePrism(triangle);
+  std::shared_ptr<fcl::CollisionGeometry<double>> none;
+  // Another thread may have made it first: then that one is kept (they are the same prism).
+  if (!std::atomic_compare_exchange_strong(&geometry_, &none, made)) return none.get();
+  return made.get();
 }
 
 double Box2::gap(const Box2& o) const {
@@ -73,7 +85,6 @@ ConvexPiece pieceOf(const Triangle2& t) {
   ConvexPiece piece;
   piece.triangle = t;
   piece.box = boundsOf({t[0], t[1], t[2]});
-  piece.geometry = makePrism(t);
   return piece;
 }
 
@@ -87,7 +98,7 @@ fcl::Transform3d planarTransform(const Frame2& frame) {
 bool piecesTouch(const ConvexPiece& a, const fcl::Transform3d& ta, const ConvexPiece& b) {
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
-  return fcl::collide(a.geometry.get(), ta, b.geometry.get(), fcl::Transform3d::Identity(), request, result) > 0;
+  return fcl::collide(a.geometry(), ta, b.geometry(), fcl::Transform3d::Identity(), request, result) > 0;
 }
 
 Box2 triangleBox(const Triangle2& t) {

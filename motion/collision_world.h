@@ -32,11 +32,16 @@ struct Box2 {
 // Bounding box of points.
 Box2 boundsOf(const std::vector<Eigen::Vector2d>& points);
 
-// One convex piece: a triangle and its FCL prism.
+// One convex piece: a triangle and its FCL prism. The prism is made the first time a query
+// needs it (most pieces of a large obstacle are only ever rejected by their boxes).
 struct ConvexPiece {
   Triangle2 triangle;
   Box2 box;
-  std::shared_ptr<fcl::CollisionGeometry<double>> geometry;
+  // The prism over `triangle`, made on first use (safe to call from several threads).
+  const fcl::CollisionGeometry<double>* geometry() const;
+
+ private:
+  mutable std::shared_ptr<fcl::CollisionGeometry<double>> geometry_;
 };
 
 // A static obstacle: the triangles of all its outlines, in world space.

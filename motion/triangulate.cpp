@@ -1,29 +1,51 @@
 #include "motion/triangulate.h"
 
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+
 #include <cmath>
+#include <deque>
+#include <utility>
 
 namespace sp {
 
 namespace {
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
-  return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-}
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+// How many constrained edges lie between a face and the unbounded outside (-1: not reached).
+struct FaceDepth {
+  int nesting = -1;
+};
+using FaceBase = CGAL::Constrained_triangulation_face_base_2<
+    Kernel, CGAL::Triangulation_face_base_with_info_2<FaceDepth, Kernel>>;
+using DataStructure = CGAL::Triangulation_data_structure_2<CGAL::Triangulation_vertex_base_2<Kernel>, FaceBase>;
+// Exact predicates; where two outline edges cross, the crossing point is computed (inexactly) and
+// inserted, so input that is not simple still triangulates instead of throwing.
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, DataStructure, CGAL::Exact_predicates_tag>;
 
-// True when p lies inside or on the counter-clockwise triangle abc.
-bool insideTriangle(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                    const Eigen::Vector2d& c) {
-  const double eps = 1e-12;
-  return cross(a, b, p) >= -eps && cross(b, c, p) >= -eps && cross(c, a, p) >= -eps;
-}
-
-// Removes repeated points and the closing duplicate.
-Polygon cleaned(const Polygon& polygon) {
-  Polygon out;
-  for (auto& p : polygon)
-    if (out.empty() || (p - out.back()).norm() > 1e-12) out.push_back(p);
-  while (out.size() > 1 && (out.front() - out.back()).norm() <= 1e-12) out.pop_back();
-  return out;
+// Sets every face's nesting by a breadth-first walk from the infinite face: crossing a
+// constrained edge goes one level deeper. Faces at odd depth are inside the outlines.
+void markNesting(Cdt& cdt) {
+  std::deque<std::pair<Cdt::Face_handle, int>> queue{{cdt.infinite_face(), 0}};
+  std::deque<std::pair<Cdt::Face_handle, int>> deeper;  // next level's seeds
+  while (!queue.empty()) {
+    while (!queue.empty()) {
+      auto [face, depth] = queue.front();
+      queue.pop_front();
+      if (face->info().nesting != -1) continue;
+      face->info().nesting = depth;
+      for (int i = 0; i < 3; ++i) {
+        Cdt::Face_handle next = face->neighbor(i);
+        if (next->info().nesting != -1) continue;
+        if (cdt.is_constrained({face, i}))
+          deeper.emplace_back(next, depth + 1);
+        else
+          queue.emplace_back(next, depth);
+      }
+    }
+    std::swap(queue, deeper);
+  }
 }
 
 }  // namespace
@@ -38,44 +60,33 @@ double signedDoubleArea(const Polygon& polygon) {
   return area;
 }
 
-std::vector<Triangle2> triangulatePolygon(const Polygon& polygon) {
-  Polygon ring = cleaned(polygon);
-  std::vector<Triangle2> triangles;
-  if (ring.size() < 3) return triangles;
-  if (signedDoubleArea(ring) < 0) ring = Polygon(ring.rbegin(), ring.rend());
-  const double collinear = 1e-14;
-  while (ring.size() > 3) {
-    const size_t n = ring.size();
-    bool clipped = false;
-    for (size_t i = 0; i < n && !clipped; ++i) {
-      const auto& a = ring[(i + n - 1) % n];
-      const auto& b = ring[i];
-      const auto& c = ring[(i + 1) % n];
-      double turn = cross(a, b, c);
-      if (std::fabs(turn) <= collinear) {  // a straight vertex: drop it, it adds no area
-        ring.erase(ring.begin() + static_cast<long>(i));
-        clipped = true;
-        break;
-      }
-      if (turn < 0) continue;  // reflex vertex: not an ear
-      bool blocked = false;
-      for (size_t k = 0; k < n && !blocked; ++k) {
-        if (k == i || k == (i + n - 1) % n || k == (i + 1) % n) continue;
-        if ((ring[k] - a).norm() < 1e-12 || (ring[k] - b).norm() < 1e-12 || (ring[k] - c).norm() < 1e-12) continue;
-        blocked = insideTriangle(ring[k], a, b, c);
-      }
-      if (blocked) continue;
-      triangles.push_back({a, b, c});
-      ring.erase(ring.begin() + static_cast<long>(i));
-      clipped = true;
-    }
-    if (!clipped) {  // not a simple polygon: cover the rest with a fan rather than loop forever
-      for (size_t i = 1; i + 1 < ring.size(); ++i) triangles.push_back({ring[0], ring[i], ring[i + 1]});
-      return triangles;
-    }
+std::vector<Triangle2> triangulateRegion(const std::vector<Polygon>& rings) {
+  std::vector<Kernel::Point_2> points;
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  for (const Polygon& ring : rings) {
+    if (ring.size() < 2) continue;
+    const std::size_t first = points.size();
+    for (auto& p : ring) points.emplace_back(p.x(), p.y());
+    for (std::size_t i = 0; i < ring.size(); ++i)
+      edges.emplace_back(first + i, first + (i + 1) % ring.size());
   }
-  if (std::fabs(cross(ring[0], ring[1], ring[2])) > collinear) triangles.push_back({ring[0], ring[1], ring[2]});
+  std::vector<Triangle2> triangles;
+  if (points.size() < 3) return triangles;
+  // Points first (spatially sorted by CGAL), then the edges between them: O(n log n).
+  Cdt cdt;
+  cdt.insert_constraints(points.begin(), points.end(), edges.begin(), edges.end());
+  if (cdt.dimension() < 2) return triangles;  // all on one line (or one point)
+  markNesting(cdt);
+  triangles.reserve(static_cast<std::size_t>(cdt.number_of_faces()));
+  for (auto face = cdt.finite_faces_begin(); face != cdt.finite_faces_end(); ++face) {
+    if (face->info().nesting % 2 != 1) continue;
+    Triangle2 t;
+    for (int k = 0; k < 3; ++k) t[static_cast<std::size_t>(k)] = {face->vertex(k)->point().x(), face->vertex(k)->point().y()};
+    triangles.push_back(t);
+  }
   return triangles;
 }
+
+std::vector<Triangle2> triangulatePolygon(const Polygon& polygon) { return triangulateRegion({polygon}); }
 
 }  // namespace sp

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libompl-dev libfcl-dev libosmesa6-dev libegl-dev libgles-dev libgl-dev
+  libeigen3-dev libompl-dev libfcl-dev libcgal-dev libosmesa6-dev libegl-dev libgles-dev libgl-dev
   libopencv-dev libopencv-contrib-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libssl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-dev libpng-dev libjpeg-dev libdeflate-dev
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-plugins-ugly

@@ -13,11 +13,13 @@ sp_add_gtest(unit_tests LIBS sp_stages sp_cli
   unit/layering_test.cpp
   unit/hash_cache_test.cpp
   unit/exception_guard_test.cpp
-  unit/image_header_test.cpp)
+  unit/image_header_test.cpp
+  fuzz/caching_asset_decoder_test.cpp)
 
 # The shared libraries below the stages: the motion model and the stage file formats.
 sp_add_gtest(motion_tests LIBS sp_motion sp_stage_parse
   SOURCES motion/collision_test.cpp
+  motion/triangulate_test.cpp
   motion/facing_test.cpp
   motion/swing_pattern_test.cpp)
 

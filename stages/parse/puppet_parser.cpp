@@ -39,7 +39,8 @@ Status readAsset(const YamlMap& map, const std::string& key, const std::string& 
   auto bytes = readInputFile(fs, isMesh ? "mesh" : "texture", relative, path,
                              isMesh ? kMaxMeshFileBytes : kMaxImageFileBytes);
   if (!bytes.isOk()) return map.source().error(map.node(key), bytes.status().message());
-  Status loaded = isMesh ? loadMeshTriangles(*bytes, path, true).status() : checkTexture(*bytes, path, true);
+  Status loaded = isMesh ? deps.assets().meshTriangles(*bytes, path, true).status()
+                         : deps.assets().texture(*bytes, path, true);
   if (!loaded.isOk()) return map.source().error(map.node(key), loaded.message());
   deps.files.push_back(path);
   hash = sha256Hex(*bytes);
@@ -47,6 +48,11 @@ Status readAsset(const YamlMap& map, const std::string& key, const std::string& 
 }
 
 }  // namespace
+
+AssetDecoder& ParseDeps::assets() {
+  static DirectAssetDecoder direct;  // stateless
+  return decoder ? *decoder : direct;
+}
 
 StatusOr<TracedImage> readTracedImage(const YamlMap& map, const std::string& ownerFile, FileSystem& fs,
                                       ParseDeps& deps, std::string& path, std::string& hash) {
@@ -56,7 +62,7 @@ StatusOr<TracedImage> readTracedImage(const YamlMap& map, const std::string& own
   const YAML::Node& node = map.node("image");
   auto bytes = readInputFile(fs, "image", relative, path, kMaxImageFileBytes);
   if (!bytes.isOk()) return map.source().error(node, bytes.status().message());
-  auto traced = traceImage(*bytes, "image '" + path + "'");
+  auto traced = deps.assets().tracedImage(*bytes, "image '" + path + "'");
   if (!traced.isOk()) return map.source().error(node, traced.status().message());
   if (traced->pieces.empty())
     return map.source().error(node, "image '" + path + "' is fully transparent: no pixel has alpha >= 0.5, so "

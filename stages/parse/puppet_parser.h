@@ -6,14 +6,18 @@
 
 #include "pipeline/file_system.h"
 #include "pipeline/scene_model.h"
+#include "stages/parse/asset_decoder.h"
 #include "stages/parse/image_outline.h"
 #include "stages/parse/yaml_reader.h"
 
 namespace sp {
 
-// Files the parser read, for the stage engine's dependency record.
+// Files the parser read, for the stage engine's dependency record, and who decodes them.
 struct ParseDeps {
   std::vector<std::string> files;
+  AssetDecoder* decoder = nullptr;  // null: a DirectAssetDecoder (decoded afresh every parse)
+  // The decoder to use.
+  AssetDecoder& assets();
 };
 
 // Resolves `relative` against the folder of `fromFile`, lexically normalised.

@@ -182,7 +182,7 @@ Status parseObjects(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps&
       o.mesh = resolveRelative(src.file, relative);
       auto bytes = readInputFile(fs, "mesh", relative, o.mesh, kMaxMeshFileBytes);
       if (!bytes.isOk()) return src.error(m.node("mesh"), bytes.status().message());
-      auto triangles = loadMeshTriangles(*bytes, o.mesh, false);
+      auto triangles = deps.assets().meshTriangles(*bytes, o.mesh, false);
       if (!triangles.isOk()) return src.error(m.node("mesh"), triangles.status().message());
       deps.files.push_back(o.mesh);
       o.meshHash = sha256Hex(*bytes);
@@ -209,7 +209,7 @@ Status parseObjects(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps&
       o.texture = resolveRelative(src.file, relative);
       auto bytes = readInputFile(fs, "texture", relative, o.texture, kMaxImageFileBytes);
       if (!bytes.isOk()) return src.error(m.node("texture"), bytes.status().message());
-      Status ok = checkTexture(*bytes, o.texture, false);
+      Status ok = deps.assets().texture(*bytes, o.texture, false);
       if (!ok.isOk()) return src.error(m.node("texture"), ok.message());
       deps.files.push_back(o.texture);
       o.textureHash = sha256Hex(*bytes);
@@ -441,20 +441,19 @@ Status parseAudio(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps& d
     auto bytes = fs.readFile(clip.file);
     if (!bytes.isOk())
       return src.error(m.node("file"), "audio file '" + relative + "' not found (looked for " + clip.file + ")");
-    auto decoded = decodeAudio(*bytes);
-    if (!decoded.isOk())
-      return src.error(m.node("file"), "audio file '" + relative + "' cannot be used: " + decoded.status().message());
+    auto length = deps.assets().audioSeconds(*bytes);
+    if (!length.isOk())
+      return src.error(m.node("file"), "audio file '" + relative + "' cannot be used: " + length.status().message());
     deps.files.push_back(clip.file);
     clip.fileHash = sha256Hex(*bytes);
     SP_RETURN_IF_ERROR(m.number("start", clip.start, Range{0, 1e6, "s"}, 0.0));
     SP_RETURN_IF_ERROR(m.number("gain", clip.gain, Range{-120, 24, "dB"}, 0.0));
     SP_RETURN_IF_ERROR(m.number("fade_in", clip.fadeIn, Range{0, 1e6, "s"}, 0.0));
     SP_RETURN_IF_ERROR(m.number("fade_out", clip.fadeOut, Range{0, 1e6, "s"}, 0.0));
-    double length = static_cast<double>(decoded->frames()) / decoded->rate;
-    if (clip.fadeIn + clip.fadeOut > length + 1e-9)
+    if (clip.fadeIn + clip.fadeOut > *length + 1e-9)
       return src.error(m.node(m.has("fade_out") ? "fade_out" : "fade_in"),
                        "the fades (" + num(clip.fadeIn) + " s in + " + num(clip.fadeOut) + " s out) are longer than '" +
-                           relative + "' (" + num(length) + " s)");
+                           relative + "' (" + num(*length) + " s)");
     scene.audio.push_back(clip);
   }
   return Status::ok();

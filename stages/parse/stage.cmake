@@ -2,6 +2,7 @@
 # yaml-cpp, meshes through assimp, textures through OpenCV).
 add_library(sp_stage_parse STATIC
   ${CMAKE_SOURCE_DIR}/stages/parse/asset_check.cpp
+  ${CMAKE_SOURCE_DIR}/stages/parse/asset_decoder.cpp
   ${CMAKE_SOURCE_DIR}/stages/parse/image_outline.cpp
   ${CMAKE_SOURCE_DIR}/stages/parse/outline_check.cpp
   ${CMAKE_SOURCE_DIR}/stages/parse/parse_stage.cpp

@@ -1,13 +1,16 @@
 // libFuzzer target for the scene and puppet parsers. The first byte picks which file the rest
 // of the input becomes: even -> the scene file, odd -> the puppet file (the other one is the
-// shipped original). The shipped puppet's meshes and textures are loaded once into a fake
-// file system, so every run parses from memory.
+// shipped original). The shipped puppet's and scenes' files are loaded once into a fake file
+// system, so every run parses from memory; the input replaces its file there for the one run.
+// What the parse decodes (meshes, textures, traced images, audio) is kept by path and content
+// (caching_asset_decoder.h), so the shipped assets are decoded once, not on every input.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <string>
 
 #include "stages/parse/scene_parser.h"
+#include "tests/fuzz/caching_asset_decoder.h"
 
 namespace {
 
@@ -28,16 +31,25 @@ sp::FakeFileSystem& baseFiles() {
   return *fs;
 }
 
+sp::AssetDecoder& assets() {
+  static sp::DirectAssetDecoder* direct = new sp::DirectAssetDecoder;
+  static sp::fuzz::CachingAssetDecoder* cache = new sp::fuzz::CachingAssetDecoder(*direct);
+  return *cache;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;
-  sp::FakeFileSystem fs = baseFiles();
-  std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
-  if (data[0] % 2 == 0) fs.files["scenes/terrain.yaml"] = text;
-  else fs.files["puppets/scholar/puppet.yaml"] = text;
+  sp::FakeFileSystem& fs = baseFiles();
+  const std::string file = data[0] % 2 == 0 ? "scenes/terrain.yaml" : "puppets/scholar/puppet.yaml";
+  std::string& slot = fs.files[file];
+  std::string original = std::move(slot);
+  slot.assign(reinterpret_cast<const char*>(data + 1), size - 1);
   sp::ParseDeps deps;
+  deps.decoder = &assets();
   auto scene = sp::parseSceneFile(fs, "scenes/terrain.yaml", deps);
+  fs.files[file] = std::move(original);
   if (!scene.isOk() && scene.status().code() != sp::StatusCode::kBadInput) __builtin_trap();
   return 0;
 }

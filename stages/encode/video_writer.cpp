@@ -30,9 +30,9 @@ namespace {
 // seen to give one of two bitstreams (the same pixels, different intra-mode choices). A short
 // lookahead (10 frames, not 40) keeps the flush on Ctrl-C short: releasing the writer encodes
 // what x264 holds, ~0.4 s at 720p.
-std::string x264Pipeline(const std::string& path, int crf, int threads) {
+std::string x264Pipeline(const std::string& path, int crf, int threads, bool sliced) {
   return "appsrc ! videoconvert ! video/x-raw,format=I420 ! x264enc pass=qual quantizer=" + std::to_string(crf) +
-         " speed-preset=medium threads=" + std::to_string(threads) +
+         " speed-preset=medium threads=" + std::to_string(threads) + (sliced ? " sliced-threads=true" : "") +
          " mb-tree=false rc-lookahead=10 ! video/x-h264,profile=high ! mp4mux faststart=true ! filesink location=" +
          gstreamerQuoted(path);
 }
@@ -110,7 +110,7 @@ bool openFirst(cv::VideoWriter& writer, const std::string& temp, const cv::Size&
     switch (backend) {
       case VideoBackend::kGstreamerX264: {
         int crf = crfForQuality(quality);
-        if (writer.open(x264Pipeline(temp, crf, settings.encoderThreads), cv::CAP_GSTREAMER, 0, settings.fps, size, true)) {
+        if (writer.open(x264Pipeline(temp, crf, settings.encoderThreads, settings.slicedThreads), cv::CAP_GSTREAMER, 0, settings.fps, size, true)) {
           result.codec = "h264";
           result.encoder = "x264enc (GStreamer)";
           result.crf = crf;

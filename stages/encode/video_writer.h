@@ -44,6 +44,10 @@ struct EncodeSettings {
   int quality = 90;  // 1..100, the scene's video.quality
   // x264's threads: kEncoderThreads for reproducible bytes (encode_bench times other counts).
   int encoderThreads = kEncoderThreads;
+  // With more than one thread: x264's sliced threads (each frame cut into that many slices)
+  // instead of frame threads. Only for encode_bench: through x264enc, 10 encodes of the bridge
+  // with 2 sliced threads gave 10 different films (issue 18), so the stage keeps one thread.
+  bool slicedThreads = false;
   std::vector<VideoBackend> backends{VideoBackend::kGstreamerX264, VideoBackend::kFfmpegH264,
                                      VideoBackend::kFfmpegMpeg4};
   // When set, draws on each frame (index from 0, BGR at the frames' size) before it is encoded.

@@ -5,8 +5,10 @@
 // wall ratio also measures how many threads each side has to claim cores with); with --runs
 // above 1 the runs alternate and the best of each is summarised. Asserts nothing.
 //
-//   encode_bench --frames OUT/SCENE [--quality 90] [--runs 1] [--threads 1,3]
-// (--threads: the x264 thread counts to time; the stage uses kEncoderThreads)
+//   encode_bench --frames OUT/SCENE [--quality 90] [--runs 1] [--threads 1,2s] [--same-bytes 10]
+// (--threads: the x264 thread counts to time, "2s" for 2 sliced threads; the stage uses
+// kEncoderThreads. --same-bytes N: afterwards each thread count encodes N more times and the
+// distinct films and previews, by SHA-256, are counted.)
 // where OUT/SCENE is a built scene's output folder (frames/00001.png ...).
 #include <chrono>
 #include <cstdio>
@@ -20,6 +22,7 @@
 #include <unistd.h>
 
 #include "pipeline/file_system.h"
+#include "pipeline/hash.h"
 #include "stages/encode/video_writer.h"
 
 namespace {
@@ -45,6 +48,15 @@ double cpuSeconds(int who) {
          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
+// One way of threading x264: a count, sliced or frame threads.
+struct Threads {
+  int count = 1;
+  bool sliced = false;
+  std::string name() const {
+    return std::to_string(count) + (sliced ? " sliced" : count == 1 ? "       " : " frame ") + (count == 1 ? " thread " : " threads");
+  }
+};
+
 long fileSize(const std::string& path) {
   std::error_code error;
   auto size = std::filesystem::file_size(path, error);
@@ -55,17 +67,19 @@ long fileSize(const std::string& path) {
 
 int main(int argc, char** argv) {
   std::string dir;
-  int quality = 90, runs = 1;
-  std::vector<int> threadCounts{1, sp::kEncoderThreads};
+  int quality = 90, runs = 1, sameBytes = 0;
+  std::vector<Threads> threadCounts{{sp::kEncoderThreads, false}, {2, true}};
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--frames")) dir = argv[i + 1];
     else if (!std::strcmp(argv[i], "--quality")) quality = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--runs")) runs = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--same-bytes")) sameBytes = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) {
       threadCounts.clear();
       for (const char* p = argv[i + 1]; *p;) {
-        threadCounts.push_back(std::atoi(p));
-        while (*p && *p != ',') ++p;
+        Threads t{std::atoi(p), false};
+        while (*p && *p != ',') t.sliced |= *p++ == 's';
+        threadCounts.push_back(t);
         if (*p == ',') ++p;
       }
     }
@@ -99,11 +113,12 @@ int main(int argc, char** argv) {
     std::vector<double> ours, oursCpu;
     std::vector<long> filmBytes, previewBytes;
     std::string encoder;
-    for (int threads : threadCounts) {
+    for (const Threads& threads : threadCounts) {
       sp::EncodeSettings settings;
       settings.fps = 25;
       settings.quality = quality;
-      settings.encoderThreads = threads;
+      settings.encoderThreads = threads.count;
+      settings.slicedThreads = threads.sliced;
       auto t0 = Clock::now();
       double cpu0 = cpuSeconds(RUSAGE_SELF);
       auto videos = sp::encodeVideos(frames, {{temp + "/film.mp4", 0}, {temp + "/preview.mp4", 480, 60}}, settings);
@@ -139,9 +154,9 @@ int main(int argc, char** argv) {
                 run + 1, ffmpeg, ffmpegCpu, fileSize(temp + "/ffmpeg-film.mp4") / 1024,
                 fileSize(temp + "/ffmpeg-preview.mp4") / 1024);
     for (size_t k = 0; k < threadCounts.size(); ++k)
-      std::printf("         encodeVideos, %s, %d thread%s %6.2f s (CPU %6.2f s)  film %6ld KB, preview %5ld KB  -> "
+      std::printf("         encodeVideos, %s, %s %6.2f s (CPU %6.2f s)  film %6ld KB, preview %5ld KB  -> "
                   "%.2fx ffmpeg's time, %.2fx its CPU\n",
-                  encoder.c_str(), threadCounts[k], threadCounts[k] == 1 ? " " : "s", ours[k], oursCpu[k],
+                  encoder.c_str(), threadCounts[k].name().c_str(), ours[k], oursCpu[k],
                   filmBytes[k] / 1024, previewBytes[k] / 1024, ours[k] / ffmpeg, oursCpu[k] / ffmpegCpu);
     std::printf("         countFrames on the film (the check that every frame landed): %.3f s (%d frames)\n", counting,
                 counted);
@@ -152,9 +167,34 @@ int main(int argc, char** argv) {
   if (runs > 1) {
     std::printf("  best of %d: ffmpeg CLI %.2f s", runs, bestFfmpeg);
     for (size_t k = 0; k < threadCounts.size(); ++k)
-      std::printf(" | %d thread%s %.2f s (%.2fx)", threadCounts[k], threadCounts[k] == 1 ? "" : "s", best[k],
-                  best[k] / bestFfmpeg);
+      std::printf(" | %s %.2f s (%.2fx)", threadCounts[k].name().c_str(), best[k], best[k] / bestFfmpeg);
     std::printf("\n");
+  }
+  // Reproducibility: the same frames encoded again and again, the distinct outputs counted.
+  for (const Threads& threads : threadCounts) {
+    if (sameBytes <= 0) break;
+    sp::EncodeSettings settings;
+    settings.fps = 25;
+    settings.quality = quality;
+    settings.encoderThreads = threads.count;
+    settings.slicedThreads = threads.sliced;
+    std::vector<std::string> films, previews;
+    sp::RealFileSystem fs;
+    for (int n = 0; n < sameBytes; ++n) {
+      auto videos = sp::encodeVideos(frames, {{temp + "/film.mp4", 0}, {temp + "/preview.mp4", 480, 60}}, settings);
+      if (!videos.isOk()) {
+        std::fprintf(stderr, "encode_bench: %s\n", videos.status().message().c_str());
+        return 1;
+      }
+      for (auto [path, list] : {std::make_pair(temp + "/film.mp4", &films), std::make_pair(temp + "/preview.mp4", &previews)}) {
+        std::string digest = sp::sha256Hex(*fs.readFile(path));
+        if (std::find(list->begin(), list->end(), digest) == list->end()) list->push_back(digest);
+      }
+    }
+    std::printf("  %s: %d encodes gave %zu distinct film%s (%s...) and %zu distinct preview%s; load average %s\n",
+                threads.name().c_str(), sameBytes, films.size(), films.size() == 1 ? "" : "s",
+                films.front().substr(0, 12).c_str(), previews.size(), previews.size() == 1 ? "" : "s",
+                loadAverage().c_str());
   }
   std::filesystem::remove_all(temp);
   return 0;

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include <time.h>
 
 #include "motion/collision_world.h"
 #include "motion/triangulate.h"
@@ -26,6 +27,22 @@ using sp::Polygon;
 using sp::Triangle2;
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+// CPU seconds of this thread (all the work here is on one): on a busy machine the wall time
+// also counts the waits for a core.
+double cpuNow() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+std::string loadAverage() {
+  std::string text = "?";
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    char buffer[64] = {0};
+    if (std::fgets(buffer, sizeof buffer, f)) text = std::string(buffer, std::strcspn(buffer, "\n"));
+    std::fclose(f);
+  }
+  return text;
+}
 
 // An outline like a traced carving: a rim with coarse and fine scallops (concave everywhere,
 // star-shaped about the origin so it is simple), n points, metres.
@@ -118,39 +135,48 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "obstacle_bench: %s\n", puppet.status().message().c_str());
     return 1;
   }
-  // The puppet's own parts are prepared by every CollisionWorld; their time is taken off.
+  // Every CollisionWorld also prepares the puppet's own parts: timed alone for comparison.
   auto t0 = Clock::now();
   { sp::CollisionWorld bare(std::vector<std::pair<std::string, Polygon>>{}, *puppet); }
   const double partsOnly = since(t0);
 
-  std::printf("%8s | %12s %9s | %12s %9s | %12s | %s\n", "points", "CDT s", "triangles", "ear clip s", "triangles",
+  std::printf("obstacle_bench: load average %s; wall seconds (CPU seconds)\n", loadAverage().c_str());
+  std::printf("%8s | %20s %9s | %20s %9s | %20s | %s\n", "points", "CDT s", "triangles", "ear clip s", "triangles",
               "prepare s", "area: outline / CDT / ear clip");
   for (int n : sizes) {
     const Polygon outline = carvedOutline(n);
     t0 = Clock::now();
+    double c0 = cpuNow();
     auto cdt = sp::triangulatePolygon(outline);
-    const double cdtSeconds = since(t0);
-    char oldTime[32] = "skipped", oldCount[32] = "-", oldArea[32] = "-";
+    const double cdtSeconds = since(t0), cdtCpu = cpuNow() - c0;
+    char oldTime[48] = "skipped", oldCount[32] = "-", oldArea[32] = "-";
     if (n <= oldMax) {
       t0 = Clock::now();
+      c0 = cpuNow();
       auto old = earClipping(outline);
-      std::snprintf(oldTime, sizeof oldTime, "%.3f", since(t0));
+      const double oldCpu = cpuNow() - c0;
+      std::snprintf(oldTime, sizeof oldTime, "%.3f (%.3f)", since(t0), oldCpu);
       std::snprintf(oldCount, sizeof oldCount, "%zu", old.size());
       std::snprintf(oldArea, sizeof oldArea, "%.9f", coveredArea(old));
     }
     t0 = Clock::now();
+    c0 = cpuNow();
     size_t hits = 0;
     {
       sp::CollisionWorld world({{"carving", outline}}, *puppet);
       hits += world.polygonContact({{0.95, -0.01}, {1.05, -0.01}, {1.05, 0.01}, {0.95, 0.01}}).has_value();
     }
-    const double prepare = since(t0) - partsOnly;
-    std::printf("%8d | %12.3f %9zu | %12s %9s | %12.3f | %.9f / %.9f / %s%s\n", n, cdtSeconds, cdt.size(), oldTime,
-                oldCount, prepare, 0.5 * sp::signedDoubleArea(outline), coveredArea(cdt), oldArea,
+    const double prepare = since(t0), prepareCpu = cpuNow() - c0;
+    char cdtTime[48], prepareTime[48];
+    std::snprintf(cdtTime, sizeof cdtTime, "%.3f (%.3f)", cdtSeconds, cdtCpu);
+    std::snprintf(prepareTime, sizeof prepareTime, "%.3f (%.3f)", prepare, prepareCpu);
+    std::printf("%8d | %20s %9zu | %20s %9s | %20s | %.9f / %.9f / %s%s\n", n, cdtTime, cdt.size(), oldTime,
+                oldCount, prepareTime, 0.5 * sp::signedDoubleArea(outline), coveredArea(cdt), oldArea,
                 hits ? "" : "  (rim probe missed!)");
     std::fflush(stdout);
   }
-  std::printf("(prepare: CollisionWorld with the one obstacle, less %.3f s for the puppet's own parts, plus one probe)\n",
-              partsOnly);
+  std::printf("(prepare: a CollisionWorld with the one obstacle and one probe; of it, the puppet's own parts take %.3f s)\n"
+              "load average at the end: %s\n",
+              partsOnly, loadAverage().c_str());
   return 0;
 }

@@ -134,17 +134,24 @@ class LegSimulation {
     for (long k = -1; k <= steps_ + 1; ++k) base_.push_back(sampler_.at(timeOfStep(k)));
     history_.assign(legs_.size(), std::vector<LegState>(static_cast<size_t>(steps_ + 1)));
     correctedAt_.assign(static_cast<size_t>(steps_ + 1), 0);
+    plantedAt_.assign(static_cast<size_t>(steps_ + 1), 0);
     unresolvedAt_.assign(static_cast<size_t>(steps_ + 1), 0);
   }
 
   // Runs every internal step.
   void run() {
     enterSegmentAt(0);
-    for (size_t l = 0; l < legs_.size(); ++l) startLeg(l);
+    for (size_t l = 0; l < legs_.size(); ++l) {
+      startLeg(l);
+      if (feet_[l].planted) plantedAt_[0] |= 1 << l;
+    }
     correctAtTick(0);
     for (long k = 0; k < steps_; ++k) {
       enterSegmentAt(k + 1);
-      for (size_t l = 0; l < legs_.size(); ++l) history_[l][static_cast<size_t>(k + 1)] = advanceLeg(l, k);
+      for (size_t l = 0; l < legs_.size(); ++l) {
+        history_[l][static_cast<size_t>(k + 1)] = advanceLeg(l, k);
+        if (feet_[l].planted) plantedAt_[static_cast<size_t>(k + 1)] |= 1 << l;
+      }
       if ((k + 1) % settings_.contactEvery == 0) correctAtTick(k + 1);
     }
   }
@@ -180,6 +187,8 @@ class LegSimulation {
   }
   bool correctedAt(long k) const { return correctedAt_[static_cast<size_t>(k)] != 0; }
   bool unresolvedAt(long k) const { return unresolvedAt_[static_cast<size_t>(k)] != 0; }
+  // The legs whose foot is planted at step k (bit l for leg l).
+  int plantedAt(long k) const { return plantedAt_[static_cast<size_t>(std::clamp(k, 0L, steps_))]; }
   // The collision checker of leg l for the frame at time t (its facing segment's obstacles).
   const LegCollisionChecker& checker(size_t l, double t) const { return *checkers_[segmentAt(segments_, t)][l]; }
   SearchTally& tally() { return tally_; }
@@ -251,6 +260,16 @@ class LegSimulation {
     return solePointWorld(hipAt(k, l), shinOf(l).pivot, soleMiddle(l), s.thigh.angle, s.shin.angle);
   }
 
+  // The knee angle at which hip, knee and the sole's middle lie on a line (the leg's longest
+  // reach), at most the knee's stop. A planted leg bends its knee forwards of this and never
+  // past it: the two solutions of the reach meet only here, so the leg cannot jump between
+  // them (the hyperextended one would flip to the bent one when the hip comes nearer).
+  double straightKnee(size_t l) const {
+    const Eigen::Vector2d knee = shinOf(l).pivot, middle = soleMiddle(l);
+    const double collinear = std::atan2(knee.y(), knee.x()) - std::atan2(middle.y(), middle.x());
+    return std::min(shinOf(l).maxAngle, std::remainder(collinear, 2 * M_PI));
+  }
+
   // The leg at step k with the sole's middle over `x` at height `y` or, where the sole is
   // tilted, raised until neither its heel nor its toe comes nearer than the foot gap to the
   // surface (the rigid sole rocks like a curved one). False when the hip is out of reach.
@@ -260,7 +279,7 @@ class LegSimulation {
     double lift = 0;
     LegReach r;
     for (int i = 0; i < 6; ++i) {
-      r = reachPoint(hip, shinOf(l).pivot, soleMiddle(l), {x, y + lift}, shinOf(l).maxAngle,
+      r = reachPoint(hip, shinOf(l).pivot, soleMiddle(l), {x, y + lift}, straightKnee(l),
                      previous.shin.angle - previous.thigh.angle);
       LegState probe;
       probe.thigh.angle = r.thigh, probe.shin.angle = r.shin;
@@ -487,6 +506,7 @@ class LegSimulation {
   std::vector<Configuration> base_;               // sampled trajectory at steps -1 .. steps + 1
   std::vector<std::vector<LegState>> history_;    // per leg, per step
   std::vector<char> correctedAt_, unresolvedAt_;  // per step
+  std::vector<int> plantedAt_;                    // per step: bit l set while leg l's foot is planted
   std::vector<std::pair<double, double>> previousTick_;
   SearchTally tally_;
   std::vector<KeyFrame> keys_;
@@ -535,6 +555,65 @@ void honourKeyLegAngles(const std::vector<KeyFrame>& keys, const LegSimulation& 
   }
 }
 
+// The value of entry d at time t, interpolated linearly between the frames around it (the
+// first or last frame's outside them).
+double valueAt(const std::vector<TimedConfiguration>& frames, int d, double t) {
+  if (t <= frames.front().t) return frames.front().q[d];
+  if (t >= frames.back().t) return frames.back().q[d];
+  auto it = std::upper_bound(frames.begin(), frames.end(), t,
+                             [](double time, const TimedConfiguration& f) { return time < f.t; });
+  const TimedConfiguration &b = *it, &a = *(it - 1);
+  const double f = (t - a.t) / (b.t - a.t);
+  return a.q[d] + f * (b.q[d] - a.q[d]);
+}
+
+// Smooths the angles of each leg over the frames where its foot is lifted (a planted leg is
+// left exactly as the contact holds it; key frames naming leg angles keep them): `passes` of
+// the binomial filter [1 4 6 4 1] / 16 with taps `tap` seconds apart over the thigh and shin
+// angles, a frame taking the smoothed angles only where its leg stays free of the obstacles.
+// The pendulum and the corrections give the shape of the swing; this takes out the
+// frame-to-frame kinks where a swing starts, lands or is bent out of an obstacle. The taps are
+// times, not frames, so that films at different frame rates agree. Returns the leg-frames changed.
+long smoothLiftedLegs(const std::vector<Leg>& legs, const LegSimulation& sim, const std::vector<KeyFrame>& keys,
+                      const std::vector<int>& plantedFeet, int passes, double tap,
+                      std::vector<TimedConfiguration>& frames) {
+  const size_t n = frames.size();
+  if (n < 3 || passes <= 0 || !(tap > 0)) return 0;
+  auto keyed = [&](double t, int joint) {
+    for (const KeyFrame& key : keys)
+      if (std::fabs(key.time - t) < 1e-9 && key.q[static_cast<size_t>(configIndexOfJoint(joint))]) return true;
+    return false;
+  };
+  std::vector<std::vector<char>> changed(legs.size(), std::vector<char>(n, 0));
+  for (size_t l = 0; l < legs.size(); ++l) {
+    const int ti = configIndexOfJoint(legs[l].thigh), si = configIndexOfJoint(legs[l].shin);
+    for (int pass = 0; pass < passes; ++pass) {
+      const std::vector<TimedConfiguration> before = frames;
+      for (size_t i = 0; i < n; ++i) {
+        const double t = before[i].t;
+        if (t - 2 * tap < before.front().t - 1e-9 || t + 2 * tap > before.back().t + 1e-9) continue;
+        if (plantedFeet[i] & (1 << l)) continue;
+        if (keyed(t, legs[l].thigh) || keyed(t, legs[l].shin)) continue;
+        auto smooth = [&](int d) {
+          return (valueAt(before, d, t - 2 * tap) + 4 * valueAt(before, d, t - tap) + 6 * before[i].q[d] +
+                  4 * valueAt(before, d, t + tap) + valueAt(before, d, t + 2 * tap)) / 16;
+        };
+        Configuration q = frames[i].q;
+        q[ti] = smooth(ti);
+        q[si] = smooth(si);
+        if (!sim.checker(l, t).isFree(q)) continue;
+        frames[i].q[ti] = q[ti];
+        frames[i].q[si] = q[si];
+        changed[l][i] = 1;
+      }
+    }
+  }
+  long count = 0;
+  for (const auto& leg : changed)
+    for (char c : leg) count += c;
+  return count;
+}
+
 }  // namespace
 
 StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& obstacles,
@@ -577,6 +656,7 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
     Configuration q = sim.legsAtTime(in.t, in.q);
     honourKeyLegAngles(keys, sim, settings.keyBlend, in.t, q);
     const long step = sim.stepAtTime(in.t);
+    stats.plantedFeet.push_back(sim.plantedAt(step));
     bool corrected = false, unresolved = false;
     for (long k = lastStep + 1; k <= step; ++k) corrected |= sim.correctedAt(k), unresolved |= sim.unresolvedAt(k);
     lastStep = std::max(lastStep, step);
@@ -604,9 +684,13 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
     if (corrected) ++stats.framesCorrected;
     if (unresolved) stats.framesWithoutFreePose.push_back(static_cast<long>(i));
     if (contact) ++stats.framesWithLegContact;
-    q[0] = input[i].q[0];  // back to the scene's x (the legs never move it; exact, as planned)
     motion.frames.push_back({in.t, q});
   }
+  stats.framesSmoothed =
+      smoothLiftedLegs(*legs, sim, keys, stats.plantedFeet, settings.swingSmoothing, settings.swingSmoothingTap,
+                       motion.frames);
+  for (size_t i = 0; i < motion.frames.size(); ++i)
+    motion.frames[i].q[0] = input[i].q[0];  // back to the scene's x (the legs never move it; exact, as planned)
   const SearchTally& tally = sim.tally();
   stats.searches = tally.searches;
   stats.searchesFound = tally.found;
@@ -626,6 +710,8 @@ nlohmann::json legMotionStatsJson(const LegMotionStats& s) {
           {"collision_checks", s.collisionChecks},
           {"frames_without_free_pose", s.framesWithoutFreePose},
           {"frames_with_leg_contact", s.framesWithLegContact},
+          {"frames_smoothed", s.framesSmoothed},
+          {"planted_feet", s.plantedFeet},
           {"footfalls", s.footfalls},
           {"liftoffs", s.liftoffs},
           {"frames_grounded", s.stance.framesGrounded},
@@ -638,6 +724,7 @@ nlohmann::json walkMetricsJson(const WalkMetrics& m) {
           {"lower_foot_on_surface", m.lowerFootOnSurface},
           {"lower_foot_clearance_p95", m.lowerFootClearanceP95},
           {"planted_slip_p95", m.plantedSlipP95},
+          {"near_surface_slip_p95", m.nearSurfaceSlipP95},
           {"thigh_correlation", m.thighCorrelation},
           {"near_thigh_range", m.nearThighRange},
           {"leg_second_difference_p99", m.legSecondDifferenceP99},

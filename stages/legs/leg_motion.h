@@ -25,6 +25,8 @@ struct LegMotionSettings {
   double softZone = 12 * M_PI / 180;   // rad: a joint limit pushes back over this last part of the range
   double softStiffness = 400;          // 1/s^2 per rad: the push of a soft limit (critically damped)
   double keyBlend = 0.4;               // s: a key frame's leg angles are reached over this time around it
+  int swingSmoothing = 3;              // passes of the [1 4 6 4 1] / 16 smoothing of a lifted leg's angles
+  double swingSmoothingTap = 0.04;     // s between the smoothing's taps
   GroundStanceSettings stance;
 };
 
@@ -38,6 +40,10 @@ struct LegMotionStats {
   long collisionChecks = 0;     // leg poses tested by the searches
   std::vector<long> framesWithoutFreePose;  // output frames where a search gave up (planner legs kept)
   long framesWithLegContact = 0;  // output frames whose final legs still touch an obstacle (should be 0)
+  long framesSmoothed = 0;        // leg-frames the swing smoothing changed (collision-free)
+  // Per frame, the legs (legsOfPuppet's order: bit 0 the first, bit 1 the second) whose foot the
+  // contact model holds planted on the surface there (static friction: it may not move).
+  std::vector<int> plantedFeet;
   long footfalls = 0;             // times a swinging foot landed on the surface
   long liftoffs = 0;              // times a planted foot left it
   GroundStanceStats stance;

@@ -28,6 +28,7 @@ std::string settingsText(const LegMotionSettings& s) {
               {"soft_zone", s.softZone},
               {"soft_stiffness", s.softStiffness},
               {"key_blend", s.keyBlend},
+              {"swing_smoothing", {s.swingSmoothing, s.swingSmoothingTap}},
               {"stance", {s.stance.reachMargin, s.stance.reachBand, s.stance.footSpan, s.stance.keyBlend,
                           s.stance.smoothTime}}}
       .dump();
@@ -123,7 +124,7 @@ class LegsStage : public Stage {
       if (key.stance.empty()) key.stance = actor.stance;
     auto motion = computeLegMotion(actor.puppet, obstacles, frames, legsStageSettings(), keys, facings);
     if (!motion.isOk()) return motion.status();
-    motion->walk = measureWalk(actor.puppet, obstacles, motion->frames, facings);
+    motion->walk = measureWalk(actor.puppet, obstacles, motion->frames, facings, motion->stats.plantedFeet);
     ctx.progress.update(1);
     ctx.progress.finish();
     SP_RETURN_IF_ERROR(

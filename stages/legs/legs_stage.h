@@ -9,7 +9,7 @@
 
 namespace sp {
 
-inline constexpr const char* kLegsCodeVersion = "legs-3";
+inline constexpr const char* kLegsCodeVersion = "legs-4";
 
 std::unique_ptr<Stage> makeLegsStage();
 

@@ -56,7 +56,8 @@ FootReading readFoot(const Polygon& outline, const GroundSurface& surface) {
 }  // namespace
 
 WalkMetrics measureWalk(const Puppet& puppet, const NamedPolygons& obstacles,
-                        const std::vector<TimedConfiguration>& frames, const std::vector<int>& facings) {
+                        const std::vector<TimedConfiguration>& frames, const std::vector<int>& facings,
+                        const std::vector<int>& plantedFeet) {
   auto facingOf = [&](size_t i) { return i < facings.size() ? facings[i] : 1; };
   WalkMetrics m;
   m.frames = static_cast<long>(frames.size());
@@ -84,15 +85,22 @@ WalkMetrics measureWalk(const Puppet& puppet, const NamedPolygons& obstacles,
   m.lowerFootOnSurface = lower.empty() ? 0 : static_cast<double>(onSurface) / static_cast<double>(lower.size());
   m.lowerFootClearanceP95 = percentile(lower, 0.95);
 
-  std::vector<double> slips;
+  auto near = [&](int k, size_t i) { return readings[k][i].clearance <= kOnSurface; };
+  auto planted = [&](int k, size_t i) {  // the pair of frames i - 1, i
+    if (plantedFeet.size() == frames.size()) return ((plantedFeet[i - 1] & plantedFeet[i]) >> k & 1) != 0;
+    return near(k, i - 1) && near(k, i) && ((i >= 2 && near(k, i - 2)) || (i + 1 < frames.size() && near(k, i + 1)));
+  };
+  std::vector<double> slips, nearSlips;
   for (int k = 0; k < 2; ++k)
     for (size_t i = 1; i < frames.size(); ++i) {
-      const FootReading &a = readings[k][i - 1], &b = readings[k][i];
-      if (!(a.clearance <= kOnSurface && b.clearance <= kOnSurface)) continue;
       if (facingOf(i) != facingOf(i - 1)) continue;  // the flip carries the foot, it does not slide
-      slips.push_back((footOutlines[k][i][a.lowest] - footOutlines[k][i - 1][a.lowest]).norm());
+      const size_t v = readings[k][i - 1].lowest;
+      const double travel = (footOutlines[k][i][v] - footOutlines[k][i - 1][v]).norm();
+      if (near(k, i - 1) && near(k, i)) nearSlips.push_back(travel);
+      if (planted(k, i)) slips.push_back(travel);
     }
   m.plantedSlipP95 = percentile(slips, 0.95);
+  m.nearSurfaceSlipP95 = percentile(nearSlips, 0.95);
 
   std::vector<double> j7, j9, steps;
   for (size_t i = 0; i < frames.size(); ++i) {
@@ -134,7 +142,7 @@ std::string walkMetricsLine(const WalkMetrics& m) {
   s.precision(1);
   s << "walk: lower foot within 1 cm " << 100 * m.lowerFootOnSurface << "% of frames (target >= 90), p95 clearance "
     << 100 * m.lowerFootClearanceP95 << " cm (<= 1); planted slip p95 " << 1000 * m.plantedSlipP95
-    << " mm (<= 4); j7/j9 correlation ";
+    << " mm (<= 4; any foot within 1 cm " << 1000 * m.nearSurfaceSlipP95 << " mm); j7/j9 correlation ";
   s.precision(2);
   s << m.thighCorrelation << " (<= -0.3), near thigh range ";
   s.precision(1);

@@ -142,6 +142,82 @@ TEST(Walking, KeyFrameLegAnglesAreHonouredAtTheirTimes) {
   EXPECT_LT(least, 20 * M_PI / 180);
 }
 
+TEST(WalkMetrics, ASkimmingSwingFootIsNotTakenForAPlantedOne) {
+  // A foot that slides along 5 mm above the ground at 2 cm a frame, the other hanging high.
+  // By the surface alone it is on it (within 1 cm) and slides; told that the contact model
+  // holds no foot planted, the planted slip has nothing to measure; told it holds it, it is
+  // the 2 cm.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  auto frames = sampleTrajectory(25, 2.0, [&](double t) {
+    Configuration q = restConfiguration(puppet, 0.5 + 0.5 * t, 0.25 + walkingPelvisHeight(puppet) + 0.005);
+    q[configIndexOfJoint(9)] = 60 * M_PI / 180;  // the far leg lifted well clear
+    return q;
+  });
+  const WalkMetrics bySurface = measureWalk(puppet, kFlatGround, frames);
+  EXPECT_NEAR(bySurface.nearSurfaceSlipP95, 0.02, 1e-3);
+  EXPECT_NEAR(bySurface.plantedSlipP95, 0.02, 1e-3);  // three frames in a row on the surface: planted
+  const WalkMetrics lifted = measureWalk(puppet, kFlatGround, frames, {}, std::vector<int>(frames.size(), 0));
+  EXPECT_EQ(lifted.plantedSlipP95, 0.0);
+  EXPECT_NEAR(lifted.nearSurfaceSlipP95, 0.02, 1e-3);
+  const WalkMetrics held = measureWalk(puppet, kFlatGround, frames, {}, std::vector<int>(frames.size(), 1));
+  EXPECT_NEAR(held.plantedSlipP95, 0.02, 1e-3);
+  // A single frame skimming between two lifted ones is no planted pair by the surface either.
+  auto skim = frames;
+  for (size_t i = 0; i < skim.size(); ++i)
+    if (i % 3 != 0) skim[i].q[1] += 0.05;
+  EXPECT_EQ(measureWalk(puppet, kFlatGround, skim).plantedSlipP95, 0.0);
+}
+
+TEST(Walking, TheContactModelsPlantedFeetAreRecordedAndALiftedLegIsSmoothed) {
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const auto trajectory = flatWalk(puppet);
+  LegMotionSettings rough;
+  rough.swingSmoothing = 0;
+  auto smoothed = computeLegMotion(puppet, kFlatGround, trajectory);
+  auto raw = computeLegMotion(puppet, kFlatGround, trajectory, rough);
+  ASSERT_TRUE(smoothed.isOk() && raw.isOk());
+  ASSERT_EQ(smoothed->stats.plantedFeet.size(), trajectory.size());
+  EXPECT_EQ(smoothed->stats.plantedFeet, raw->stats.plantedFeet);  // smoothing follows the contact, never changes it
+  long both = 0, none = 0;
+  for (int p : smoothed->stats.plantedFeet) both += p == 3, none += p == 0;
+  EXPECT_GT(both, 0);  // standing at the start and the end
+  EXPECT_GT(smoothed->stats.framesSmoothed, 0);
+  EXPECT_EQ(raw->stats.framesSmoothed, 0);
+  // A planted leg is exactly as the contact holds it; only lifted legs change, and they stay free.
+  const auto legs = legsOfPuppet(puppet);
+  ASSERT_TRUE(legs.isOk());
+  for (size_t i = 0; i < trajectory.size(); ++i)
+    for (size_t l = 0; l < legs->size(); ++l) {
+      if (!(smoothed->stats.plantedFeet[i] >> l & 1)) continue;
+      for (int joint : {(*legs)[l].thigh, (*legs)[l].shin})
+        EXPECT_EQ(smoothed->frames[i].q[configIndexOfJoint(joint)], raw->frames[i].q[configIndexOfJoint(joint)]) << i;
+    }
+  EXPECT_EQ(smoothed->stats.framesWithLegContact, 0);
+  const WalkMetrics a = measureWalk(puppet, kFlatGround, smoothed->frames, {}, smoothed->stats.plantedFeet);
+  const WalkMetrics b = measureWalk(puppet, kFlatGround, raw->frames, {}, raw->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(a) + " | unsmoothed: " + walkMetricsLine(b));
+  EXPECT_LT(a.legSecondDifferenceP99, b.legSecondDifferenceP99);
+}
+
+TEST(Walking, APlantedKneeNeverBendsPastStraight) {
+  // The reach has two solutions; a planted leg keeps to the one whose knee bends forwards of
+  // the line from hip to sole (the two meet only at full stretch), so it cannot flip between them.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet));
+  ASSERT_TRUE(motion.isOk());
+  const auto legs = legsOfPuppet(puppet);
+  ASSERT_TRUE(legs.isOk());
+  for (size_t l = 0; l < legs->size(); ++l) {
+    const Joint& shin = puppet.joint((*legs)[l].shin);
+    const Sole sole = soleOfShin(shin);
+    const Eigen::Vector2d middle = 0.5 * (sole.heel + sole.toe);
+    const double straight = std::atan2(shin.pivot.y(), shin.pivot.x()) - std::atan2(middle.y(), middle.x());
+    for (size_t i = 0; i < motion->frames.size(); ++i)
+      if (motion->stats.plantedFeet[i] >> l & 1)
+        EXPECT_LE(motion->frames[i].q[configIndexOfJoint(shin.id)], straight + 1e-9) << i;
+  }
+}
+
 // There and back (issue 13, facing): 1.2 m to the right in 4 s, a second's stand, 1 m back to
 // the left in 4 s; the puppet faces left from t = 5 s.
 struct ThereAndBack {

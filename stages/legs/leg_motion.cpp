@@ -260,16 +260,6 @@ class LegSimulation {
     return solePointWorld(hipAt(k, l), shinOf(l).pivot, soleMiddle(l), s.thigh.angle, s.shin.angle);
   }
 
-  // The knee angle at which hip, knee and the sole's middle lie on a line (the leg's longest
-  // reach), at most the knee's stop. A planted leg bends its knee forwards of this and never
-  // past it: the two solutions of the reach meet only here, so the leg cannot jump between
-  // them (the hyperextended one would flip to the bent one when the hip comes nearer).
-  double straightKnee(size_t l) const {
-    const Eigen::Vector2d knee = shinOf(l).pivot, middle = soleMiddle(l);
-    const double collinear = std::atan2(knee.y(), knee.x()) - std::atan2(middle.y(), middle.x());
-    return std::min(shinOf(l).maxAngle, std::remainder(collinear, 2 * M_PI));
-  }
-
   // The leg at step k with the sole's middle over `x` at height `y` or, where the sole is
   // tilted, raised until neither its heel nor its toe comes nearer than the foot gap to the
   // surface (the rigid sole rocks like a curved one). False when the hip is out of reach.
@@ -279,7 +269,7 @@ class LegSimulation {
     double lift = 0;
     LegReach r;
     for (int i = 0; i < 6; ++i) {
-      r = reachPoint(hip, shinOf(l).pivot, soleMiddle(l), {x, y + lift}, straightKnee(l),
+      r = reachPoint(hip, shinOf(l).pivot, soleMiddle(l), {x, y + lift}, shinOf(l).maxAngle,
                      previous.shin.angle - previous.thigh.angle);
       LegState probe;
       probe.thigh.angle = r.thigh, probe.shin.angle = r.shin;

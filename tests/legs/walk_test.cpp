@@ -199,25 +199,6 @@ TEST(Walking, TheContactModelsPlantedFeetAreRecordedAndALiftedLegIsSmoothed) {
   EXPECT_LT(a.legSecondDifferenceP99, b.legSecondDifferenceP99);
 }
 
-TEST(Walking, APlantedKneeNeverBendsPastStraight) {
-  // The reach has two solutions; a planted leg keeps to the one whose knee bends forwards of
-  // the line from hip to sole (the two meet only at full stretch), so it cannot flip between them.
-  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
-  auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet));
-  ASSERT_TRUE(motion.isOk());
-  const auto legs = legsOfPuppet(puppet);
-  ASSERT_TRUE(legs.isOk());
-  for (size_t l = 0; l < legs->size(); ++l) {
-    const Joint& shin = puppet.joint((*legs)[l].shin);
-    const Sole sole = soleOfShin(shin);
-    const Eigen::Vector2d middle = 0.5 * (sole.heel + sole.toe);
-    const double straight = std::atan2(shin.pivot.y(), shin.pivot.x()) - std::atan2(middle.y(), middle.x());
-    for (size_t i = 0; i < motion->frames.size(); ++i)
-      if (motion->stats.plantedFeet[i] >> l & 1)
-        EXPECT_LE(motion->frames[i].q[configIndexOfJoint(shin.id)], straight + 1e-9) << i;
-  }
-}
-
 // There and back (issue 13, facing): 1.2 m to the right in 4 s, a second's stand, 1 m back to
 // the left in 4 s; the puppet faces left from t = 5 s.
 struct ThereAndBack {

@@ -35,6 +35,7 @@ std::string settingsText(const LegMotionSettings& s) {
               {"soft_zone", s.softZone},
               {"soft_stiffness", s.softStiffness},
               {"key_blend", s.keyBlend},
+              {"swing_smoothing", {s.swingSmoothing, s.swingSmoothingTap}},
               {"stance", {s.stance.reachMargin, s.stance.reachBand, s.stance.footSpan, s.stance.keyBlend,
                           s.stance.smoothTime}}}
       .dump();
@@ -236,7 +237,7 @@ class LegsStage : public Stage {
            << " round" << (result->rounds == 1 ? "" : "s") << ")";
       notes.push_back(note.str());
     }
-    motion.walk = measureWalk(actor.puppet, obstacles, motion.frames, facings);
+    motion.walk = measureWalk(actor.puppet, obstacles, motion.frames, facings, motion.stats.plantedFeet);
     // The dangling parts swing after the legs are made: one may hang from a leg.
     auto dangling = computeDanglingMotion(actor.puppet, obstacles, motion.frames, facings);
     if (!dangling.isOk()) return dangling.status();

@@ -9,7 +9,7 @@
 
 namespace sp {
 
-inline constexpr const char* kLegsCodeVersion = "legs-5";  // 4: dangling parts, props in the parts; 5: every actor, avoid
+inline constexpr const char* kLegsCodeVersion = "legs-6";  // 4: dangling parts, props in the parts; 5: every actor, avoid; 6: planted feet recorded, lifted legs smoothed
 
 std::unique_ptr<Stage> makeLegsStage();
 

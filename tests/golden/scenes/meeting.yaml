@@ -16,31 +16,23 @@ layers:
   - {name: hills, depth: 0.45}
   - {name: trees, depth: 0.2}
   - {name: stage, depth: 0.0}
+  - {name: rail, depth: 0.0}    # the bridge's railing: on the screen, but no obstacle
+  - {name: decor, depth: 0.0}   # the carved look of the stage's obstacles: on the screen, no obstacle
 objects:
-  - name: far_hills
-    layer: hills
-    polygon: [[0.0, 0.2], [0.5, 0.75], [0.9, 0.55], [1.5, 0.95], [2.1, 0.6], [2.6, 0.85], [3.2, 0.5], [3.2, 0.2]]
-    colour: [0.45, 0.35, 0.25]
-    opacity: 0.6
-  - name: willow
-    layer: trees
-    polygon: [[2.55, 0.25], [2.62, 0.25], [2.63, 0.9], [2.85, 1.1], [2.7, 1.25], [2.5, 1.2], [2.38, 1.05], [2.56, 0.9]]
-    colour: [0.2, 0.35, 0.15]
-    opacity: 0.85
-  - name: reeds
-    layer: trees
-    polygons:
-      - [[1.15, 0.1], [1.17, 0.1], [1.2, 0.42], [1.18, 0.42]]
-      - [[1.95, 0.1], [1.97, 0.1], [1.94, 0.4], [1.92, 0.4]]
-    colour: [0.3, 0.4, 0.15]
+  - {name: far_hills, layer: hills, image: ../../../scenes/scenery/bridge_hills.png, pixels_per_metre: 200, position: [-0.004, 0.196]}
+  # Carved scenery drawn by tools/make_puppet_images.cpp (`build/make_puppet_images --scenery
+  # scenes/scenery`): a willow with carved leaves and a pavilion with lattice windows.
+  - {name: willow, layer: trees, image: ../../../scenes/scenery/willow.png, pixels_per_metre: 300, position: [2.296, 0.246], opacity: 0.9}
+  - {name: pavilion, layer: trees, image: ../../../scenes/scenery/pavilion.png, pixels_per_metre: 300, position: [0.376, 0.246], opacity: 0.9}
+  - {name: reeds, layer: trees, image: ../../../scenes/scenery/reeds.png, pixels_per_metre: 300, position: [1.046, 0.096]}
   - name: ground_left
     layer: stage
     polygon: [[0.0, 0.0], [1.0, 0.0], [1.0, 0.25], [0.0, 0.25]]
-    colour: [0.35, 0.22, 0.1]
+    opacity: 0    # collision outline only: drawn by its carved image on the decor layer
   - name: ground_right
     layer: stage
     polygon: [[2.2, 0.0], [3.2, 0.0], [3.2, 0.25], [2.2, 0.25]]
-    colour: [0.35, 0.22, 0.1]
+    opacity: 0    # collision outline only: drawn by its carved image on the decor layer
   - name: bridge
     layer: stage
     # A humped deck over an arch: concave underneath.
@@ -50,6 +42,9 @@ objects:
     texture: ../../../scenes/textures/wood.png
     colour: [0.4, 0.25, 0.12]
     draw_order: 1
+  - {name: railing, layer: rail, image: ../../../scenes/scenery/railing.png, pixels_per_metre: 500, position: [0.856, 0.246]}
+  # The two banks' carved look (their polygons above are their collision outlines).
+  - {name: ground_look, layer: decor, image: ../../../scenes/scenery/bridge_ground.png, pixels_per_metre: 500, position: [-0.004, -0.004]}
 actors:
   - name: lady
     puppet: ../../../puppets/lady/puppet.yaml

@@ -40,4 +40,26 @@ StatusOr<Scene> loadParsedScene(StageContext& ctx) {
   return scene;
 }
 
+StatusOr<nlohmann::json> readSceneJsonValue(StageContext& ctx, const std::string& stage) {
+  auto text = ctx.fs.readFile(ctx.outPath(kSceneJson));
+  if (!text.isOk()) return text.status();
+  nlohmann::json scene = nlohmann::json::parse(*text, nullptr, false);
+  if (scene.is_discarded() || !scene.is_object() || !scene.contains("actors") || !scene["actors"].is_array() ||
+      scene["actors"].empty())
+    return Status::ioError(stage + ": scene.json is unreadable");
+  return scene;
+}
+
+StatusOr<KeyParts> perActorKeyParts(const nlohmann::json& scene,
+                                    const std::function<StatusOr<KeyParts>(size_t)>& actorParts) {
+  KeyParts parts;
+  for (size_t a = 0; a < scene["actors"].size(); ++a) {
+    auto actor = actorParts(a);
+    if (!actor.isOk()) return actor.status();
+    const std::string prefix = a == 0 ? "" : scene["actors"][a]["name"].get<std::string>() + " ";
+    for (auto& [name, value] : *actor) parts[prefix + name] = value;
+  }
+  return parts;
+}
+
 }  // namespace sp

@@ -105,21 +105,14 @@ class LegsStage : public Stage {
 
   // Every actor's parts, prefixed by its name (the first actor's bare, as before).
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {
-    auto scene = readSceneJson(ctx);
+    auto scene = readSceneJsonValue(ctx, "legs");
     if (!scene.isOk()) return scene.status();
-    KeyParts parts;
-    for (size_t a = 0; a < (*scene)["actors"].size(); ++a) {
-      auto actorParts = actorKeyParts(ctx, *scene, a);
-      if (!actorParts.isOk()) return actorParts.status();
-      const std::string prefix = a == 0 ? "" : (*scene)["actors"][a]["name"].get<std::string>() + " ";
-      for (auto& [name, value] : *actorParts) parts[prefix + name] = value;
-    }
-    return parts;
+    return perActorKeyParts(*scene, [&](size_t a) { return actorKeyParts(ctx, *scene, a); });
   }
 
   std::vector<std::string> outputs(StageContext& ctx) override {
     std::vector<std::string> files{kMotionJson};
-    auto scene = readSceneJson(ctx);
+    auto scene = readSceneJsonValue(ctx, "legs");
     if (!scene.isOk()) return files;
     for (const json& actor : (*scene)["actors"]) files.push_back(legsUnitPath(actor["name"].get<std::string>()));
     return files;
@@ -162,15 +155,6 @@ class LegsStage : public Stage {
   }
 
  private:
-  static StatusOr<json> readSceneJson(StageContext& ctx) {
-    auto text = ctx.fs.readFile(ctx.outPath(kSceneJson));
-    if (!text.isOk()) return text.status();
-    json scene = json::parse(*text, nullptr, false);
-    if (scene.is_discarded() || !scene.contains("actors") || scene["actors"].empty())
-      return Status::ioError("legs: scene.json is unreadable");
-    return scene;
-  }
-
   // Actor `a`'s entry: reused, or its legs rebuilt (retimed clear of the actors it avoids,
   // whose entries are already in `entries`).
   static Status runActor(StageContext& ctx, const Scene& scene, const json& sceneJson, const std::string& sourceText,

@@ -66,21 +66,14 @@ class SecondaryStage : public Stage {
 
   // Every actor's parts, prefixed by the actor's name (a change names the actor that changed).
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {
-    auto scene = readScene(ctx);
+    auto scene = readSceneJsonValue(ctx, "secondary");
     if (!scene.isOk()) return scene.status();
-    KeyParts parts;
-    for (size_t a = 0; a < (*scene)["actors"].size(); ++a) {
-      auto actorParts = actorKeyParts(ctx, *scene, a);
-      if (!actorParts.isOk()) return actorParts.status();
-      const std::string prefix = a == 0 ? "" : (*scene)["actors"][a]["name"].get<std::string>() + " ";
-      for (auto& [name, value] : *actorParts) parts[prefix + name] = value;
-    }
-    return parts;
+    return perActorKeyParts(*scene, [&](size_t a) { return actorKeyParts(ctx, *scene, a); });
   }
 
   std::vector<std::string> outputs(StageContext& ctx) override {
     std::vector<std::string> files;
-    auto scene = readScene(ctx);
+    auto scene = readSceneJsonValue(ctx, "secondary");
     if (!scene.isOk()) return {kTrajectoryFile};
     for (size_t a = 0; a < (*scene)["actors"].size(); ++a)
       files.push_back(trajectoryFilePath(static_cast<int>(a), (*scene)["actors"][a]["name"].get<std::string>()));
@@ -131,16 +124,6 @@ class SecondaryStage : public Stage {
     for (const std::string& note : notes)
       if (!note.empty()) ctx.notes.push_back(note);
     return done;
-  }
-
- private:
-  static StatusOr<json> readScene(StageContext& ctx) {
-    auto text = ctx.fs.readFile(ctx.outPath(kSceneJson));
-    if (!text.isOk()) return text.status();
-    json scene = json::parse(*text, nullptr, false);
-    if (scene.is_discarded() || !scene.contains("actors") || scene["actors"].empty())
-      return Status::ioError("secondary: scene.json is unreadable");
-    return scene;
   }
 };
 

@@ -2,6 +2,7 @@ include(GoogleTest)
 
 sp_add_gtest(unit_tests LIBS sp_stages sp_cli
   SOURCES unit/diagnostic_test.cpp
+  unit/parallel_test.cpp
   unit/file_system_test.cpp
   unit/stage_engine_test.cpp
   unit/build_lock_test.cpp

@@ -197,18 +197,8 @@ class DanglingSimulation {
   // A soft limit: over the last `softZone` of the range (never more than half way to the rest
   // angle) a critically damped spring pushes the part back, so a swing is turned, not stopped.
   void softLimit(PendulumState& s, double base, double baseVelocity, const ExtraPart& part) const {
-    const double h = settings_.internalStep;
-    const double zoneMax = std::min(settings_.softZone, 0.5 * std::max(0.0, part.maxAngle - part.angle));
-    const double zoneMin = std::min(settings_.softZone, 0.5 * std::max(0.0, part.angle - part.minAngle));
-    const double rel = s.angle - base, relVelocity = s.velocity - baseVelocity;
-    double depth = 0;
-    if (rel > part.maxAngle - zoneMax) depth = rel - (part.maxAngle - zoneMax);
-    if (rel < part.minAngle + zoneMin) depth = rel - (part.minAngle + zoneMin);
-    if (depth == 0) return;
-    const double k = settings_.softStiffness, c = 2 * std::sqrt(k);
-    const double push = -k * depth - (depth * relVelocity > 0 ? c * relVelocity : 0.0);
-    s.velocity += push * h;
-    s.angle += push * h * h;
+    applySoftLimit(s, base, baseVelocity, part.minAngle, part.maxAngle, part.angle, settings_.softZone,
+                   settings_.softStiffness, settings_.internalStep);
   }
 
   const Puppet& puppet_;

@@ -400,18 +400,8 @@ class LegSimulation {
   // pushes the segment back (relative to its parent at `base`, moving at `baseVelocity`).
   void softLimit(PendulumState& s, double base, double baseVelocity, const Joint& joint) const {
     // The zone never reaches past half way to the hanging pose (0), so a leg at rest feels none.
-    const double h = settings_.internalStep;
-    const double zoneMax = std::min(settings_.softZone, 0.5 * std::max(0.0, joint.maxAngle));
-    const double zoneMin = std::min(settings_.softZone, 0.5 * std::max(0.0, -joint.minAngle));
-    const double rel = s.angle - base, relVelocity = s.velocity - baseVelocity;
-    double depth = 0;
-    if (rel > joint.maxAngle - zoneMax) depth = rel - (joint.maxAngle - zoneMax);
-    if (rel < joint.minAngle + zoneMin) depth = rel - (joint.minAngle + zoneMin);
-    if (depth == 0) return;
-    const double k = settings_.softStiffness, c = 2 * std::sqrt(k);
-    const double push = -k * depth - (depth * relVelocity > 0 ? c * relVelocity : 0.0);
-    s.velocity += push * h;
-    s.angle += push * h * h;
+    applySoftLimit(s, base, baseVelocity, joint.minAngle, joint.maxAngle, 0.0, settings_.softZone,
+                   settings_.softStiffness, settings_.internalStep);
   }
 
   // One internal step of one leg from step k to k + 1: the thigh swings from the hip, then the

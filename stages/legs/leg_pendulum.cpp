@@ -1,5 +1,6 @@
 #include "stages/legs/leg_pendulum.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sp {
@@ -26,6 +27,21 @@ PendulumState legPendulumStep(const PendulumState& state, const Eigen::Vector2d&
   next.velocity = (state.velocity + dt * alpha) / (1.0 + dt * pendulum.damping);
   next.angle = state.angle + dt * next.velocity;
   return next;
+}
+
+void applySoftLimit(PendulumState& s, double base, double baseVelocity, double minAngle, double maxAngle,
+                    double rest, double softZone, double stiffness, double dt) {
+  const double zoneMax = std::min(softZone, 0.5 * std::max(0.0, maxAngle - rest));
+  const double zoneMin = std::min(softZone, 0.5 * std::max(0.0, rest - minAngle));
+  const double rel = s.angle - base, relVelocity = s.velocity - baseVelocity;
+  double depth = 0;
+  if (rel > maxAngle - zoneMax) depth = rel - (maxAngle - zoneMax);
+  if (rel < minAngle + zoneMin) depth = rel - (minAngle + zoneMin);
+  if (depth == 0) return;
+  const double c = 2 * std::sqrt(stiffness);
+  const double push = -stiffness * depth - (depth * relVelocity > 0 ? c * relVelocity : 0.0);
+  s.velocity += push * dt;
+  s.angle += push * dt * dt;
 }
 
 }  // namespace sp

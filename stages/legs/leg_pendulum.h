@@ -32,4 +32,11 @@ PendulumState legPendulumStep(const PendulumState& state, const Eigen::Vector2d&
                               const Eigen::Vector2d& velocity, double dt, const Pendulum& pendulum,
                               const Eigen::Vector2d& gravity = kGravity);
 
+// A soft joint limit: over the last `softZone` rad of [minAngle, maxAngle] (never more than
+// half way to `rest`) a critically damped spring of `stiffness` (1/s^2) pushes the pendulum
+// back, relative to its parent at `base` moving at `baseVelocity`, over one step `dt`; so a
+// swing is turned, not stopped.
+void applySoftLimit(PendulumState& state, double base, double baseVelocity, double minAngle, double maxAngle,
+                    double rest, double softZone, double stiffness, double dt);
+
 }  // namespace sp

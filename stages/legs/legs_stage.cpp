@@ -165,15 +165,13 @@ class LegsStage : public Stage {
     KeyHasher key;
     key.add("code", kLegsCodeVersion);
     for (auto& [name, value] : *parts) key.add(name, value);
-    std::vector<AvoidedActor> avoided;
+    std::vector<size_t> avoidedIndices;
     for (const std::string& other : actor.avoid)
-      for (size_t b = 0; b < scene.actors.size(); ++b) {
-        if (scene.actors[b].name != other) continue;
-        key.add("avoided " + other, sha256Hex(entries[b]));
-        auto motion = motionActorFromJson(entries[b], legsUnitPath(other));
-        if (!motion.isOk()) return motion.status();
-        avoided.push_back({other, scene.actors[b].puppet, std::move(*motion)});
-      }
+      for (size_t b = 0; b < scene.actors.size(); ++b)
+        if (scene.actors[b].name == other) {
+          key.add("avoided " + other, sha256Hex(entries[b]));
+          avoidedIndices.push_back(b);
+        }
     const std::string unit = legsUnitPath(actor.name);
     if (cache.fresh(unit, key.hex(), unit)) {
       auto text = ctx.fs.readFile(ctx.outPath(unit));
@@ -195,6 +193,13 @@ class LegsStage : public Stage {
     for (KeyFrame& k : keys)
       if (k.stance.empty()) k.stance = actor.stance;
 
+    // The avoided actors' entries are read back only when this actor is rebuilt.
+    std::vector<AvoidedActor> avoided;
+    for (size_t b : avoidedIndices) {
+      auto motion = motionActorFromJson(entries[b], legsUnitPath(scene.actors[b].name));
+      if (!motion.isOk()) return motion.status();
+      avoided.push_back({scene.actors[b].name, scene.actors[b].puppet, std::move(*motion)});
+    }
     LegMotion motion;
     if (avoided.empty()) {
       auto legs = computeLegMotion(actor.puppet, obstacles, frames, legsStageSettings(), keys, facings);

@@ -131,17 +131,7 @@ std::string writeCastScene(const std::string& dir, const std::string& scholarExt
 }
 
 Status buildCast(const std::string& scene, const std::string& outDir, std::vector<StageOutcome>& outcomes, int jobs = 1) {
-  RealFileSystem fs;
-  SilentProgress progress;
-  StageEngine engine(fs, progress);
-  SP_RETURN_IF_ERROR(engine.add(makeParseStage()));
-  SP_RETURN_IF_ERROR(engine.add(makePrimaryStage()));
-  SP_RETURN_IF_ERROR(engine.add(makeSecondaryStage()));
-  SP_RETURN_IF_ERROR(engine.add(makeLegsStage()));
-  BuildOptions options;
-  options.jobs = jobs;
-  outcomes.clear();
-  return engine.build(scene, outDir, options, "", outcomes);
+  return legs_testing::buildThroughLegs(scene, outDir, outcomes, jobs);
 }
 
 Polygon polygonOf(const json& points) {

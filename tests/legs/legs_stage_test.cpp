@@ -29,16 +29,7 @@ using testing::makeTempDir;
 using testing::readAll;
 
 Status buildLegs(const std::string& sceneName, const std::string& outDir, std::vector<StageOutcome>& outcomes) {
-  RealFileSystem fs;
-  SilentProgress progress;
-  StageEngine engine(fs, progress);
-  EXPECT_TRUE(engine.add(makeParseStage()).isOk());
-  EXPECT_TRUE(engine.add(makePrimaryStage()).isOk());
-  EXPECT_TRUE(engine.add(makeSecondaryStage()).isOk());
-  EXPECT_TRUE(engine.add(makeLegsStage()).isOk());
-  outcomes.clear();
-  return engine.build(legs_testing::sourceDir() + "/scenes/" + sceneName + ".yaml", outDir, BuildOptions{}, "",
-                      outcomes);
+  return legs_testing::buildThroughLegs(legs_testing::sourceDir() + "/scenes/" + sceneName + ".yaml", outDir, outcomes);
 }
 
 Polygon polygonOf(const json& points) {

@@ -11,12 +11,34 @@
 #include "../test_support.h"
 #include "motion/timed_path.h"
 #include "pipeline/file_system.h"
+#include "pipeline/progress.h"
+#include "pipeline/stage_engine.h"
+#include "stages/legs/legs_stage.h"
+#include "stages/parse/parse_stage.h"
 #include "stages/parse/scene_parser.h"
+#include "stages/primary/primary_stage.h"
+#include "stages/secondary/secondary_stage.h"
 
 namespace sp::legs_testing {
 
 using sp::testing::shippedScene;
 using sp::testing::sourceDir;
+
+// Builds `scene` through parse, primary, secondary and legs into `outDir` (the scene's folder).
+inline Status buildThroughLegs(const std::string& scene, const std::string& outDir,
+                               std::vector<StageOutcome>& outcomes, int jobs = 1) {
+  RealFileSystem fs;
+  SilentProgress progress;
+  StageEngine engine(fs, progress);
+  SP_RETURN_IF_ERROR(engine.add(makeParseStage()));
+  SP_RETURN_IF_ERROR(engine.add(makePrimaryStage()));
+  SP_RETURN_IF_ERROR(engine.add(makeSecondaryStage()));
+  SP_RETURN_IF_ERROR(engine.add(makeLegsStage()));
+  BuildOptions options;
+  options.jobs = jobs;
+  outcomes.clear();
+  return engine.build(scene, outDir, options, "", outcomes);
+}
 
 // A trajectory sampled at `fps` from a function of time over [0, duration].
 inline std::vector<TimedConfiguration> sampleTrajectory(double fps, double duration,

@@ -68,16 +68,9 @@ TEST_P(ShippedPuppetExtras, AreReadAndKeptThroughSceneJson) {
 
 TEST_P(ShippedPuppetExtras, SwingAndStayClearInASmallScene) {
   const std::string dir = testing::makeTempDir();
-  RealFileSystem fs;
-  SilentProgress progress;
-  StageEngine engine(fs, progress);
-  ASSERT_TRUE(engine.add(makeParseStage()).isOk());
-  ASSERT_TRUE(engine.add(makePrimaryStage()).isOk());
-  ASSERT_TRUE(engine.add(makeSecondaryStage()).isOk());
-  ASSERT_TRUE(engine.add(makeLegsStage()).isOk());
   std::vector<StageOutcome> outcomes;
   const std::string scene = sourceDir() + "/tests/assets/extras/" + GetParam().puppet + "-walk.yaml";
-  Status status = engine.build(scene, dir, BuildOptions{}, "", outcomes);
+  Status status = legs_testing::buildThroughLegs(scene, dir, outcomes);
   ASSERT_TRUE(status.isOk()) << status.message();
 
   RealFileSystem rfs;

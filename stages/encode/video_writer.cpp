@@ -25,14 +25,18 @@ namespace {
 
 // The GStreamer pipeline behind OpenCV's appsrc: x264 at a constant rate factor, High
 // profile, yuv420p, the index at the front so browsers can start playing before the whole
-// file has arrived. Reproducible bytes need one encoder thread (kEncoderThreads: more frame
-// threads were seen to vary the bytes between runs) and no macroblock tree: with mb-tree on, repeated encodes in one process were
-// seen to give one of two bitstreams (the same pixels, different intra-mode choices). A short
+// file has arrived. `vbv-buf-capacity=0` switches x264's VBV off: with `pass=qual`, x264enc
+// otherwise caps the rate at its `bitrate` property (2 Mbit/s), so the crf did not hold, and
+// that cap's rate control is what made threaded encodes vary between runs (issue 18: with it,
+// 3 frame threads gave a different film each run; without it, the same bytes every run:
+// `encode_bench --threads 1,3 --same-bytes 6`). The macroblock tree stays off: with it on,
+// repeated encodes in one process gave different previews even with one thread. A short
 // lookahead (10 frames, not 40) keeps the flush on Ctrl-C short: releasing the writer encodes
-// what x264 holds, ~0.4 s at 720p.
+// what x264 holds.
 std::string x264Pipeline(const std::string& path, int crf, int threads, bool sliced) {
   return "appsrc ! videoconvert ! video/x-raw,format=I420 ! x264enc pass=qual quantizer=" + std::to_string(crf) +
-         " speed-preset=medium threads=" + std::to_string(threads) + (sliced ? " sliced-threads=true" : "") +
+         " vbv-buf-capacity=0 speed-preset=medium threads=" + std::to_string(threads) +
+         (sliced ? " sliced-threads=true" : "") +
          " mb-tree=false rc-lookahead=10 ! video/x-h264,profile=high ! mp4mux faststart=true ! filesink location=" +
          gstreamerQuoted(path);
 }

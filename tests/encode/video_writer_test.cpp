@@ -121,6 +121,28 @@ TEST_F(VideoWriterTest, HigherQualityWritesMoreBytes) {
   EXPECT_GT(fineBytes, coarseBytes * 3 / 2) << coarseBytes << " vs " << fineBytes;
 }
 
+// x264enc's `pass=qual` caps the rate at 2 Mbit/s (its `bitrate` property) unless the VBV is
+// switched off: one second of noise at crf 10 then fit in about 410 KB (2,048 kbit plus the
+// 1,228 kbit buffer). Uncapped, the crf holds and the same second takes well over twice that.
+TEST_F(VideoWriterTest, TheRateFactorIsNotCappedByAVbvLimit) {
+  std::vector<std::string> noisy;
+  cv::RNG rng(18);
+  for (int i = 0; i < 25; ++i) {
+    cv::Mat frame(180, 320, CV_8UC3);
+    rng.fill(frame, cv::RNG::UNIFORM, 0, 256);
+    char name[64];
+    std::snprintf(name, sizeof name, "/noise%05d.png", i + 1);
+    noisy.push_back(dir + name);
+    cv::imwrite(noisy.back(), frame);
+  }
+  EncodeSettings fine;
+  fine.quality = 100;
+  auto result = encodeVideos(noisy, {{dir + "/noise.mp4", 0}}, fine);
+  ASSERT_TRUE(result.isOk()) << result.status().message();
+  size_t bytes = readBytes(dir + "/noise.mp4").size();
+  EXPECT_GT(bytes, 1000u * 1000u) << bytes << " bytes for 1 s at crf 10: a rate cap is still on";
+}
+
 TEST_F(VideoWriterTest, TwoEncodesOfTheSameFramesAreByteIdentical) {
   ASSERT_TRUE(encodeVideos(frames, {{dir + "/a.mp4", 0}, {dir + "/pa.mp4", 160}}, EncodeSettings{}).isOk());
   // The muxer stamps the time in seconds; make sure the clock has moved on.

@@ -21,8 +21,9 @@ compile: configure
 test: compile
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# The whole suite under AddressSanitizer (leaks included) and UndefinedBehaviorSanitizer, at -O1
-# so that it builds and runs in reasonable time. tests/sanitize/lsan.supp names the leaks of
+# The suite under AddressSanitizer (leaks included) and UndefinedBehaviorSanitizer, at -O1
+# so that it builds and runs in reasonable time, less the tests labelled release_only (the full
+# films of all scenes but the meeting: tests/golden/CMakeLists.txt). tests/sanitize/lsan.supp names the leaks of
 # third-party libraries (Mesa, GStreamer, fontconfig) that are not ours to fix.
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
@@ -31,7 +32,7 @@ test-sanitize: setup
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
 	  -DSHADOWPLAY_SANITIZE=ON $(CMAKE_FLAGS) > /dev/null
 	@cmake --build build-asan -j $(JOBS)
-	cd build-asan && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS)
+	cd build-asan && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) -LE release_only
 
 # Fuzz with libFuzzer (clang, ASan, UBSan) for FUZZ_SECONDS in all: two thirds on the scene and
 # puppet parsers (parse_fuzzer: the first input byte picks the scene or the puppet file), one

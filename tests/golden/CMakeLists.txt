@@ -2,6 +2,12 @@ foreach(scene bridge boiler terrain stairs there-and-back meeting)
   add_test(NAME build_scene_${scene}
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/golden/build_scenes.sh $<TARGET_FILE:shadowplay> scenes/${scene}.yaml
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # Under the sanitizers (make test-sanitize: -LE release_only) only the meeting's whole film is
+  # built, the scene that runs the most code (a cast, avoid, props, dangling parts, scenery); the
+  # others' full films cost about 90 s each there, and their small variants run below.
+  if(NOT scene STREQUAL "meeting")
+    set_tests_properties(build_scene_${scene} PROPERTIES LABELS release_only)
+  endif()
 endforeach()
 
 # Golden tests (issue 7): the small variants in scenes/ are built through render once per run

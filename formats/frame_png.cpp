@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 
 namespace sp {
@@ -79,6 +80,127 @@ StatusOr<std::string> FramePngWriter::encode(const RgbRows& image) {
   appendChunk(png, "IDAT", compressed_.data(), streamBytes);
   appendChunk(png, "IEND", nullptr, 0);
   return png;
+}
+
+namespace {
+
+std::uint32_t readBigEndian(const unsigned char* p) {
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | p[3];
+}
+
+// PNG's Paeth predictor: of left, above and upper-left, the one nearest left + above - upper-left.
+inline unsigned char paeth(int a, int b, int c) {
+  int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  return static_cast<unsigned char>(pa <= pb && pa <= pc ? a : (pb <= pc ? b : c));
+}
+
+// One chunk of a PNG: its type and data. Walks the file; checks each CRC.
+struct PngChunks {
+  const std::string& png;
+  size_t at = 8;
+  Status next(std::string& type, const unsigned char*& data, size_t& size) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(png.data());
+    if (png.size() - at < 12) return Status::ioError("PNG: cut short before its IEND chunk");
+    size = readBigEndian(bytes + at);
+    if (size > png.size() - at - 12) return Status::ioError("PNG: a chunk runs past the end of the file");
+    type.assign(png, at + 4, 4);
+    data = bytes + at + 8;
+    std::uint32_t crc = libdeflate_crc32(0, bytes + at + 4, 4 + size);
+    if (crc != readBigEndian(bytes + at + 8 + size)) return Status::ioError("PNG: the " + type + " chunk's CRC is wrong");
+    at += 12 + size;
+    return Status::ok();
+  }
+};
+
+}  // namespace
+
+FramePngReader::FramePngReader() { decompressor_ = libdeflate_alloc_decompressor(); }
+FramePngReader::~FramePngReader() { libdeflate_free_decompressor(decompressor_); }
+
+StatusOr<FrameSize> FramePngReader::size(const std::string& png) {
+  if (png.size() < 8 + 25 || std::memcmp(png.data(), kPngSignature, sizeof kPngSignature) != 0)
+    return Status::ioError("not a PNG file");
+  const auto* ihdr = reinterpret_cast<const unsigned char*>(png.data()) + 8;
+  if (readBigEndian(ihdr) != 13 || std::memcmp(ihdr + 4, "IHDR", 4) != 0) return Status::ioError("PNG: no IHDR first");
+  const unsigned char* h = ihdr + 8;
+  std::uint32_t width = readBigEndian(h), height = readBigEndian(h + 4);
+  if (h[8] != 8 || h[9] != 2 || h[10] != 0 || h[11] != 0 || h[12] != 0)
+    return Status::ioError("PNG: not 8-bit RGB, non-interlaced");
+  if (width == 0 || height == 0 || width > (1u << 15) || height > (1u << 15))
+    return Status::ioError("PNG: a size of " + std::to_string(width) + " x " + std::to_string(height));
+  return FrameSize{static_cast<int>(width), static_cast<int>(height)};
+}
+
+Status FramePngReader::decodeBgr(const std::string& png, unsigned char* out, std::ptrdiff_t stride) {
+  if (!decompressor_) return Status::failed("PNG: out of memory for the decompressor");
+  auto frameSize = size(png);
+  if (!frameSize.isOk()) return frameSize.status();
+  stream_.clear();
+  PngChunks chunks{png};
+  for (bool first = true;; first = false) {
+    std::string type;
+    const unsigned char* data = nullptr;
+    size_t length = 0;
+    SP_RETURN_IF_ERROR(chunks.next(type, data, length));
+    if (type == "IEND") break;
+    if (type == "IDAT") {
+      stream_.append(reinterpret_cast<const char*>(data), length);
+    } else if (!first && (type[0] & 0x20) == 0) {
+      return Status::ioError("PNG: an unknown critical chunk " + type);  // PLTE has no place in RGB
+    }
+  }
+  const size_t width = static_cast<size_t>(frameSize->width), height = static_cast<size_t>(frameSize->height);
+  const size_t rowBytes = 3 * width, lineBytes = 1 + rowBytes;
+  filtered_.resize(lineBytes * height);
+  size_t got = 0;
+  if (libdeflate_zlib_decompress(decompressor_, stream_.data(), stream_.size(), filtered_.data(), filtered_.size(),
+                                 &got) != LIBDEFLATE_SUCCESS ||
+      got != filtered_.size())
+    return Status::ioError("PNG: the image data is damaged or of the wrong size");
+  // Undoes each row's filter straight into BGR: every predictor uses the same channel of the
+  // pixel to the left and above, so writing channel c at 2 - c leaves them where they were.
+  for (size_t y = 0; y < height; ++y) {
+    const unsigned char* line = filtered_.data() + y * lineBytes;
+    const unsigned char filter = line[0];
+    const unsigned char* in = line + 1;
+    unsigned char* row = out + static_cast<std::ptrdiff_t>(y) * stride;
+    const unsigned char* above = y > 0 ? row - stride : nullptr;
+    if (filter > 4) return Status::ioError("PNG: row " + std::to_string(y) + " has an unknown filter " + std::to_string(filter));
+    if (filter == 0 || (filter == 2 && !above)) {  // None, or Up on the top row (above is zeros)
+      for (size_t x = 0; x < rowBytes; x += 3) {
+        row[x] = in[x + 2];
+        row[x + 1] = in[x + 1];
+        row[x + 2] = in[x];
+      }
+      continue;
+    }
+    if (filter == 2) {  // Up: what the render stage writes
+      for (size_t x = 0; x < rowBytes; x += 3) {
+        row[x] = static_cast<unsigned char>(in[x + 2] + above[x]);
+        row[x + 1] = static_cast<unsigned char>(in[x + 1] + above[x + 1]);
+        row[x + 2] = static_cast<unsigned char>(in[x] + above[x + 2]);
+      }
+      continue;
+    }
+    for (size_t x = 0; x < rowBytes; x += 3) {
+      for (size_t c = 0; c < 3; ++c) {
+        const size_t o = x + 2 - c;  // where channel c goes in BGR
+        const int left = x >= 3 ? row[o - 3] : 0;
+        const int up = above ? above[o] : 0;
+        const int upLeft = above && x >= 3 ? above[o - 3] : 0;
+        int predicted = 0;
+        switch (filter) {
+          case 1: predicted = left; break;
+          case 2: predicted = up; break;
+          case 3: predicted = (left + up) >> 1; break;
+          case 4: predicted = paeth(left, up, upLeft); break;
+          default: break;
+        }
+        row[o] = static_cast<unsigned char>(in[x + c] + predicted);
+      }
+    }
+  }
+  return Status::ok();
 }
 
 }  // namespace sp

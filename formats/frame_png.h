@@ -1,6 +1,8 @@
 // The render stage's frame images (frames/00001.png): 8-bit RGB PNGs, non-interlaced, one
 // IDAT. Written with libdeflate: every row Up-filtered (measured smaller and faster than
 // libpng's adaptive filters on the cloth weave), deflated at the scene's png_compression.
+// Read back with libdeflate too (the encode stage): any 8-bit RGB, non-interlaced PNG, with
+// any of PNG's five row filters; other kinds of PNG are refused, for the caller to read another way.
 #pragma once
 
 #include <cstddef>
@@ -11,6 +13,7 @@
 #include "pipeline/status.h"
 
 struct libdeflate_compressor;
+struct libdeflate_decompressor;
 
 namespace sp {
 
@@ -40,6 +43,32 @@ class FramePngWriter {
   libdeflate_compressor* compressor_ = nullptr;
   std::vector<unsigned char> filtered_;    // filter byte + row, per row
   std::vector<unsigned char> compressed_;  // the zlib stream
+};
+
+// A frame PNG's size, from its header.
+struct FrameSize {
+  int width = 0;
+  int height = 0;
+};
+
+// Decodes frame PNGs; keeps its decompressor and scratch rows between frames. One per thread.
+class FramePngReader {
+ public:
+  FramePngReader();
+  ~FramePngReader();
+  FramePngReader(const FramePngReader&) = delete;
+  FramePngReader& operator=(const FramePngReader&) = delete;
+
+  // The size in `png`'s header; an error for what is not an 8-bit RGB, non-interlaced PNG.
+  StatusOr<FrameSize> size(const std::string& png);
+  // Decodes `png` into BGR rows (OpenCV's order), top row first at `out`, `stride` bytes
+  // apart; `out` holds size(png). Checks every chunk's CRC and the stream's Adler-32.
+  Status decodeBgr(const std::string& png, unsigned char* out, std::ptrdiff_t stride);
+
+ private:
+  libdeflate_decompressor* decompressor_ = nullptr;
+  std::string stream_;                     // the IDAT chunks' data, joined
+  std::vector<unsigned char> filtered_;    // filter byte + row, per row
 };
 
 }  // namespace sp

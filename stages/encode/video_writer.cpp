@@ -15,6 +15,7 @@
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
+#include "formats/frame_png.h"
 #include "pipeline/file_system.h"
 #include "pipeline/quiet_stderr.h"
 #include "stages/encode/mp4_times.h"
@@ -39,6 +40,24 @@ std::string x264Pipeline(const std::string& path, int crf, int threads, bool sli
          (sliced ? " sliced-threads=true" : "") +
          " mb-tree=false rc-lookahead=10 ! video/x-h264,profile=high ! mp4mux faststart=true ! filesink location=" +
          gstreamerQuoted(path);
+}
+
+// One frame as BGR: the render stage's PNGs through libdeflate (FramePngReader, about three
+// times zlib's inflating speed), any other image through OpenCV. Empty when unreadable.
+cv::Mat readFrame(const std::string& path, FramePngReader& reader) {
+  RealFileSystem fs;
+  auto bytes = fs.readFile(path);
+  if (!bytes.isOk()) return cv::Mat();
+  auto size = reader.size(*bytes);
+  if (size.isOk()) {
+    cv::Mat frame(size->height, size->width, CV_8UC3);
+    if (reader.decodeBgr(*bytes, frame.data, static_cast<std::ptrdiff_t>(frame.step)).isOk()) return frame;
+  }
+  try {
+    return cv::imdecode(cv::Mat(1, static_cast<int>(bytes->size()), CV_8U, bytes->data()), cv::IMREAD_COLOR);
+  } catch (const std::exception&) {
+    return cv::Mat();  // reported as unreadable by the caller
+  }
 }
 
 // Decodes the frames in film order on a thread of its own, up to `depth` ahead of the
@@ -76,12 +95,7 @@ class FrameReadAhead {
         changed_.wait(lock, [&] { return stop_ || ready_.size() < depth_; });
         if (stop_) return;
       }
-      cv::Mat frame;
-      try {
-        frame = cv::imread(paths_[i], cv::IMREAD_COLOR);
-      } catch (const std::exception&) {
-        frame.release();  // reported as unreadable by next()'s caller
-      }
+      cv::Mat frame = readFrame(paths_[i], reader_);
       std::lock_guard<std::mutex> lock(mutex_);
       ready_.push_back(std::move(frame));
       changed_.notify_all();
@@ -93,6 +107,7 @@ class FrameReadAhead {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<cv::Mat> ready_;
+  FramePngReader reader_;  // the read-ahead thread's own
   bool stop_ = false;
   std::thread thread_;  // last: starts once the members above exist
 };
@@ -208,7 +223,8 @@ StatusOr<std::vector<EncodeResult>> encodeVideos(const std::vector<std::string>&
                                                  const std::function<bool()>& stop) {
   if (targets.empty()) return std::vector<EncodeResult>{};
   if (framePaths.empty()) return Status::failed("no frames to encode into " + targets.front().path);
-  cv::Mat first = cv::imread(framePaths.front(), cv::IMREAD_COLOR);
+  FramePngReader firstReader;
+  cv::Mat first = readFrame(framePaths.front(), firstReader);
   if (first.empty()) return Status::ioError("cannot read frame " + framePaths.front());
 
   std::vector<std::unique_ptr<OpenVideo>> videos;

@@ -71,6 +71,68 @@ TEST(FramePng, CompressesTheFlatPartsAndRefusesAnEmptyImage) {
   EXPECT_FALSE(FramePngWriter(1).encode({nullptr, 0, 0, 0}).isOk());
 }
 
+// What FramePngReader decodes, in BGR; empty when it refuses the file.
+cv::Mat readerBgr(FramePngReader& reader, const std::string& png) {
+  auto size = reader.size(png);
+  if (!size.isOk()) return cv::Mat();
+  cv::Mat bgr(size->height, size->width, CV_8UC3, cv::Scalar(1, 2, 3));
+  if (!reader.decodeBgr(png, bgr.data, static_cast<std::ptrdiff_t>(bgr.step[0])).isOk()) return cv::Mat();
+  return bgr;
+}
+
+TEST(FramePngReader, ReadsBackWhatTheWriterWroteAtEveryLevelAndSize) {
+  FramePngReader reader;  // one reader for every file: it keeps no state between them
+  for (cv::Size size : {cv::Size(1, 1), cv::Size(7, 3), cv::Size(320, 180)})
+    for (int level : {0, 1, 6}) {
+      cv::Mat rgb = testPicture(size.width, size.height), bgr;
+      cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+      auto png = FramePngWriter(level).encode({rgb.data, rgb.cols, rgb.rows, static_cast<std::ptrdiff_t>(rgb.step[0])});
+      ASSERT_TRUE(png.isOk());
+      cv::Mat back = readerBgr(reader, *png);
+      ASSERT_EQ(back.size(), bgr.size()) << size << " level " << level;
+      EXPECT_EQ(cv::norm(back, bgr, cv::NORM_INF), 0.0) << size << " level " << level;
+    }
+}
+
+// libpng picks a filter per row (None, Sub, Up, Average, Paeth) and may split the data over
+// several IDAT chunks: the reader undoes each as libpng itself does.
+TEST(FramePngReader, ReadsLibpngsAdaptiveFiltersAsLibpngDoes) {
+  cv::Mat picture(120, 200, CV_8UC3);
+  for (int y = 0; y < picture.rows; ++y)
+    for (int x = 0; x < picture.cols; ++x)
+      picture.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(x + y), static_cast<uchar>(3 * x), static_cast<uchar>(y * y / 7));
+  cv::Mat noise = testPicture(200, 40);
+  noise.copyTo(picture(cv::Rect(0, 80, 200, 40)));
+  for (int strategy : {cv::IMWRITE_PNG_STRATEGY_DEFAULT, cv::IMWRITE_PNG_STRATEGY_FILTERED}) {
+    std::vector<uchar> bytes;
+    ASSERT_TRUE(cv::imencode(".png", picture, bytes, {cv::IMWRITE_PNG_COMPRESSION, 9, cv::IMWRITE_PNG_STRATEGY, strategy}));
+    std::string png(bytes.begin(), bytes.end());
+    FramePngReader reader;
+    cv::Mat back = readerBgr(reader, png);
+    ASSERT_FALSE(back.empty()) << "strategy " << strategy;
+    EXPECT_EQ(cv::norm(back, cv::imdecode(bytes, cv::IMREAD_COLOR), cv::NORM_INF), 0.0) << "strategy " << strategy;
+  }
+}
+
+TEST(FramePngReader, RefusesOtherKindsAndDamagedFiles) {
+  FramePngReader reader;
+  cv::Mat grey(10, 10, CV_8UC1, cv::Scalar(5)), rgba(10, 10, CV_8UC4, cv::Scalar(1, 2, 3, 4));
+  for (const cv::Mat& other : {grey, rgba}) {
+    std::vector<uchar> bytes;
+    ASSERT_TRUE(cv::imencode(".png", other, bytes));
+    EXPECT_FALSE(reader.size(std::string(bytes.begin(), bytes.end())).isOk()) << other.channels() << " channels";
+  }
+  EXPECT_FALSE(reader.size("GIF89a").isOk());
+  cv::Mat rgb = testPicture(32, 16);
+  std::string png = *FramePngWriter(1).encode({rgb.data, 32, 16, static_cast<std::ptrdiff_t>(rgb.step[0])});
+  cv::Mat out(16, 32, CV_8UC3);
+  std::string flipped = png;
+  flipped[png.size() / 2] ^= 0x10;  // inside IDAT: its CRC no longer matches
+  EXPECT_FALSE(reader.decodeBgr(flipped, out.data, static_cast<std::ptrdiff_t>(out.step[0])).isOk());
+  EXPECT_FALSE(reader.decodeBgr(png.substr(0, png.size() - 20), out.data, static_cast<std::ptrdiff_t>(out.step[0])).isOk());
+  EXPECT_TRUE(reader.decodeBgr(png, out.data, static_cast<std::ptrdiff_t>(out.step[0])).isOk());
+}
+
 TEST(PhaseFile, PathsNameTheActorAfterTheFirst) {
   EXPECT_EQ(phaseFilePath(0, "scholar", 3), "primary/phase-03.json");
   EXPECT_EQ(phaseFilePath(1, "lady", 0), "primary/lady-phase-00.json");

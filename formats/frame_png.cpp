@@ -126,8 +126,13 @@ StatusOr<FrameSize> FramePngReader::size(const std::string& png) {
   std::uint32_t width = readBigEndian(h), height = readBigEndian(h + 4);
   if (h[8] != 8 || h[9] != 2 || h[10] != 0 || h[11] != 0 || h[12] != 0)
     return Status::ioError("PNG: not 8-bit RGB, non-interlaced");
-  if (width == 0 || height == 0 || width > (1u << 15) || height > (1u << 15))
-    return Status::ioError("PNG: a size of " + std::to_string(width) + " x " + std::to_string(height));
+  // Deflate packs at most 1032 bytes into one, so a header claiming more rows than the file
+  // could hold is damaged: refused before anything that size is allocated.
+  const double rawBytes = (1.0 + 3.0 * width) * height;
+  if (width == 0 || height == 0 || width > (1u << 14) || height > (1u << 14) ||
+      rawBytes > 1032.0 * static_cast<double>(png.size()) + 4096.0)
+    return Status::ioError("PNG: a size of " + std::to_string(width) + " x " + std::to_string(height) +
+                           " that the file cannot hold");
   return FrameSize{static_cast<int>(width), static_cast<int>(height)};
 }
 

@@ -1,11 +1,14 @@
 // libFuzzer target for the readers of the stage files a later stage reads back: the first byte
-// picks the reader (even -> trajectory.json, odd -> motion.json), the rest is the file. A
-// reader must return a Status for anything (never throw or crash), and a trajectory it accepts
-// must survive a round trip through its writer.
+// picks the reader (even -> trajectory.json, 3 mod 4 -> a frame PNG, other odd -> motion.json),
+// the rest is the file. A reader must return a Status for anything (never throw or crash), and
+// a trajectory it accepts must survive a round trip through its writer.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
+#include <vector>
+
+#include "formats/frame_png.h"
 #include "formats/motion_file.h"
 #include "formats/trajectory_file.h"
 #include "pipeline/input_limits.h"
@@ -18,6 +21,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!trajectory.isOk()) return 0;
     auto again = sp::trajectoryFromJson(sp::trajectoryToJson(*trajectory));
     if (!again.isOk() || again->frames.size() != trajectory->frames.size()) __builtin_trap();
+  } else if (data[0] % 4 == 3) {
+    sp::FramePngReader reader;
+    auto frameSize = reader.size(text);
+    if (!frameSize.isOk()) return 0;
+    std::vector<unsigned char> bgr(3 * static_cast<size_t>(frameSize->width) * static_cast<size_t>(frameSize->height));
+    (void)reader.decodeBgr(text, bgr.data(), 3 * static_cast<std::ptrdiff_t>(frameSize->width));
   } else {
     auto motion = sp::motionFileFromJson(text);
     if (!motion.isOk()) return 0;

@@ -187,15 +187,15 @@ Status runFig8Experiment(FileSystem& fs, const Scene& scene, const Fig8Options& 
   out << "pattern pace: one full swing per " << setup.scene.patternOf(setup.scene.actors.front()).stride << " m = "
       << 1.0 / setup.scene.patternOf(setup.scene.actors.front()).stride << " cycles/m\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%-9s %7s %10s %13s %11s %10s %9s\n", "exp", "solved", "cycles/m", "dominant c/m",
-                "power share", "amplitude", "periodic");
+  std::snprintf(line, sizeof line, "%-9s %7s %10s %13s %11s %10s %9s %9s %10s\n", "exp", "solved", "cycles/m",
+                "dominant c/m", "power share", "amplitude", "periodic", "acf peak", "acf >= 0.5");
   out << line;
   double xMin = 1e9, xMax = -1e9, yMin = 0, yMax = 0;
   for (size_t e = 0; e < names.size(); ++e) {
     PlannerKind kind = e == 2 ? PlannerKind::kBiased : PlannerKind::kPlain;
     const auto& poses = e == 1 ? seven : two;
-    std::vector<double> cycles, dominant, share, amplitude;
-    int solved = 0, periodic = 0;
+    std::vector<double> cycles, dominant, share, amplitude, acfPeak;
+    int solved = 0, periodic = 0, acfPeriodic = 0;
     for (int seed = 0; seed < options.seeds; ++seed) {
       auto path = planThrough(setup, poses, kind, setup.scene.planner.seed + static_cast<unsigned>(seed));
       if (path.empty()) continue;
@@ -216,16 +216,23 @@ Status runFig8Experiment(FileSystem& fs, const Scene& scene, const Fig8Options& 
       share.push_back(p.powerShare);
       amplitude.push_back(p.amplitude * 180 / M_PI);
       periodic += p.periodic() ? 1 : 0;
+      std::vector<double> joint5;
+      for (auto& q : states) joint5.push_back(q[kJoint5]);
+      AutocorrelationPeak acf = autocorrelationPeak(joint5);
+      acfPeak.push_back(acf.peak);
+      acfPeriodic += acf.periodic() ? 1 : 0;
       runs[e].push_back(std::move(states));
     }
-    std::snprintf(line, sizeof line, "%-9s %3d/%-3d %10.2f %13.2f %11.2f %8.1f d %5d/%d\n", names[e].c_str(), solved,
-                  options.seeds, median(cycles), median(dominant), median(share), median(amplitude), periodic,
-                  solved);
+    std::snprintf(line, sizeof line, "%-9s %3d/%-3d %10.2f %13.2f %11.2f %8.1f d %5d/%-3d %9.2f %7d/%d\n",
+                  names[e].c_str(), solved, options.seeds, median(cycles), median(dominant), median(share),
+                  median(amplitude), periodic, solved, median(acfPeak), acfPeriodic, solved);
     out << line;
   }
   out << "(medians over the solved seeds; cycles/m counts swings of at least 0.1 rad per metre of pelvis travel;\n"
          " power share is the detrended signal's power in its strongest spectral line +-1 bin; periodic = at least\n"
-         " 2 cycles over the path, a power share of at least 0.4 and an amplitude of at least 0.1 rad)\n";
+         " 2 cycles over the path, a power share of at least 0.4 and an amplitude of at least 0.1 rad;\n"
+         " acf peak: the normalised autocorrelation of joint 5 over the path index (the csv's rows), its first\n"
+         " peak after its first zero crossing; acf >= 0.5 counts as periodic)\n";
   const std::string dir = joinPath(joinPath(options.outDir, fileStem(sceneFile)), "fig8");
   SP_RETURN_IF_ERROR(fs.makeDirs(dir));
   SP_RETURN_IF_ERROR(fs.writeFileAtomic(joinPath(dir, "joint5.csv"), csv.str()));

@@ -12,6 +12,36 @@ double robustAmplitude(std::vector<double> values) {
   return 0.5 * (at(0.95) - at(0.05));
 }
 
+AutocorrelationPeak autocorrelationPeak(const std::vector<double>& values) {
+  AutocorrelationPeak result;
+  const size_t n = values.size();
+  if (n < 3) return result;
+  double mean = 0;
+  for (double v : values) mean += v / static_cast<double>(n);
+  std::vector<double> x(n);
+  for (size_t i = 0; i < n; ++i) x[i] = values[i] - mean;
+  auto r = [&](size_t k) {
+    double sum = 0;
+    for (size_t i = 0; i + k < n; ++i) sum += x[i] * x[i + k];
+    return sum;
+  };
+  const double r0 = r(0);
+  if (r0 <= 0) return result;
+  std::vector<double> rho(n);
+  for (size_t k = 0; k < n; ++k) rho[k] = r(k) / r0;
+  size_t zero = 1;
+  while (zero < n && rho[zero] > 0) ++zero;
+  if (zero >= n) return result;
+  result.zeroLag = static_cast<int>(zero);
+  for (size_t k = zero + 1; k + 1 < n; ++k)
+    if (rho[k] > rho[k - 1] && rho[k] >= rho[k + 1]) {
+      result.peakLag = static_cast<int>(k);
+      result.peak = rho[k];
+      break;
+    }
+  return result;
+}
+
 namespace {
 
 // Value of the track at arc length s (linear between samples).

@@ -26,6 +26,20 @@ struct Periodicity {
 // Resamples the track uniformly in s (n points), removes the linear trend and takes its DFT.
 Periodicity measurePeriodicity(const JointTrack& track, double hysteresis = 0.1, int n = 256);
 
+// The autocorrelation test for periodicity (issue 13's outside measure): the normalised
+// autocorrelation r(k) = sum_i x_i x_{i+k} / sum_i x_i^2 of the mean-removed samples over their
+// index, its first zero crossing, and its first peak after that crossing.
+struct AutocorrelationPeak {
+  int zeroLag = 0;   // first lag with r <= 0; 0 when r never falls to 0
+  int peakLag = 0;   // first local maximum of r after zeroLag; 0 when there is none
+  double peak = 0;   // r at peakLag
+  // Periodic: the first peak after the first zero crossing is at least 0.5.
+  bool periodic() const { return peak >= 0.5; }
+};
+
+// The autocorrelation peak of `values` taken in order (the path index, not the arc length).
+AutocorrelationPeak autocorrelationPeak(const std::vector<double>& values);
+
 // Half the 5-95 percentile range of values.
 double robustAmplitude(std::vector<double> values);
 

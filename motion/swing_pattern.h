@@ -31,6 +31,8 @@ class SwingPattern {
 
   bool empty() const { return groups_.empty() || stride_ <= 0; }
   const std::vector<SwingDims>& groups() const { return groups_; }
+  // Body travel per full swing cycle.
+  double stride() const { return stride_; }
   // State of the start nodes: each group's `startForward`.
   SwingState initialState() const;
   // Leading-dimension travel per unit of body travel (4 x amplitude per stride).

@@ -112,22 +112,107 @@ BiasedRRTConnect::Grow BiasedRRTConnect::extend(Tree& tree, Motion* near, const 
   return reached ? Grow::kReached : Grow::kAdvanced;
 }
 
+std::vector<ob::State*> BiasedRRTConnect::rephase(const std::vector<const ob::State*>& path,
+                                                  std::vector<SwingState>& swing) {
+  const size_t n = path.size();
+  std::vector<ob::State*> out{si_->cloneState(path[0])};
+  std::vector<SwingState> outSwing{swing[0]};
+  // Body travel left from each state to the end of the path.
+  std::vector<double> left(n, 0.0);
+  for (size_t i = n - 1; i-- > 0;) left[i] = left[i + 1] + bodyDistance(path[i], path[i + 1]);
+  const double blend = 0.5 * pattern_.stride();
+  size_t anchor = 0;  // last index where out equals the path
+  ob::State* free = si_->cloneState(path[0]);  // the pattern's own track (equals out but in the blend)
+  ob::State* next = si_->allocState();
+  ob::State* candidate = si_->allocState();
+  SwingState state = swing[0];
+  const long before = checks();
+  for (size_t i = 1; i < n; ++i) {
+    SwingState nextState = state;
+    si_->copyState(next, path[i]);
+    if (bodyDistance(path[i - 1], path[i]) > 1e-9) {
+      pattern_.follow(valuesOf(free), valuesOf(next), nextState);
+      si_->enforceBounds(next);
+    } else {  // the body stands: the pattern does not move the arms
+      for (size_t d = 0; d < patternDim_.size(); ++d)
+        if (patternDim_[d]) valuesOf(next)[d] = valuesOf(free)[d];
+    }
+    const double t = std::clamp(left[i] / blend, 0.0, 1.0);
+    const double w = t * t * (3 - 2 * t);  // 1 until the last half stride, 0 at the end
+    si_->copyState(candidate, path[i]);
+    for (size_t d = 0; d < patternDim_.size(); ++d)
+      if (patternDim_[d]) valuesOf(candidate)[d] += w * (valuesOf(next)[d] - valuesOf(candidate)[d]);
+    const bool onPath = anchor == i - 1;
+    const bool same = si_->getStateSpace()->equalStates(candidate, path[i]);
+    if (same && onPath) {  // a tree edge: valid
+      out.push_back(si_->cloneState(path[i]));
+      outSwing.push_back(nextState);
+      si_->copyState(free, next);
+      state = nextState;
+      anchor = i;
+      continue;
+    }
+    if (si_->checkMotion(out.back(), candidate)) {
+      ++stats_.rephased;
+      out.push_back(si_->cloneState(candidate));
+      outSwing.push_back(nextState);
+      si_->copyState(free, next);
+      state = nextState;
+      if (same) anchor = i;
+      continue;
+    }
+    ++stats_.rephaseRefused;
+    if (onPath || si_->checkMotion(out.back(), path[i])) {  // the pattern gives way here
+      out.push_back(si_->cloneState(path[i]));
+      state = pattern_.turned(valuesOf(path[i]), state);
+      outSwing.push_back(state);
+      si_->copyState(free, path[i]);
+      anchor = i;
+      continue;
+    }
+    // Neither: the rest of the path as it was, from the last state it shares with it.
+    for (size_t k = out.size(); k-- > anchor + 1;) si_->freeState(out[k]);
+    out.resize(anchor + 1);
+    outSwing.resize(anchor + 1);
+    for (size_t k = anchor + 1; k < n; ++k) {
+      out.push_back(si_->cloneState(path[k]));
+      outSwing.push_back(swing[k]);
+    }
+    break;
+  }
+  stats_.checksRephase += checks() - before;
+  si_->freeState(free);
+  si_->freeState(next);
+  si_->freeState(candidate);
+  swing = std::move(outSwing);
+  return out;
+}
+
 void BiasedRRTConnect::storeSolution(Motion* startSide, Motion* goalSide) {
   std::vector<Motion*> forward;
   for (Motion* m = startSide; m; m = m->parent) forward.push_back(m);
   std::reverse(forward.begin(), forward.end());
   SwingState flip = 0;  // goal-tree states run backward in time
   for (size_t g = 0; g < pattern_.groups().size(); ++g) flip |= (1u << g);
-  auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+  std::vector<const ob::State*> joined;
   solutionSwing_.clear();
   for (Motion* m : forward) {
-    path->append(m->state);
+    joined.push_back(m->state);
     solutionSwing_.push_back(m->swing);
   }
   // The goal side starts at the node that equals the start side's last state: skip it.
   for (Motion* m = goalSide ? goalSide->parent : nullptr; m; m = m->parent) {
-    path->append(m->state);
+    joined.push_back(m->state);
     solutionSwing_.push_back(m->swing ^ flip);
+  }
+  auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+  if (pattern_.empty()) {
+    for (const ob::State* s : joined) path->append(s);
+  } else {
+    for (ob::State* s : rephase(joined, solutionSwing_)) {
+      path->append(s);
+      si_->freeState(s);
+    }
   }
   pdef_->addSolutionPath(path, false, 0.0, getName());
 }

@@ -3,8 +3,10 @@
 // (section 4.2): every node carries a swing state; after Q_new is computed toward Q_rand the
 // pattern dims are moved along the swing instead (Q_new'), which is kept when it and the motion
 // to it are valid, else Q_new is kept (unchecked and refused when the reason Q_new' was refused
-// does not involve the pattern dims, see setRefusalTest). Works on any RealVectorStateSpace whose
-// dims 0 and 1 are the body's position.
+// does not involve the pattern dims, see setRefusalTest). The goal tree grows backward in time,
+// so its swing phase does not continue the start tree's where the two meet: the joined path is
+// re-phased, the pattern run forward along it from the start (see rephase). Works on any
+// RealVectorStateSpace whose dims 0 and 1 are the body's position.
 #pragma once
 
 #include <functional>
@@ -32,6 +34,9 @@ struct BiasedStats {
   long checksConnect = 0;      // every check made by CONNECT steps
   long connectSteps = 0;       // CONNECT steps
   long newSkipped = 0;         // Q_new not checked: the refusal of Q_new' holds for it too
+  long rephased = 0;           // states of the solution path whose pattern dims the re-phase moved
+  long rephaseRefused = 0;     // re-phased states refused (the path's own state kept there)
+  long checksRephase = 0;      // checks made by the re-phase
 };
 
 class BiasedRRTConnect : public ompl::base::Planner {
@@ -73,6 +78,14 @@ class BiasedRRTConnect : public ompl::base::Planner {
   // Distance between the body positions (dims 0, 1) of two states.
   double bodyDistance(const ompl::base::State* a, const ompl::base::State* b) const;
   void storeSolution(Motion* startSide, Motion* goalSide);
+  // The joined path with its swing continuous across the junction: the pattern runs forward in
+  // time from the start along the path's body motion, as EXTEND would have moved it, each
+  // re-phased state kept when the motion to it from the path's previous state is valid (else
+  // the path's own state, when the motion to that is valid; else the rest of the path as it
+  // was). Over the last half stride the arms blend into the path's own ones, so the path still
+  // ends at the goal. `swing` (in: the nodes' states, time forward) is updated to match.
+  std::vector<ompl::base::State*> rephase(const std::vector<const ompl::base::State*>& path,
+                                          std::vector<SwingState>& swing);
   void freeTrees();
 
   SwingPattern pattern_;

@@ -8,7 +8,7 @@
 
 namespace sp {
 
-inline constexpr const char* kPrimaryCodeVersion = "primary-4";
+inline constexpr const char* kPrimaryCodeVersion = "primary-5";
 
 std::unique_ptr<Stage> makePrimaryStage();
 

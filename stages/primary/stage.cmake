@@ -15,6 +15,7 @@ target_include_directories(sp_stage_primary PUBLIC ${OpenCV_INCLUDE_DIRS})
 sp_add_gtest(primary_tests LIBS sp_stages
   SOURCES ${CMAKE_SOURCE_DIR}/tests/primary/experiments_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/primary/figure5_test.cpp
+  ${CMAKE_SOURCE_DIR}/tests/primary/periodicity_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/primary/primary_stage_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/primary/puppet_validity_test.cpp)
 

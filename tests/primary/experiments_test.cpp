@@ -23,7 +23,7 @@ TEST(Figure8, PlainWithSevenKeyFramesAndBiasedArePeriodicPlainWithTwoIsNot) {
   std::string line;
   std::getline(csv, line);
   EXPECT_EQ(line, "experiment,seed,x,joint5");
-  std::map<std::pair<std::string, int>, JointTrack> tracks;
+  std::map<std::pair<std::string, int>, JointTrack> tracks;  // one per experiment and seed, in row order
   while (std::getline(csv, line)) {
     std::istringstream row(line);
     std::string name, seed, x, value;
@@ -35,9 +35,11 @@ TEST(Figure8, PlainWithSevenKeyFramesAndBiasedArePeriodicPlainWithTwoIsNot) {
     t.s.push_back(std::stod(x));  // abscissa: pelvis x, made monotone below
     t.value.push_back(std::stod(value));
   }
-  std::map<std::string, int> periodic, runs;
+  std::map<std::string, int> periodic, runs, acfPeriodic;
   for (auto& [key, t] : tracks) {
     EXPECT_GE(t.value.size(), 200u) << key.first << " " << key.second;
+    // Issue 13's measure: over the path index (the csv's rows), before any resampling.
+    acfPeriodic[key.first] += autocorrelationPeak(t.value).periodic() ? 1 : 0;
     for (size_t i = 1; i < t.s.size(); ++i) t.s[i] = std::max(t.s[i], t.s[i - 1]);
     for (double& s : t.s) s -= t.s.front();
     ++runs[key.first];
@@ -49,6 +51,10 @@ TEST(Figure8, PlainWithSevenKeyFramesAndBiasedArePeriodicPlainWithTwoIsNot) {
   EXPECT_GE(periodic["plain-7"], 18) << report;
   EXPECT_GE(periodic["biased-2"], 18) << report;
   EXPECT_LE(periodic["plain-2"], 2) << report;
+  // Issue 13: the biased paths keep their swing phase where the two trees meet.
+  EXPECT_GE(acfPeriodic["plain-7"], 16) << report;
+  EXPECT_GE(acfPeriodic["biased-2"], 16) << report;
+  EXPECT_LE(acfPeriodic["plain-2"], 6) << report;
 }
 
 TEST(Figure9b, TheSwingYieldsInsideTheBoiler) {

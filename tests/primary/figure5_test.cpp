@@ -92,6 +92,41 @@ TEST(Figure5Robot, ThetaFollowsTheSwingWhenFree) {
   }
 }
 
+// The swing theta(s) should have after s metres of body travel from the start: up from 0 at the
+// pattern's pace, turning at +-kSwing.
+double swingAt(double s, double stride) {
+  const double rate = 4 * kSwing / stride;
+  const double u = std::fmod(rate * s + kSwing, 4 * kSwing);
+  return u <= 2 * kSwing ? u - kSwing : 3 * kSwing - u;
+}
+
+TEST(Figure5Robot, ThetaKeepsItsPhaseAcrossTheJunctionOfTheTrees) {
+  // The goal tree grows backward in time; the joined path must still swing in one phase from
+  // start to goal (up to the last half stride, where it settles into the goal's theta).
+  const double stride = 0.8;
+  for (std::uint32_t seed : {1u, 2u, 3u, 4u, 5u, 6u}) {
+    RobotRun run = planRobot(false, seed);
+    ASSERT_TRUE(run.solved) << "seed " << seed;
+    std::vector<double> s{0};
+    for (size_t i = 1; i < run.path.size(); ++i)
+      s.push_back(s.back() + std::hypot(run.path[i][0] - run.path[i - 1][0], run.path[i][1] - run.path[i - 1][1]));
+    double worst = 0;
+    size_t worstAt = 0;
+    for (size_t i = 0; i < run.path.size(); ++i) {
+      if (s.back() - s[i] < stride / 2) break;
+      double off = std::fabs(run.path[i][2] - swingAt(s[i], stride));
+      if (off > worst) worst = off, worstAt = i;
+    }
+    EXPECT_LT(worst, 1e-6) << "seed " << seed << ": theta leaves the swing's phase at state " << worstAt << " of "
+                           << run.path.size() << " (s = " << s[worstAt] << " of " << s.back() << " m)";
+    EXPECT_NEAR(run.path.back()[0], 3.8, 1e-12);
+    EXPECT_NEAR(run.path.back()[2], 0.0, 1e-12) << "the path still ends at the goal";
+    std::vector<double> theta;
+    for (auto& p : run.path) theta.push_back(p[2]);
+    EXPECT_TRUE(autocorrelationPeak(theta).periodic()) << "seed " << seed;
+  }
+}
+
 TEST(Figure5Robot, ThetaGivesWayWhenBlockedAndResumesAfter) {
   for (std::uint32_t seed : {1u, 2u, 3u}) {
     RobotRun run = planRobot(true, seed);

@@ -109,11 +109,13 @@ BiasedRRTConnect::Grow BiasedRRTConnect::extend(Tree& tree, Motion* near, const 
   if (!inConnect_) stats_.checksExtendNew += checks() - before;
   if (!ok) return Grow::kTrapped;
   added = addMotion(tree, scratchNew_, near, pattern_.empty() ? near->swing : pattern_.turned(valuesOf(scratchNew_), near->swing));
+  added->biasRefused = biased && !pattern_.empty() && bodyMoves;
   return reached ? Grow::kReached : Grow::kAdvanced;
 }
 
 std::vector<ob::State*> BiasedRRTConnect::rephase(const std::vector<const ob::State*>& path,
-                                                  std::vector<SwingState>& swing) {
+                                                  std::vector<SwingState>& swing,
+                                                  const std::vector<bool>& refused) {
   const size_t n = path.size();
   std::vector<ob::State*> out{si_->cloneState(path[0])};
   std::vector<SwingState> outSwing{swing[0]};
@@ -152,7 +154,10 @@ std::vector<ob::State*> BiasedRRTConnect::rephase(const std::vector<const ob::St
       anchor = i;
       continue;
     }
-    if (si_->checkMotion(out.back(), candidate)) {
+    // On the path with no blend, the candidate is the Q_new' EXTEND computed from the same state.
+    const bool knownRefused = onPath && w == 1.0 && refused[i];
+    if (knownRefused) ++stats_.rephaseKnownRefused;
+    if (!knownRefused && si_->checkMotion(out.back(), candidate)) {
       ++stats_.rephased;
       out.push_back(si_->cloneState(candidate));
       outSwing.push_back(nextState);
@@ -195,21 +200,24 @@ void BiasedRRTConnect::storeSolution(Motion* startSide, Motion* goalSide) {
   SwingState flip = 0;  // goal-tree states run backward in time
   for (size_t g = 0; g < pattern_.groups().size(); ++g) flip |= (1u << g);
   std::vector<const ob::State*> joined;
+  std::vector<bool> refused;
   solutionSwing_.clear();
   for (Motion* m : forward) {
     joined.push_back(m->state);
     solutionSwing_.push_back(m->swing);
+    refused.push_back(m->biasRefused);
   }
   // The goal side starts at the node that equals the start side's last state: skip it.
   for (Motion* m = goalSide ? goalSide->parent : nullptr; m; m = m->parent) {
     joined.push_back(m->state);
     solutionSwing_.push_back(m->swing ^ flip);
+    refused.push_back(false);  // its bias ran backward in time: the forward one is untried
   }
   auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
   if (pattern_.empty()) {
     for (const ob::State* s : joined) path->append(s);
   } else {
-    for (ob::State* s : rephase(joined, solutionSwing_)) {
+    for (ob::State* s : rephase(joined, solutionSwing_, refused)) {
       path->append(s);
       si_->freeState(s);
     }

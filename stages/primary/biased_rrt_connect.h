@@ -36,6 +36,7 @@ struct BiasedStats {
   long newSkipped = 0;         // Q_new not checked: the refusal of Q_new' holds for it too
   long rephased = 0;           // states of the solution path whose pattern dims the re-phase moved
   long rephaseRefused = 0;     // re-phased states refused (the path's own state kept there)
+  long rephaseKnownRefused = 0;  // of those, refused unchecked: the start tree's EXTEND refused them
   long checksRephase = 0;      // checks made by the re-phase
 };
 
@@ -66,6 +67,7 @@ class BiasedRRTConnect : public ompl::base::Planner {
     ompl::base::State* state = nullptr;
     Motion* parent = nullptr;
     SwingState swing = 0;
+    bool biasRefused = false;  // Q_new, kept because Q_new' from the parent was refused
   };
   using Tree = std::shared_ptr<ompl::NearestNeighbors<Motion*>>;
   enum class Grow { kTrapped, kAdvanced, kReached };
@@ -84,8 +86,10 @@ class BiasedRRTConnect : public ompl::base::Planner {
   // the path's own state, when the motion to that is valid; else the rest of the path as it
   // was). Over the last half stride the arms blend into the path's own ones, so the path still
   // ends at the goal. `swing` (in: the nodes' states, time forward) is updated to match.
+  // `refused[i]`: path[i] is a start-tree node kept after its Q_new' was refused (the same
+  // re-phased state from the same predecessor is refused without a second check).
   std::vector<ompl::base::State*> rephase(const std::vector<const ompl::base::State*>& path,
-                                          std::vector<SwingState>& swing);
+                                          std::vector<SwingState>& swing, const std::vector<bool>& refused);
   void freeTrees();
 
   SwingPattern pattern_;

@@ -4,18 +4,14 @@
 
 namespace sp {
 
-namespace {
-
-int stepsBetween(const PoseInterpolator& interpolator, const Configuration& a, const Configuration& b,
-                 double resolution) {
+int motionCheckSteps(const PoseInterpolator& interpolator, const Configuration& a, const Configuration& b,
+                     double resolution) {
   return std::max(1, static_cast<int>(std::ceil(interpolator.distance(a, b) / resolution)));
 }
 
-}  // namespace
-
 bool motionInteriorValid(const ConfigurationValidator& validator, const PoseInterpolator& interpolator,
                          const Configuration& a, const Configuration& b, double resolution) {
-  const int steps = stepsBetween(interpolator, a, b, resolution);
+  const int steps = motionCheckSteps(interpolator, a, b, resolution);
   for (int k = 1; k < steps; ++k)
     if (!validator.valid(interpolator.interpolate(a, b, static_cast<double>(k) / steps))) return false;
   return true;
@@ -34,7 +30,7 @@ std::optional<MotionFault> firstMotionFault(const std::vector<const Configuratio
   for (size_t i = 0; i < poses.size(); ++i) {
     if (i > 0) {
       const ConfigurationValidator& validator = *validators[i - 1];
-      const int steps = stepsBetween(interpolator, poses[i - 1], poses[i], resolution);
+      const int steps = motionCheckSteps(interpolator, poses[i - 1], poses[i], resolution);
       for (int k = 1; k < steps; ++k) {
         const double s = static_cast<double>(k) / steps;
         std::string why = validator.explain(interpolator.interpolate(poses[i - 1], poses[i], s));

@@ -21,6 +21,11 @@ struct MotionFault {
   std::string why;
 };
 
+// How many steps the motion check divides the motion from a to b into: it tests the poses
+// interpolate(a, b, k / steps) for 0 < k < steps.
+int motionCheckSteps(const PoseInterpolator& interpolator, const Configuration& a, const Configuration& b,
+                     double resolution = kMotionResolution);
+
 // True when every pose strictly between a and b, at most `resolution` apart, is valid (the end
 // poses are not checked).
 bool motionInteriorValid(const ConfigurationValidator& validator, const PoseInterpolator& interpolator,

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "motion/facing.h"
 #include "motion/seeded_sampler.h"
 #include "stages/secondary/corner_snapping.h"
+#include "stages/secondary/frame_retiming.h"
 #include "stages/secondary/motion_check.h"
 #include "stages/secondary/path_smoothing.h"
 #include "stages/secondary/path_timing.h"
@@ -51,11 +54,17 @@ std::vector<Configuration> configurationsOf(const std::vector<Waypoint>& waypoin
   return out;
 }
 
-std::string faultMessage(const Actor& actor, size_t phase, double t, const MotionFault& fault) {
+std::string faultMessage(const Actor& actor, size_t phase, double t, const std::string& why,
+                         const std::optional<MotionFault>& pathFault) {
   std::ostringstream m;
-  m << "secondary: phase " << phase + 1 << " of actor '" << actor.name << "': even the planner's own path, "
-    << "sampled at the frames, is invalid between frames near t = " << t << " s (" << fault.why
-    << "); hint: lower planner.step or add a key frame";
+  m << "secondary: phase " << phase + 1 << " of actor '" << actor.name << "': ";
+  if (pathFault)
+    m << "the planner's own path touches an obstacle between the poses the planner checked, between its waypoints "
+      << pathFault->frame << " and " << pathFault->frame + 1 << " (" << pathFault->why << "); hint: lower planner.step";
+  else
+    m << "the phase's frames are too few to follow the planner's path through a tight spot near t = " << t << " s ("
+      << why << "), even where they are given more time; hint: give the phase more time (a later key frame) or raise "
+      << "screen.fps";
   return m.str();
 }
 
@@ -127,37 +136,64 @@ StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
     std::vector<double> extended = ts;
     if (!last && std::find(times.begin(), times.end(), phase.t1) != times.end()) extended.push_back(phase.t1);
 
-    // The most smoothing whose frames, and the motions between them, are all valid.
+    // The most smoothing whose frames, and the motions between them, are all valid; failing
+    // that, the same paths again with the frames retimed locally (more time where the path is
+    // tight), the planner's own path last.
+    const SmoothingLevel levels[] = {SmoothingLevel::kShortcutAndSpline, SmoothingLevel::kShortcut,
+                                     SmoothingLevel::kNone};
+    std::vector<std::optional<std::vector<Configuration>>> paths(std::size(levels));
+    auto pathOf = [&](size_t l) -> const std::vector<Configuration>& {
+      if (!paths[l])
+        paths[l] = smoothPath(raw, phaseValidator, levels[l], deriveSeed(request.seed, static_cast<int>(k), 101),
+                              kMotionResolution);
+      return *paths[l];
+    };
     bool accepted = false;
     std::optional<MotionFault> lastFault;
-    for (SmoothingLevel level : {SmoothingLevel::kShortcutAndSpline, SmoothingLevel::kShortcut, SmoothingLevel::kNone}) {
-      std::vector<Configuration> path =
-          smoothPath(raw, phaseValidator, level, deriveSeed(request.seed, static_cast<int>(k), 101), kMotionResolution);
-      ArcLengthPath timed(path, interpolator);
-      std::vector<double> measures = phaseMeasures(timed, phase.t0, phase.t1, extended, *easing);
-      snapFramesToCorners(timed, phaseValidator, interpolator, measures);
-      std::vector<Configuration> frames;
-      for (size_t i = 0; i < ts.size(); ++i) frames.push_back(timed.at(measures[i]));
-      std::vector<Configuration> checked = frames;
-      std::vector<const ConfigurationValidator*> checkers(frames.size(), &phaseValidator);
-      if (!base.empty()) {  // the motion across the key frame, in the facing before it
-        checked.insert(checked.begin(), base.back());
-        checkers.insert(checkers.begin(), &previousValidator);
+    for (int pass = 0; pass < 2 && !accepted; ++pass)
+      for (size_t l = 0; l < paths.size() && !accepted; ++l) {
+        const bool retime = pass == 1;
+        std::vector<Configuration> vertices = pathOf(l);
+        if (retime) {
+          auto dense = checkedPosesAlong(vertices, phaseValidator, interpolator, kMotionResolution);
+          if (!dense) continue;  // a smoothing checked by OMPL at other poses than ours
+          vertices = std::move(*dense);
+        }
+        ArcLengthPath timed(vertices, interpolator);
+        std::vector<double> measures = phaseMeasures(timed, phase.t0, phase.t1, extended, *easing);
+        if (retime) {
+          auto retimed = retimeFrames(timed, phaseValidator, interpolator, measures);
+          if (!retimed) continue;
+          measures = std::move(*retimed);
+        } else {
+          snapFramesToCorners(timed, phaseValidator, interpolator, measures);
+        }
+        std::vector<Configuration> frames;
+        for (size_t i = 0; i < ts.size(); ++i) frames.push_back(timed.at(measures[i]));
+        std::vector<Configuration> checked = frames;
+        std::vector<const ConfigurationValidator*> checkers(frames.size(), &phaseValidator);
+        if (!base.empty()) {  // the motion across the key frame, in the facing before it
+          checked.insert(checked.begin(), base.back());
+          checkers.insert(checkers.begin(), &previousValidator);
+        }
+        if (extended.size() > ts.size()) {
+          checked.push_back(vertices.back());
+          checkers.push_back(&phaseValidator);
+        }
+        auto fault = firstMotionFault(checkers, interpolator, checked);
+        if (fault) {
+          if (!retime) lastFault = fault;
+          continue;
+        }
+        base.insert(base.end(), frames.begin(), frames.end());
+        out.stats.smoothing.push_back(smoothingLevelName(levels[l]) + (retime ? "+retimed" : ""));
+        accepted = true;
       }
-      if (extended.size() > ts.size()) {
-        checked.push_back(path.back());
-        checkers.push_back(&phaseValidator);
-      }
-      lastFault = firstMotionFault(checkers, interpolator, checked);
-      if (lastFault) continue;
-      base.insert(base.end(), frames.begin(), frames.end());
-      out.stats.smoothing.push_back(smoothingLevelName(level));
-      accepted = true;
-      break;
-    }
     if (!accepted) {
-      size_t at = lastFault->frame - (base.empty() ? 0 : 1);
-      return Status::failed(faultMessage(actor, k, ts.empty() ? phase.t0 : ts[std::min(at, ts.size() - 1)], *lastFault));
+      size_t at = lastFault ? lastFault->frame - (base.empty() ? 0 : 1) : 0;
+      const double t = ts.empty() ? phase.t0 : ts[std::min(at, ts.size() - 1)];
+      return Status::failed(faultMessage(actor, k, t, lastFault ? lastFault->why : "",
+                                         firstMotionFault(phaseValidator, interpolator, raw)));
     }
   }
   if (base.size() != times.size()) return Status::internal("secondary: frames and frame times disagree");

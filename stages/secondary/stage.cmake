@@ -3,6 +3,7 @@
 # sampling) and OMPL's path simplification through sp_motion.
 add_library(sp_stage_secondary STATIC
   ${CMAKE_SOURCE_DIR}/stages/secondary/corner_snapping.cpp
+  ${CMAKE_SOURCE_DIR}/stages/secondary/frame_retiming.cpp
   ${CMAKE_SOURCE_DIR}/stages/secondary/motion_check.cpp
   ${CMAKE_SOURCE_DIR}/stages/secondary/path_smoothing.cpp
   ${CMAKE_SOURCE_DIR}/stages/secondary/path_timing.cpp

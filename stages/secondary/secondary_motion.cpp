@@ -12,6 +12,7 @@
 #include "stages/secondary/corner_snapping.h"
 #include "stages/secondary/frame_retiming.h"
 #include "stages/secondary/motion_check.h"
+#include "stages/secondary/path_repair.h"
 #include "stages/secondary/path_smoothing.h"
 #include "stages/secondary/path_timing.h"
 #include "stages/secondary/swing_along_path.h"
@@ -138,19 +139,32 @@ StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
 
     // The most smoothing whose frames, and the motions between them, are all valid; failing
     // that, the same paths again with the frames retimed locally (more time where the path is
-    // tight), the planner's own path last.
+    // tight), the planner's own path last. For that second pass a planner path that the motion
+    // check (finer than the planner's) finds touching between the planner's checked states is
+    // first repaired there.
     const SmoothingLevel levels[] = {SmoothingLevel::kShortcutAndSpline, SmoothingLevel::kShortcut,
                                      SmoothingLevel::kNone};
+    std::vector<Configuration> source = raw;
     std::vector<std::optional<std::vector<Configuration>>> paths(std::size(levels));
     auto pathOf = [&](size_t l) -> const std::vector<Configuration>& {
       if (!paths[l])
-        paths[l] = smoothPath(raw, phaseValidator, levels[l], deriveSeed(request.seed, static_cast<int>(k), 101),
+        paths[l] = smoothPath(source, phaseValidator, levels[l], deriveSeed(request.seed, static_cast<int>(k), 101),
                               kMotionResolution);
       return *paths[l];
     };
-    bool accepted = false;
+    std::optional<MotionFault> rawFault;
+    bool accepted = false, repaired = false;
     std::optional<MotionFault> lastFault;
-    for (int pass = 0; pass < 2 && !accepted; ++pass)
+    for (int pass = 0; pass < 2 && !accepted; ++pass) {
+      if (pass == 1) rawFault = firstMotionFault(phaseValidator, interpolator, raw);
+      if (pass == 1 && rawFault) {
+        auto fixed = repairPath(raw, phaseValidator, interpolator, deriveSeed(request.seed, static_cast<int>(k), 103),
+                                kMotionResolution);
+        if (!fixed) break;
+        source = std::move(*fixed);
+        paths.assign(std::size(levels), std::nullopt);
+        repaired = true;
+      }
       for (size_t l = 0; l < paths.size() && !accepted; ++l) {
         const bool retime = pass == 1;
         std::vector<Configuration> vertices = pathOf(l);
@@ -186,14 +200,16 @@ StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
           continue;
         }
         base.insert(base.end(), frames.begin(), frames.end());
-        out.stats.smoothing.push_back(smoothingLevelName(levels[l]) + (retime ? "+retimed" : ""));
+        out.stats.smoothing.push_back(smoothingLevelName(levels[l]) + (repaired ? "+repaired" : "") +
+                                      (retime ? "+retimed" : ""));
         accepted = true;
       }
+    }
     if (!accepted) {
       size_t at = lastFault ? lastFault->frame - (base.empty() ? 0 : 1) : 0;
       const double t = ts.empty() ? phase.t0 : ts[std::min(at, ts.size() - 1)];
-      return Status::failed(faultMessage(actor, k, t, lastFault ? lastFault->why : "",
-                                         firstMotionFault(phaseValidator, interpolator, raw)));
+      return Status::failed(
+          faultMessage(actor, k, t, lastFault ? lastFault->why : "", repaired ? std::nullopt : rawFault));
     }
   }
   if (base.size() != times.size()) return Status::internal("secondary: frames and frame times disagree");

@@ -8,7 +8,7 @@
 
 namespace sp {
 
-inline constexpr const char* kSecondaryCodeVersion = "secondary-3";
+inline constexpr const char* kSecondaryCodeVersion = "secondary-4";  // 4: frames retimed locally where the motion between them cuts the path's corners; the swing checks the whole pose's motion
 
 std::unique_ptr<Stage> makeSecondaryStage();
 

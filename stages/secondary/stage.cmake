@@ -5,6 +5,8 @@ add_library(sp_stage_secondary STATIC
   ${CMAKE_SOURCE_DIR}/stages/secondary/corner_snapping.cpp
   ${CMAKE_SOURCE_DIR}/stages/secondary/frame_retiming.cpp
   ${CMAKE_SOURCE_DIR}/stages/secondary/motion_check.cpp
+  ${CMAKE_SOURCE_DIR}/stages/secondary/ompl_space.cpp
+  ${CMAKE_SOURCE_DIR}/stages/secondary/path_repair.cpp
   ${CMAKE_SOURCE_DIR}/stages/secondary/path_smoothing.cpp
   ${CMAKE_SOURCE_DIR}/stages/secondary/path_timing.cpp
   ${CMAKE_SOURCE_DIR}/stages/secondary/pose_interpolation.cpp

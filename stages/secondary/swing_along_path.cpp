@@ -91,6 +91,17 @@ Configuration blended(const SwingRequest& r, const std::vector<Configuration>& s
   return q;
 }
 
+// Base frame i with every group its share of the way to the swung values.
+Configuration composed(const SwingRequest& r, const std::vector<Configuration>& swung,
+                       const std::vector<std::vector<double>>& share, size_t i) {
+  Configuration q = r.base[i];
+  for (size_t g = 0; g < share[i].size(); ++g) {
+    Configuration one = blended(r, swung, i, g, share[i][g]);
+    for (int d : r.pattern.groups()[g].dims) q[static_cast<size_t>(d)] = one[static_cast<size_t>(d)];
+  }
+  return q;
+}
+
 // The validator of frame i's facing.
 const ConfigurationValidator& validatorAt(const SwingRequest& r, size_t i) {
   return r.frameValidators.empty() ? *r.validator : *r.frameValidators[i];
@@ -184,16 +195,28 @@ SwingResult swingAlongPath(const SwingRequest& r) {
       }
   }
 
+  // The groups' motions were checked one at a time, but the whole pose's motion is sampled at
+  // other poses (its step count counts every moving joint): where that fails, every group at
+  // both frames goes back to the base, whose motion is the one the phase was accepted with.
+  for (bool changed = groups > 0; changed;) {
+    changed = false;
+    for (size_t i = 1; i < n; ++i) {
+      bool swinging = false;
+      for (size_t g = 0; g < groups; ++g) swinging = swinging || result.share[i - 1][g] != 0 || result.share[i][g] != 0;
+      if (!swinging || motionInteriorValid(validatorAt(r, i - 1), *r.interpolator, composed(r, swung, result.share, i - 1),
+                                           composed(r, swung, result.share, i)))
+        continue;
+      for (size_t g = 0; g < groups; ++g) result.share[i - 1][g] = result.share[i][g] = 0;
+      changed = true;
+    }
+  }
+
   result.frames.resize(n);
   result.followed.assign(n, true);
   for (size_t i = 0; i < n; ++i) {
-    Configuration q = r.base[i];
-    for (size_t g = 0; g < groups; ++g) {
-      Configuration one = blended(r, swung, i, g, result.share[i][g]);
-      for (int d : r.pattern.groups()[g].dims) q[static_cast<size_t>(d)] = one[static_cast<size_t>(d)];
+    result.frames[i] = composed(r, swung, result.share, i);
+    for (size_t g = 0; g < groups; ++g)
       if (result.share[i][g] < 1) result.followed[i] = false;
-    }
-    result.frames[i] = q;
   }
   return result;
 }

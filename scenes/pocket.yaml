@@ -26,7 +26,7 @@ objects:
     layer: stage
     # The pocket: a back wall, a ceiling at 1.25 m and, on the way out, a lintel whose
     # underside (0.97 m) is below the standing scholar's hat (about 1.05 m).
-    polygon: [[0.0, 0.2], [0.2, 0.2], [0.2, 1.25], [1.2, 1.25], [1.2, 0.97], [1.55, 0.97],
+    polygon: [[0.0, 0.2], [0.2, 0.2], [0.2, 1.25], [1.2, 1.25], [1.2, 0.97], [1.5, 0.97],
               [1.62, 1.12], [1.7, 1.5], [1.2, 1.62], [0.5, 1.58], [0.0, 1.5]]
     colour: [0.36, 0.24, 0.14]
 actors:
@@ -35,15 +35,15 @@ actors:
     layer: stage
     draw_order: 10
     keyframes:
-      - {t: 0, x: 0.7, y: 0.56}
-      - {t: 6, x: 2.5, y: 0.56}
+      - {t: 0, x: 0.6, y: 0.56}
+      - {t: 4, x: 2.0, y: 0.56}
 pattern:
   stride: 0.7
   groups:
     - {name: near_arm, joints: [3, 4], limits: [[-30, 30], [0, 25]], start: forward}
     - {name: far_arm, joints: [5, 6], limits: [[-30, 30], [0, 25]], start: back}
 planner:
-  seed: 5
+  seed: 4
   step: 0.05
-  iterations: 40000
+  iterations: 60000
   restarts: 4

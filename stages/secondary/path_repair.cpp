@@ -35,7 +35,10 @@ std::optional<std::vector<Configuration>> detour(const Configuration& u, const C
   long asked = 0;  // RRTConnect asks the condition once per iteration: a count, never the clock
   ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition([&] { return ++asked > iterations; }));
   if (status != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
-  const auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  SeededSimplifier simplifier(si, seed);  // the tree's zigzag goes: the detour hugs the way it replaces
+  simplifier.reduceVertices(path);
+  simplifier.shortcutPath(path);
   std::vector<Configuration> out;
   for (size_t i = 1; i < path.getStateCount(); ++i) out.push_back(configurationOf(path.getState(i)));
   out.back() = v;

@@ -20,18 +20,6 @@ std::string smoothingLevelName(SmoothingLevel level) {
   return "none";
 }
 
-namespace {
-
-// OMPL's simplifier with its random number generator seeded explicitly.
-class SeededSimplifier : public og::PathSimplifier {
- public:
-  SeededSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::PathSimplifier(si) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-}  // namespace
-
 std::vector<Configuration> smoothPath(const std::vector<Configuration>& path, const ConfigurationValidator& validator,
                                       SmoothingLevel level, std::uint32_t seed, double resolution) {
   if (level == SmoothingLevel::kNone || path.size() < 3) return path;

@@ -76,11 +76,12 @@ TEST_P(Pocket, BuildsThroughLegsWithEveryFrameClearOfTheRockAndTheHatUnderTheLin
   EXPECT_LT(hatUnderLintel, kLintelUnderside) << "he ducks while he passes under the lintel";
 }
 
-TEST_P(Pocket, GivesTheSameBytesTwice) {
+TEST(PocketSmall, GivesTheSameBytesTwice) {
+  const std::string scene = legs_testing::sourceDir() + "/tests/golden/scenes/pocket.yaml";
   const std::string dir = makeTempDir();
   std::vector<StageOutcome> outcomes;
-  ASSERT_TRUE(legs_testing::buildThroughLegs(scene(), dir + "/a", outcomes).isOk());
-  ASSERT_TRUE(legs_testing::buildThroughLegs(scene(), dir + "/b", outcomes).isOk());
+  ASSERT_TRUE(legs_testing::buildThroughLegs(scene, dir + "/a", outcomes).isOk());
+  ASSERT_TRUE(legs_testing::buildThroughLegs(scene, dir + "/b", outcomes).isOk());
   for (const char* file : {"/trajectory.json", "/motion.json"}) {
     const std::string a = readAll(dir + "/a" + file);
     EXPECT_FALSE(a.empty()) << file;

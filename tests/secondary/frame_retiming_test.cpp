@@ -1,4 +1,4 @@
-// Local retiming (stages/secondary/frame_retiming.h): a duck under a low box, as a path of three
+// Local retiming (stages/secondary/frame_retiming.h) and local repair (path_repair.h). A duck under a low box, as a path of three
 // straight moves (down, along, up). Sampled evenly at a few frames, the straight motion from a
 // frame before a corner to one after it cuts the corner and lifts the hat into the box; retimed,
 // the frames crowd into the corners and every motion between them is valid.
@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "../test_support.h"
 #include "motion/collision_world.h"
@@ -14,6 +15,7 @@
 #include "stages/secondary/corner_snapping.h"
 #include "stages/secondary/frame_retiming.h"
 #include "stages/secondary/motion_check.h"
+#include "stages/secondary/path_repair.h"
 #include "stages/secondary/path_timing.h"
 
 namespace sp {
@@ -139,6 +141,68 @@ TEST_F(DuckUnderABox, FramesThatAreAlreadyValidStayWhereTheyAre) {
   auto retimed = retimeFrames(path, validator_, interpolator_, even);
   ASSERT_TRUE(retimed);
   EXPECT_EQ(*retimed, even);
+}
+
+}  // namespace
+}  // namespace sp
+
+namespace sp {
+namespace {
+
+// A planner path checked more coarsely than the motion check: a thin spike of rock hangs just
+// into the way of the hat, between two of the coarse check's poses.
+class SpikeOverTheWay : public ::testing::Test {
+ protected:
+  SpikeOverTheWay()
+      : puppet_(sp::testing::shippedScene("pocket").actors[0].puppet),
+        interpolator_(puppet_) {
+    // Where the standing hat's top is at pelvis height 0.5 (the spike's tip goes 3 mm below it).
+    CollisionWorld probeWorld({{"bar", Polygon{{1.2, 0.9}, {1.4, 0.9}, {1.4, 1.5}, {1.2, 1.5}}}}, puppet_);
+    ConfigurationValidator probe(probeWorld, Eigen::Vector2d(3.2, 1.8));
+    double free = 0.1, touching = 0.9;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (free + touching);
+      (probe.valid(restConfiguration(puppet_, 1.3, mid)) ? free : touching) = mid;
+    }
+    const double tip = 0.9 - (touching - 0.5) - 0.003;
+    world_ = std::make_unique<CollisionWorld>(
+        std::vector<std::pair<std::string, Polygon>>{{"spike", Polygon{{1.298, 1.5}, {1.3, tip}, {1.302, 1.5}}}}, puppet_);
+    validator_ = std::make_unique<ConfigurationValidator>(*world_, Eigen::Vector2d(3.2, 1.8));
+  }
+
+  Puppet puppet_;
+  PoseInterpolator interpolator_;
+  std::unique_ptr<CollisionWorld> world_;
+  std::unique_ptr<ConfigurationValidator> validator_;
+};
+
+TEST_F(SpikeOverTheWay, TheTouchingStretchIsReplacedByAValidDetour) {
+  const std::vector<Configuration> path{restConfiguration(puppet_, 0.8, 0.5), restConfiguration(puppet_, 1.8, 0.5)};
+  // Checked every 0.2 (at x = 1.0, 1.2, ...) it misses the spike, which only the hat at x 1.28..1.32 meets.
+  ASSERT_FALSE(firstMotionFault(*validator_, interpolator_, path, 0.2)) << "a coarse check misses the spike";
+  ASSERT_TRUE(firstMotionFault(*validator_, interpolator_, path)) << "the motion check finds it";
+
+  auto repaired = repairPath(path, *validator_, interpolator_, 7, kMotionResolution);
+  ASSERT_TRUE(repaired);
+  EXPECT_GT(repaired->size(), path.size());
+  EXPECT_EQ(repaired->front(), path.front());
+  EXPECT_EQ(repaired->back(), path.back());
+  auto fault = firstMotionFault(*validator_, interpolator_, *repaired);
+  EXPECT_FALSE(fault) << "motion to pose " << fault->frame << ": " << fault->why;
+  // The detour stays near the path (no wild excursion of the pelvis).
+  for (const Configuration& q : *repaired) EXPECT_LT(std::fabs(q[1] - 0.5), 0.03);
+  // Deterministic.
+  EXPECT_EQ(*repairPath(path, *validator_, interpolator_, 7, kMotionResolution), *repaired);
+  // A valid path is returned as it is.
+  const std::vector<Configuration> clear{restConfiguration(puppet_, 0.2, 0.5), restConfiguration(puppet_, 0.8, 0.5)};
+  EXPECT_EQ(*repairPath(clear, *validator_, interpolator_, 7, kMotionResolution), clear);
+}
+
+TEST_F(SpikeOverTheWay, AWayThatIsShutGivesNothing) {
+  CollisionWorld wall({{"wall", Polygon{{1.25, 0.0}, {1.35, 0.0}, {1.35, 1.8}, {1.25, 1.8}}}}, puppet_);
+  ConfigurationValidator validator(wall, Eigen::Vector2d(3.2, 1.8));
+  const std::vector<Configuration> path{restConfiguration(puppet_, 0.8, 0.5), restConfiguration(puppet_, 1.8, 0.5)};
+  EXPECT_FALSE(repairPath(path, validator, interpolator_, 7, kMotionResolution, 300));
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ Sole soleOfShin(const Joint& shin) {
 }
 
 LegReach reachPoint(const Eigen::Vector2d& hip, const Eigen::Vector2d& kneeInThigh, const Eigen::Vector2d& pointInShin,
-                    const Eigen::Vector2d& target, double kneeMax, std::optional<double> kneeHint) {
+                    const Eigen::Vector2d& target) {
   const double l1 = kneeInThigh.norm(), l2 = pointInShin.norm();
   Eigen::Vector2d toTarget = target - hip;
   double d = toTarget.norm();
@@ -41,22 +41,17 @@ LegReach reachPoint(const Eigen::Vector2d& hip, const Eigen::Vector2d& kneeInThi
   const double pointing = d > 1e-12 ? directionOf(toTarget) : -M_PI / 2;
   const double atHip = std::acos(std::clamp((l1 * l1 + d * d - l2 * l2) / (2 * l1 * d), -1.0, 1.0));
   const Eigen::Vector2d reachedPoint = hip + d * Eigen::Vector2d(std::cos(pointing), std::sin(pointing));
-  LegReach best;
-  double bestScore = 0;
-  for (double side : {1.0, -1.0}) {
-    const double kneeDirection = pointing + side * atHip;
-    const Eigen::Vector2d knee = hip + l1 * Eigen::Vector2d(std::cos(kneeDirection), std::sin(kneeDirection));
-    LegReach r;
-    r.reached = reached;
-    r.thigh = kneeDirection - directionOf(kneeInThigh);
-    r.shin = r.thigh + std::remainder(directionOf(reachedPoint - knee) - directionOf(pointInShin) - r.thigh, 2 * M_PI);
-    const double kneeAngle = r.shin - r.thigh;
-    // Inside the knee's range the straighter wins; outside, the smaller overreach.
-    const double preference = kneeHint ? std::fabs(kneeAngle - *kneeHint) : std::fabs(kneeAngle);
-    const double score = kneeAngle <= kneeMax ? -preference : -10 - (kneeAngle - kneeMax);
-    if (side > 0 || score > bestScore) best = r, bestScore = score;
-  }
-  return best;
+  // The knee-forward branch: the knee on the counter-clockwise side of the line from hip to
+  // target (ahead of a leg that hangs down), the knee angle at most its value at full stretch.
+  // The two branches meet at full stretch, so staying on this one is continuous wherever the
+  // target moves.
+  const double kneeDirection = pointing + atHip;
+  const Eigen::Vector2d knee = hip + l1 * Eigen::Vector2d(std::cos(kneeDirection), std::sin(kneeDirection));
+  LegReach r;
+  r.reached = reached;
+  r.thigh = kneeDirection - directionOf(kneeInThigh);
+  r.shin = r.thigh + std::remainder(directionOf(reachedPoint - knee) - directionOf(pointInShin) - r.thigh, 2 * M_PI);
+  return r;
 }
 
 Eigen::Vector2d solePointWorld(const Eigen::Vector2d& hip, const Eigen::Vector2d& kneeInThigh,

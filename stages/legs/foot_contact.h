@@ -3,7 +3,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <optional>
 
 #include "pipeline/scene_model.h"
 
@@ -25,11 +24,10 @@ struct LegReach {
 
 // The world angles that put `pointInShin` (shin frame, from the knee) on `target`, the hip at
 // `hip` and the knee at `kneeInThigh` (thigh frame, from the hip). Of the two knee positions it
-// takes one whose knee angle (shin relative to thigh) stays at most `kneeMax` (the knee bends
-// forwards): the straighter, or with `kneeHint`, the one whose knee angle is nearer to it.
+// always takes the one with the knee forwards (bent the way a knee bends): the two meet at full
+// stretch, so the choice never flips as the target moves (a flip is a jump of the whole leg).
 LegReach reachPoint(const Eigen::Vector2d& hip, const Eigen::Vector2d& kneeInThigh, const Eigen::Vector2d& pointInShin,
-                    const Eigen::Vector2d& target, double kneeMax = 0.1,
-                    std::optional<double> kneeHint = std::nullopt);
+                    const Eigen::Vector2d& target);
 
 // The world position of `pointInShin` with the leg at world angles (thigh, shin).
 Eigen::Vector2d solePointWorld(const Eigen::Vector2d& hip, const Eigen::Vector2d& kneeInThigh,

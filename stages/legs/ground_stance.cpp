@@ -69,7 +69,7 @@ std::vector<double> erode(const std::vector<double>& values, int r) {
 
 }  // namespace
 
-double walkingPelvisHeight(const Puppet& puppet) {
+double walkingPelvisHeight(const Puppet& puppet, double lean) {
   double height = 0;
   for (const Joint& thigh : puppet.joints) {
     if (!thigh.pendulum || thigh.parent != 1) continue;
@@ -77,10 +77,14 @@ double walkingPelvisHeight(const Puppet& puppet) {
       if (!shin.pendulum || shin.parent != thigh.id) continue;
       const Sole sole = soleOfShin(shin);
       const double reach = shin.pivot.norm() + (0.5 * (sole.heel + sole.toe)).norm();
-      height = std::max(height, -thigh.pivot.y() + reach);
+      height = std::max(height, -thigh.pivot.y() + reach * std::cos(lean));
     }
   }
   return height;
+}
+
+double stancePelvisHeight(const Puppet& puppet) {
+  return walkingPelvisHeight(puppet, std::atan(std::max(0.0, puppet.contact.friction)));
 }
 
 std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const NamedPolygons& obstacles,
@@ -91,7 +95,7 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
   const GroundSurface surface(obstacles);
   if (frames.empty() || surface.empty()) return out;
   const size_t n = frames.size();
-  const double walking = walkingPelvisHeight(puppet);
+  const double walking = stancePelvisHeight(puppet);
   const double frameTime = n > 1 ? (frames.back().t - frames.front().t) / static_cast<double>(n - 1) : 1.0;
   const int radius = std::max(1, static_cast<int>(std::lround(settings.smoothTime / frameTime)));
 
@@ -141,13 +145,50 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
       if (key.time <= t + 1e-9) free = key.stance == "free";
     return free;
   };
+  auto weightOfHang = [&](double hang) { return 1 - smoothStep01((hang - settings.reachMargin) / settings.reachBand); };
+  std::vector<double> hang(n, 0.0);
   for (size_t i = 0; i < n; ++i) {
     if (!hasSurface[i]) continue;
     groundY[i] += stanceHeight(frames[i].t);
-    const double hang = frames[i].q[1] - groundY[i];
-    weight[i] = freeAt(frames[i].t) ? 0.0 : 1 - smoothStep01((hang - settings.reachMargin) / settings.reachBand);
+    hang[i] = frames[i].q[1] - groundY[i];
+    weight[i] = freeAt(frames[i].t) ? 0.0 : weightOfHang(hang[i]);
   }
-
+  // Whether a stretch is a walk is the key frames' to say: a key frame that sets the pelvis
+  // height within reach of the surface (margin and band) stands on it, and from it to the next
+  // such key frame (before the first and after the last: from the frames' ends) a frame the
+  // planner's line holds higher over a dip or rise of the surface (a deck's ramp) walks on it
+  // too, unless a frame of that stretch hangs clearly out of reach (over twice the margin and
+  // band: the stretch holds a climb or a leap).
+  std::vector<std::pair<double, bool>> keyStands;  // (time, stands) of the key frames setting y here
+  for (const KeyFrame& key : keys) {
+    if (!key.q[1] || key.time < frames.front().t - 1e-9 || key.time > frames.back().t + 1e-9) continue;
+    size_t i = 0;
+    while (i + 1 < n && frames[i + 1].t <= key.time + 1e-9) ++i;
+    keyStands.push_back({key.time, hasSurface[i] && !freeAt(key.time) &&
+                                       hang[i] <= settings.reachMargin + settings.reachBand});
+  }
+  const double outOfReach = 2 * (settings.reachMargin + settings.reachBand);
+  // The stretch of a frame: -1 before the first such key frame, k from key frame k to the next.
+  auto stretchOf = [&](double t) {
+    long k = -1;
+    while (k + 1 < static_cast<long>(keyStands.size()) && keyStands[static_cast<size_t>(k + 1)].first <= t + 1e-9) ++k;
+    return k;
+  };
+  std::vector<double> stretchHang(keyStands.size() + 1, 0.0);  // the most a frame of each stretch hangs
+  for (size_t i = 0; i < n; ++i)
+    if (hasSurface[i]) {
+      double& most = stretchHang[static_cast<size_t>(stretchOf(frames[i].t) + 1)];
+      most = std::max(most, hang[i]);
+    }
+  for (size_t i = 0; i < n && !keyStands.empty(); ++i) {
+    if (!hasSurface[i] || freeAt(frames[i].t)) continue;
+    const long k = stretchOf(frames[i].t);
+    if (stretchHang[static_cast<size_t>(k + 1)] > outOfReach) continue;  // a climb or a leap on the way
+    const bool stands = k < 0 ? keyStands.front().second
+                              : keyStands[static_cast<size_t>(k)].second &&
+                                    (static_cast<size_t>(k) + 1 == keyStands.size() || keyStands[static_cast<size_t>(k) + 1].second);
+    if (stands) weight[i] = 1;
+  }
   // The body above the legs must stay free: take less of the grounding where it would touch.
   const CollisionWorld body(obstacles, bodyOnlyPuppet(puppet));
   auto yAt = [&](size_t i, double w) { return frames[i].q[1] + w * (groundY[i] - frames[i].q[1]); };

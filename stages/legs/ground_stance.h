@@ -25,9 +25,16 @@ struct GroundStanceStats {
   long framesHeldByBody = 0;   // frames where the body above the legs kept the pelvis off the surface
 };
 
-// The height of the pelvis above the surface at which a straight leg stands on it: hip to the
-// middle of the sole (the legs have no ankle; the sole rocks from heel to toe).
-double walkingPelvisHeight(const Puppet& puppet);
+// The height of the pelvis above the surface at which a leg leaning by `lean` (rad; 0: straight
+// down) stands on it: from the hip to the middle of the sole (the legs have no ankle; the sole
+// rocks from heel to toe).
+double walkingPelvisHeight(const Puppet& puppet, double lean = 0);
+
+// The pelvis height of ground stance: that of a straight leg leaning at the friction cone's edge,
+// atan(contact.friction). Then a planted foot can hold from that lean ahead of the hip to that
+// lean behind it with the hip at one height (the knee bends between), and a step is as long as
+// the friction lets a foot hold.
+double stancePelvisHeight(const Puppet& puppet);
 
 // The trajectory with the pelvis height grounded. `keys` are the actor's key frames (their leg
 // angles set the stance height at their times; from one whose `stance` is "free" to the next

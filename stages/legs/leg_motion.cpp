@@ -27,10 +27,16 @@ struct FootState {
   Eigen::Vector2d from{0, 0}, to{0, 0};  // stepping: the sole's middle at lift-off and where it lands
   double liftTime = 0, swingTime = 0;    // stepping: when it lifted and how long the swing takes, s
   double clearance = 0;             // stepping: how high the sole's middle rises over the straight line, m
+  bool settling = false;            // a free leg come down on the surface, settling onto `anchor`
+  double settleStart = 0;           // settling: when it touched, s
+  std::pair<double, double> settleOffset{0, 0};  // settling: its thigh and shin angles less the planted pose's then, rad
 };
 
 constexpr double kFootGap = 0.002;  // m: a planted sole rests this far above the surface
 constexpr double kStepClearance = 0.03;  // m: a stepping foot lifts its sole this far over the surface
+constexpr double kHoldBend = 20 * M_PI / 180;  // rad: the least knee bend of a planted or landing leg
+constexpr double kReachMargin = 0.002;  // m: a planted leg lets go this short of its full reach
+constexpr long kLandingLead = 5;        // internal steps: a step lands this long before the other foot would have to let go
 
 // Wraps an angle near `reference` (within pi).
 double near(double angle, double reference) { return reference + std::remainder(angle - reference, 2 * M_PI); }
@@ -269,8 +275,7 @@ class LegSimulation {
     double lift = 0;
     LegReach r;
     for (int i = 0; i < 6; ++i) {
-      r = reachPoint(hip, shinOf(l).pivot, soleMiddle(l), {x, y + lift}, shinOf(l).maxAngle,
-                     previous.shin.angle - previous.thigh.angle);
+      r = reachPoint(hip, shinOf(l).pivot, soleMiddle(l), {x, y + lift});
       LegState probe;
       probe.thigh.angle = r.thigh, probe.shin.angle = r.shin;
       const double low = std::min(cornerWorld(l, k, probe, false).y(), cornerWorld(l, k, probe, true).y()) - surfaceY;
@@ -295,28 +300,107 @@ class LegSimulation {
     return M_PI * std::sqrt(length / settings_.gravity.norm());
   }
 
-  // One internal step of one leg with its foot. A planted foot holds (static friction) while the
-  // leg's push stays inside the friction cone, scaled by the share of the weight the foot
-  // carries (lever rule between the planted feet): once the other foot has taken the weight, or
-  // the body carries the leg out of reach, it lifts and steps, swinging through in a pendulum's
-  // half period to land ahead of where the hip will be, while the other foot holds.
+  // The farthest a planted foot's sole middle may be from the hip: the leg's full reach less a
+  // small margin, so that the foot is let go (stepped off) before the leg would have to stretch
+  // past it (a leg pointing at an anchor it cannot reach drags the foot: a slip).
+  // The leg never holds or lands at full stretch: there the knee's angle turns infinitely fast
+  // with the hip's distance (a kink of the leg as the foot lands or lets go), so a foot holds
+  // only as far as the leg reaches with the knee bent by at least kHoldBend.
+  double holdReach(size_t l) const {
+    const double a = shinOf(l).pivot.norm(), b = soleMiddle(l).norm();
+    return std::sqrt(a * a + b * b + 2 * a * b * std::cos(kHoldBend)) - kReachMargin;
+  }
+  // Whether leg l's planted anchor is within hold reach of its hip at step k.
+  bool holds(size_t l, long k) const { return (feet_[l].anchor - hipAt(k, l)).norm() <= holdReach(l); }
+
+  // Lifts leg l's foot at step k into a step towards `forwards` (+1 or -1 along x). The swing
+  // takes half a pendulum period, shortened (never below the puppet's min_swing) so that it
+  // lands before the other foot, if it holds the body meanwhile, leaves its leg's reach. It
+  // lands where the hip will then be, ahead of it at the friction cone's lean (a foot placed
+  // farther would slip at once), within reach.
+  void startStep(size_t l, long k, double forwards) {
+    const double h = settings_.internalStep;
+    FootState& foot = feet_[l];
+    const long longest = std::max(1L, static_cast<long>(std::lround(swingDuration(l) / h)));
+    const long shortest = std::max(1L, static_cast<long>(std::lround(puppet_.contact.minSwing / h)));
+    long swing = std::max(longest, shortest);
+    const size_t other = 1 - l;
+    if (legs_.size() == 2 && feet_[other].planted) {
+      long j = k + 1;
+      while (j - k < swing && j <= steps_ && holds(other, j)) ++j;
+      swing = std::clamp(j - k - kLandingLead, std::min(shortest, longest), swing);
+    }
+    foot.planted = false;
+    foot.stepping = true;
+    foot.liftTime = timeOfStep(k);
+    foot.swingTime = static_cast<double>(swing) * h;
+    foot.from = foot.anchor;
+    const long landStep = std::min(steps_ + 1, k + swing);
+    const Eigen::Vector2d hipThen = hipAt(landStep, l);
+    const double reach = holdReach(l) - kReachMargin;
+    // The farthest point ahead, up to the friction cone's lean, whose surface the leg reaches.
+    auto surfaceAt = [&](double x) {
+      return surface_->heightOr(x, hipThen.y() - 0.05, foot.anchor.y() - kFootGap) + kFootGap;
+    };
+    double landX = hipThen.x(), landY = surfaceAt(landX);
+    for (double ahead = 0; ahead <= 0.5; ahead += 0.002) {
+      const double x = hipThen.x() + forwards * ahead, y = surfaceAt(x);
+      const double dy = hipThen.y() - y;
+      if (ahead > puppet_.contact.friction * dy || std::hypot(ahead, dy) > reach) break;
+      landX = x, landY = y;
+    }
+    foot.to = {landX, landY};
+    double highest = std::max(foot.from.y(), foot.to.y());
+    for (int i = 1; i < 8; ++i) {
+      const double xi = foot.from.x() + (foot.to.x() - foot.from.x()) * i / 8.0;
+      highest = std::max(highest, surface_->heightOr(xi, hipThen.y() - 0.05, highest - kFootGap) + kFootGap);
+    }
+    foot.clearance = kStepClearance + highest - std::max(foot.from.y(), foot.to.y());
+    ++liftoffs_;
+  }
+
+  // One internal step of one leg with its foot. A planted foot holds its anchor (static
+  // friction) while the leg's push stays inside the friction cone, scaled by the share of the
+  // weight the foot carries (lever rule between the planted feet): once the other foot has taken
+  // the weight, or the body carries the leg to the edge of its reach, it lifts and steps,
+  // swinging through (at most a pendulum's half period) to land ahead of where the hip will be,
+  // while the other foot holds. The anchor is never moved: a foot the body carries off steps
+  // after it, one the body lifts off hangs as a pendulum again.
   LegState advanceLeg(size_t l, long k) {
     const double h = settings_.internalStep;
     FootState& foot = feet_[l];
     const LegState& now = history_[l][static_cast<size_t>(k)];
     const double t = timeOfStep(k + 1);
+    if (foot.settling) {  // a free leg that came down: the offset to the planted pose fades out
+      const double u = std::clamp((t - foot.settleStart) / std::max(h, puppet_.contact.landing), 0.0, 1.0);
+      const double fade = 1 - u * u * (3 - 2 * u);
+      LegState next = now;
+      plantedLeg(l, k + 1, foot, now, next);
+      next.thigh.angle += fade * foot.settleOffset.first;
+      next.shin.angle += fade * foot.settleOffset.second;
+      if (u >= 1) {
+        foot.settling = false;
+        foot.planted = true;
+        ++footfalls_;
+      }
+      return withVelocity(l, k, now, next);
+    }
     if (!foot.planted && !foot.stepping) {  // a free leg: the paper's pendulum
       LegState next = stepLeg(l, k);
       if (!settings_.footContact || surface_->empty()) return next;
       const Eigen::Vector2d heel = cornerWorld(l, k + 1, next, false), toe = cornerWorld(l, k + 1, next, true);
       if (std::min(heightAbove(heel), heightAbove(toe)) > kFootGap) return next;
-      foot.planted = true;  // it comes down on the surface and holds there
+      // It comes down on the surface and will hold where it touched; the leg settles onto the
+      // planted pose over the puppet's landing time instead of snapping onto it.
       const Eigen::Vector2d middle = soleMiddleWorld(l, k + 1, next);
       foot.anchor = {middle.x(), surface_->heightOr(middle.x(), middle.y() + 0.05, middle.y()) + kFootGap};
-      ++footfalls_;
       LegState planted = next;
-      if (plantedLeg(l, k + 1, foot, now, planted)) next = planted;
-      return withVelocity(l, k, now, next);
+      plantedLeg(l, k + 1, foot, next, planted);
+      foot.settling = true;
+      foot.settleStart = t;
+      foot.settleOffset = {next.thigh.angle - near(planted.thigh.angle, next.thigh.angle),
+                           next.shin.angle - near(planted.shin.angle, next.shin.angle)};
+      return next;
     }
     LegState next = now;
     if (foot.stepping) {
@@ -325,61 +409,40 @@ class LegSimulation {
       const double x = foot.from.x() + along * (foot.to.x() - foot.from.x());
       const double base = foot.from.y() + along * (foot.to.y() - foot.from.y());
       const double ground = surface_->heightOr(x, std::max(base, foot.to.y()) + 0.2, base) + kFootGap;
-      const double y = std::max(base + foot.clearance * std::sin(M_PI * u), ground);
+      const double rise = std::sin(M_PI * u);  // sin^2: it lifts and sets down without a jolt
+      const double y = std::max(base + foot.clearance * rise * rise, ground);
       legOnto(l, k + 1, x, y, now, next);
       if (u >= 1) {
         foot.stepping = false;
         foot.planted = true;
-        foot.anchor = foot.to;
+        foot.anchor = {x, y};
         ++footfalls_;
       }
       return withVelocity(l, k, now, next);
     }
-    const bool reached = plantedLeg(l, k + 1, foot, now, next);
+    plantedLeg(l, k + 1, foot, now, next);
     const size_t other = 1 - l;
     const bool otherHolds = legs_.size() == 2 && feet_[other].planted;
     const Eigen::Vector2d hip = hipAt(k + 1, l);
-    const double travel = baseAt(k + 1)[0] - baseAt(k)[0];
-    const double forwards = travel > 0 ? 1 : -1;
+    const double travel = baseAt(k + 2)[0] - baseAt(k + 1)[0];
+    const bool moving = std::fabs(travel) > 0.02 * h;
+    const double forwards = moving ? (travel > 0 ? 1 : -1) : (hip.x() >= foot.anchor.x() ? 1 : -1);
     const double leanTangent = forwards * (hip.x() - foot.anchor.x()) / std::max(1e-6, hip.y() - foot.anchor.y());
     double share = 1;
     if (otherHolds) {
       const double span = forwards * (feet_[other].anchor.x() - foot.anchor.x());
       if (span > 1e-6) share = std::clamp(forwards * (feet_[other].anchor.x() - hip.x()) / span, 0.0, 1.0);
     }
-    const bool moving = std::fabs(travel) > 0.02 * h;
-    if (otherHolds && moving && (leanTangent > puppet_.contact.friction * share || !reached)) {
-      // Lift-off: the step lands where the hip will be after the swing, ahead of it by the
-      // lean at which the friction cone is half used.
-      foot.planted = false;
-      foot.stepping = true;
-      foot.liftTime = timeOfStep(k);
-      foot.swingTime = std::max(puppet_.contact.minSwing, swingDuration(l));
-      foot.from = foot.anchor;
-      const long landStep = std::min(steps_ + 1, k + static_cast<long>(std::lround(foot.swingTime / h)));
-      const Eigen::Vector2d hipThen = hipAt(landStep, l);
-      const double reachAhead = std::tan(0.5 * std::atan(puppet_.contact.friction));
-      const double landX = hipThen.x() + soleMiddle(l).x() + forwards * reachAhead * (hipThen.y() - foot.anchor.y());
-      foot.to = {landX, surface_->heightOr(landX, hipThen.y() - 0.05, foot.anchor.y()) + kFootGap};
-      double highest = std::max(foot.from.y(), foot.to.y());
-      for (int i = 1; i < 8; ++i) {
-        const double xi = foot.from.x() + (foot.to.x() - foot.from.x()) * i / 8.0;
-        highest = std::max(highest, surface_->heightOr(xi, hipThen.y() - 0.05, highest));
-      }
-      foot.clearance = kStepClearance + highest - std::max(foot.from.y(), foot.to.y());
-      ++liftoffs_;
-    } else if (!reached && !otherHolds) {  // the only support is carried off: it slides after the body
-      const double reach = shinOf(l).pivot.norm() + soleMiddle(l).norm() - 1e-4;
-      const double dy = hip.y() - foot.anchor.y();
-      if (dy > reach + 0.02) {
+    // At the next step the leg would have to stretch past its reach: let go now.
+    const bool leaving = !holds(l, k + 2);
+    if (otherHolds && ((moving && leanTangent > puppet_.contact.friction * share) || leaving)) {
+      startStep(l, k, forwards);
+    } else if (!otherHolds && leaving) {
+      if (hip.y() - foot.anchor.y() > holdReach(l)) {
         foot.planted = false;  // lifted clear of the surface: a free pendulum again
         ++liftoffs_;
-      } else if (std::fabs(dy) < reach) {
-        const double dx = std::sqrt(reach * reach - dy * dy);
-        if (std::fabs(hip.x() - foot.anchor.x()) > dx) {
-          foot.anchor.x() = hip.x() + (foot.anchor.x() < hip.x() ? -dx : dx);
-          plantedLeg(l, k + 1, foot, now, next);
-        }
+      } else {
+        startStep(l, k, forwards);  // the only support, carried off: it steps after the body
       }
     }
     return withVelocity(l, k, now, next);
@@ -594,11 +657,26 @@ long smoothLiftedLegs(const std::vector<Leg>& legs, const LegSimulation& sim, co
   return count;
 }
 
+// The key frames, the first one's leg angles dropped where every one it gives is its joint's
+// rest angle: the parser fills a first key frame's missing joints with the rest angles, and a
+// leg it never named is the contact model's to place (a straight leg standing at full stretch
+// could not hold its foot a moment).
+std::vector<KeyFrame> withoutRestLegs(const Puppet& puppet, std::vector<KeyFrame> keys) {
+  if (keys.empty()) return keys;
+  auto& q = keys.front().q;
+  for (int joint = 7; joint <= 10; ++joint) {
+    const auto& angle = q[static_cast<size_t>(configIndexOfJoint(joint))];
+    if (angle && std::fabs(*angle - puppet.joint(joint).rest) > 1e-12) return keys;
+  }
+  for (int joint = 7; joint <= 10; ++joint) q[static_cast<size_t>(configIndexOfJoint(joint))].reset();
+  return keys;
+}
+
 }  // namespace
 
 StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& obstacles,
                                      const std::vector<TimedConfiguration>& input,
-                                     const LegMotionSettings& settings, const std::vector<KeyFrame>& keys,
+                                     const LegMotionSettings& settings, const std::vector<KeyFrame>& namedKeys,
                                      const std::vector<int>& facings) {
   auto legs = legsOfPuppet(puppet);
   if (!legs.isOk()) return legs.status();
@@ -606,6 +684,7 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
   if (!facings.empty() && facings.size() != input.size())
     return Status::internal("legs: a facing per frame is needed");
 
+  const std::vector<KeyFrame> keys = withoutRestLegs(puppet, namedKeys);
   LegMotion motion;
   LegMotionStats& stats = motion.stats;
   // Into the puppet's own frame, segment by segment; grounded there against each one's obstacles.

@@ -9,7 +9,7 @@
 
 namespace sp {
 
-inline constexpr const char* kLegsCodeVersion = "legs-6";  // 4: dangling parts, props in the parts; 5: every actor, avoid; 6: planted feet recorded, lifted legs smoothed
+inline constexpr const char* kLegsCodeVersion = "legs-7";  // 4: dangling parts, props in the parts; 5: every actor, avoid; 6: planted feet recorded, lifted legs smoothed; 7: anchors held, knee branch kept, soft landings, stance at the friction lean
 
 std::unique_ptr<Stage> makeLegsStage();
 

@@ -73,7 +73,7 @@ TEST(GroundStance, LowersAHangingPelvisOntoTheSurfaceAndLeavesAHighOneAlone) {
   const auto grounded = groundTrajectory(puppet, kFlatGround, low, {}, {}, nullptr);
   const auto kept = groundTrajectory(puppet, kFlatGround, high, {}, {}, nullptr);
   for (size_t i = 0; i < low.size(); ++i) {
-    EXPECT_NEAR(grounded[i].q[1], 0.25 + walkingPelvisHeight(puppet), 1e-9);
+    EXPECT_NEAR(grounded[i].q[1], 0.25 + stancePelvisHeight(puppet), 1e-9);
     EXPECT_EQ(grounded[i].q[0], low[i].q[0]);
     EXPECT_EQ(kept[i].q, high[i].q);
   }
@@ -87,7 +87,7 @@ TEST(GroundStance, AFreeStanceKeepsThePlannersHeightUntilTheNextKeyFrame) {
   keys[1].stance = "free";
   GroundStanceStats stats;
   const auto out = groundTrajectory(puppet, kFlatGround, low, keys, {}, &stats);
-  const double grounded = 0.25 + walkingPelvisHeight(puppet);
+  const double grounded = 0.25 + stancePelvisHeight(puppet);
   for (size_t i = 0; i < low.size(); ++i) {
     const double t = low[i].t;
     if (t >= 1 - 1e-9 && t < 2 - 1e-9) {
@@ -270,6 +270,101 @@ TEST(Walking, ThereAndBackKeepsTheFeetOnTheGroundAndStepsBothWays) {
   for (auto& p : rightFoot) rightMean += p.x() - q[0];
   for (auto& p : leftFoot) leftMean += p.x() - q[0];
   EXPECT_NEAR(leftMean, -rightMean, 1e-9);
+}
+
+}  // namespace
+}  // namespace sp
+
+namespace sp {
+namespace {
+
+// Issue 13, second round: the causes of slips and kinks, one test each.
+
+TEST(FootContact, TheKneeStaysOnOneBranchThroughFullStretch) {
+  // The sole's middle straight below the hip, from a bent leg to out of reach: the knee angle
+  // changes smoothly (the old choice of the straighter branch flipped the knee across the leg
+  // where the other branch met the +5 deg stop: a jump of some 30 deg for 0.2 mm of travel).
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const Joint& shin = puppet.joint(8);
+  const Sole sole = soleOfShin(shin);
+  const Eigen::Vector2d middle = 0.5 * (sole.heel + sole.toe), hip{1.0, 0.6};
+  const double full = shin.pivot.norm() + middle.norm();
+  double previous = std::nan(""), worst = 0;
+  for (double d = full - 0.02; d < full + 0.002; d += 0.0001) {
+    const Eigen::Vector2d target{hip.x(), hip.y() - d};
+    const LegReach r = reachPoint(hip, shin.pivot, middle, target);
+    if (r.reached) EXPECT_LT((solePointWorld(hip, shin.pivot, middle, r.thigh, r.shin) - target).norm(), 1e-9) << d;
+    const double knee = r.shin - r.thigh;
+    if (!std::isnan(previous)) worst = std::max(worst, std::fabs(knee - previous));
+    previous = knee;
+  }
+  EXPECT_LT(worst, 6 * M_PI / 180);  // near full stretch the angle goes as the root of the travel; a flip is ~30 deg
+}
+
+TEST(Walking, APlantedFootHoldsItsAnchorOnAFastWalk) {
+  // There and back at up to 0.45 m/s: the lone stance foot used to be re-placed at the edge of
+  // its leg's reach when the body outran it (a planted foot sliding 9 cm a frame). Now it holds
+  // until it steps off.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const ThereAndBack walk = thereAndBack(puppet);
+  auto motion = computeLegMotion(puppet, kFlatGround, walk.frames, {}, {}, walk.facings);
+  ASSERT_TRUE(motion.isOk()) << motion.status().message();
+  const WalkMetrics m = measureWalk(puppet, kFlatGround, motion->frames, walk.facings, motion->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m));
+  EXPECT_LE(m.plantedSlipP95, 0.004);
+  EXPECT_GE(motion->stats.footfalls, 8);
+}
+
+TEST(Walking, AFirstKeyFrameWithRestLegsStandsAndStepsOff) {
+  // The parser fills a first key frame's unnamed leg angles with the rest angles; those are no
+  // pose to hold (straight legs at full stretch could not keep a foot planted a moment).
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  std::vector<KeyFrame> keys(1);
+  for (int joint = 7; joint <= 10; ++joint) keys[0].q[configIndexOfJoint(joint)] = puppet.joint(joint).rest;
+  const auto trajectory = flatWalk(puppet);
+  auto keyed = computeLegMotion(puppet, kFlatGround, trajectory, {}, keys);
+  auto plain = computeLegMotion(puppet, kFlatGround, trajectory);
+  ASSERT_TRUE(keyed.isOk() && plain.isOk());
+  EXPECT_EQ(keyed->stats.plantedFeet, plain->stats.plantedFeet);
+  for (size_t i = 0; i < trajectory.size(); ++i) EXPECT_EQ(keyed->frames[i].q, plain->frames[i].q) << i;
+  EXPECT_EQ(plain->stats.plantedFeet[1], 3);  // both feet still stand a frame in
+}
+
+TEST(Walking, TheLegsOfAFlatWalkHaveNoJumps) {
+  // No knee flips, no snapped landings, no leg stretched to full reach as a foot lands or lets
+  // go: each gave a jump of 0.3 rad/frame^2 or more. (Issue 13's target, 0.08, is not met yet:
+  // a short swing's own accelerations reach about 0.13 here.)
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet));
+  ASSERT_TRUE(motion.isOk()) << motion.status().message();
+  const WalkMetrics m = measureWalk(puppet, kFlatGround, motion->frames, {}, motion->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m));
+  EXPECT_LE(m.legSecondDifferenceP99, 0.2);
+  EXPECT_LE(m.plantedSlipP95, 0.004);
+  EXPECT_GE(m.lowerFootOnSurface, 0.9);
+}
+
+TEST(GroundStance, AWalkBetweenGroundedKeyFramesFollowsADip) {
+  // Two key frames standing on the ground (4 cm over the stance height); between them the
+  // planner's straight line passes over a dip 15 cm deep, where its feet hang 19 cm up: the
+  // walk goes down into the dip (it used to hang there, too high to be grounded).
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const NamedPolygons dip{{"ground", {{0.0, 0.0}, {4.0, 0.0}, {4.0, 0.25}, {2.5, 0.25}, {1.75, 0.1}, {1.0, 0.25}, {0.0, 0.25}}}};
+  const double y = 0.25 + stancePelvisHeight(puppet) + 0.04;
+  auto frames = sampleTrajectory(25, 4.0, [&](double t) { return restConfiguration(puppet, 0.5 + 2.5 * t / 4.0, y); });
+  std::vector<KeyFrame> keys(2);
+  keys[1].time = 4;
+  for (KeyFrame& k : keys) k.q[1] = y;
+  const auto out = groundTrajectory(puppet, dip, frames, keys, {}, nullptr);
+  const GroundSurface surface(dip);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const double ground = surface.meanHeight(frames[i].q[0], 0.12, frames[i].q[1] - 0.05, 0.0);
+    EXPECT_LT(out[i].q[1] - ground - stancePelvisHeight(puppet), 0.03) << frames[i].t;
+  }
+  // Without the key frames the middle of the dip is left hanging, as before.
+  const auto unkeyed = groundTrajectory(puppet, dip, frames, {}, {}, nullptr);
+  const double ground = surface.meanHeight(frames[50].q[0], 0.12, frames[50].q[1] - 0.05, 0.0);
+  EXPECT_GT(unkeyed[50].q[1] - ground - stancePelvisHeight(puppet), 0.1);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ namespace sp {
 namespace {
 
 using json = nlohmann::json;
+using legs_testing::polygonOf;
 using legs_testing::polygonsOverlap;
 using testing::makeTempDir;
 using testing::readAll;
@@ -132,12 +133,6 @@ std::string writeCastScene(const std::string& dir, const std::string& scholarExt
 
 Status buildCast(const std::string& scene, const std::string& outDir, std::vector<StageOutcome>& outcomes, int jobs = 1) {
   return legs_testing::buildThroughLegs(scene, outDir, outcomes, jobs);
-}
-
-Polygon polygonOf(const json& points) {
-  Polygon p;
-  for (auto& xy : points) p.emplace_back(xy[0].get<double>(), xy[1].get<double>());
-  return p;
 }
 
 const json& actorEntry(const json& motion, const std::string& name) {

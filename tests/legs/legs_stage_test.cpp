@@ -23,6 +23,7 @@ namespace sp {
 namespace {
 
 using json = nlohmann::json;
+using legs_testing::polygonOf;
 using legs_testing::polygonsOverlap;
 
 using testing::makeTempDir;
@@ -30,12 +31,6 @@ using testing::readAll;
 
 Status buildLegs(const std::string& sceneName, const std::string& outDir, std::vector<StageOutcome>& outcomes) {
   return legs_testing::buildThroughLegs(legs_testing::sourceDir() + "/scenes/" + sceneName + ".yaml", outDir, outcomes);
-}
-
-Polygon polygonOf(const json& points) {
-  Polygon p;
-  for (auto& xy : points) p.emplace_back(xy[0].get<double>(), xy[1].get<double>());
-  return p;
 }
 
 class ShippedSceneLegs : public ::testing::TestWithParam<const char*> {};

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "../test_support.h"
 #include "motion/timed_path.h"
 #include "pipeline/file_system.h"
@@ -76,6 +78,13 @@ inline bool pointInside(const Eigen::Vector2d& p, const Polygon& polygon) {
       inside = !inside;
   }
   return inside;
+}
+
+// A polygon from motion.json's or scene.json's [[x, y], ...].
+inline Polygon polygonOf(const nlohmann::json& points) {
+  Polygon p;
+  for (auto& xy : points) p.emplace_back(xy[0].get<double>(), xy[1].get<double>());
+  return p;
 }
 
 // True when two simple polygons (concave allowed) overlap: an edge crossing or one inside the other.

@@ -16,17 +16,12 @@ namespace sp {
 namespace {
 
 using json = nlohmann::json;
+using legs_testing::polygonOf;
 using legs_testing::polygonsOverlap;
 using testing::makeTempDir;
 using testing::readAll;
 
 constexpr double kLintelLeft = 1.2, kLintelRight = 1.5, kLintelUnderside = 0.97;  // as in the scene
-
-Polygon polygonOf(const json& points) {
-  Polygon p;
-  for (auto& xy : points) p.emplace_back(xy[0].get<double>(), xy[1].get<double>());
-  return p;
-}
 
 class Pocket : public ::testing::TestWithParam<const char*> {
  protected:

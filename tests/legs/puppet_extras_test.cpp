@@ -22,14 +22,9 @@ namespace sp {
 namespace {
 
 using json = nlohmann::json;
+using legs_testing::polygonOf;
 using legs_testing::polygonsOverlap;
 using legs_testing::sourceDir;
-
-Polygon polygonOf(const json& points) {
-  Polygon p;
-  for (auto& xy : points) p.emplace_back(xy[0].get<double>(), xy[1].get<double>());
-  return p;
-}
 
 struct Extras {
   const char* puppet;

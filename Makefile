@@ -23,7 +23,8 @@ test: compile
 
 # The suite under AddressSanitizer (leaks included) and UndefinedBehaviorSanitizer, at -O1
 # so that it builds and runs in reasonable time, less the tests labelled release_only (the full
-# films of all scenes but the meeting: tests/golden/CMakeLists.txt). tests/sanitize/lsan.supp names the leaks of
+# films of all scenes but the meeting: tests/golden/CMakeLists.txt) and with 8 kills in the
+# kill-and-resume test, not 24 (tests/crash/CMakeLists.txt). tests/sanitize/lsan.supp names the leaks of
 # third-party libraries (Mesa, GStreamer, fontconfig) that are not ours to fix.
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \

@@ -23,7 +23,7 @@ constexpr const char* kVideoOnly = ".tmp.video.mp4";  // the H.264 alone, before
 class EncodeStage : public Stage {
  public:
   std::string name() const override { return "encode"; }
-  std::string codeVersion() const override { return "encode-5"; }
+  std::string codeVersion() const override { return "encode-6"; }
   std::vector<std::string> dependsOn() const override { return {"render", "mix"}; }
 
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {
@@ -94,7 +94,7 @@ class EncodeStage : public Stage {
 
       const std::string film = ctx.outPath(scene->name + ".mp4"), preview = ctx.outPath("preview.mp4");
       std::vector<VideoTarget> targets{{muxes ? film + kVideoOnly : film, 0},
-                                       {muxes ? preview + kVideoOnly : preview, kPreviewWidth, kPreviewQuality}};
+                                       {muxes ? preview + kVideoOnly : preview, kPreviewWidth, kPreviewQuality, kPreviewPreset}};
       ctx.progress.start("encode", static_cast<long>(paths.size()));
       auto videos = encodeVideos(
           paths, targets, settings, [&](int done) { ctx.progress.update(done); },
@@ -121,10 +121,12 @@ class EncodeStage : public Stage {
       report["codec"] = result.codec;
       report["encoder"] = result.encoder;
       report["crf"] = result.crf;
+      report["preset"] = result.preset.empty() ? nlohmann::json(nullptr) : nlohmann::json(result.preset);
       report["warning"] = result.warning;
       if (!result.warning.empty()) ctx.notes.push_back("warning: " + result.warning);
       ctx.notes.push_back("wrote " + std::to_string(result.frames) + " frames (" + result.codec + ", " + result.encoder +
-                          (result.crf >= 0 ? ", crf " + std::to_string(result.crf) : std::string()) + ")" +
+                          (result.crf >= 0 ? ", crf " + std::to_string(result.crf) : std::string()) +
+                          (result.preset.empty() ? std::string() : ", preset " + result.preset) + ")" +
                           (sound ? " with AAC sound" : "") +
                           (mux.captions.empty() ? "" : ", " + std::to_string(captions.size()) + " captions in a track") +
                           (burner ? ", " + std::to_string(captions.size()) + " captions burnt in" : ""));

@@ -34,9 +34,9 @@ namespace {
 // repeated encodes in one process gave different previews even with one thread. A short
 // lookahead (10 frames, not 40) keeps the flush on Ctrl-C short: releasing the writer encodes
 // what x264 holds.
-std::string x264Pipeline(const std::string& path, int crf, int threads, bool sliced) {
+std::string x264Pipeline(const std::string& path, int crf, const std::string& preset, int threads, bool sliced) {
   return "appsrc ! videoconvert ! video/x-raw,format=I420 ! x264enc pass=qual quantizer=" + std::to_string(crf) +
-         " vbv-buf-capacity=0 speed-preset=medium threads=" + std::to_string(threads) +
+         " vbv-buf-capacity=0 speed-preset=" + preset + " threads=" + std::to_string(threads) +
          (sliced ? " sliced-threads=true" : "") +
          " mb-tree=false rc-lookahead=10 ! video/x-h264,profile=high ! mp4mux faststart=true ! filesink location=" +
          gstreamerQuoted(path);
@@ -114,7 +114,7 @@ class FrameReadAhead {
 
 // Opens `writer` on the first backend that works; fills codec, encoder, crf and warning.
 bool openFirst(cv::VideoWriter& writer, const std::string& temp, const cv::Size& size, const EncodeSettings& settings,
-               int quality, EncodeResult& result) {
+               int quality, const std::string& preset, EncodeResult& result) {
   QuietStderr quiet;  // GStreamer, FFmpeg and OpenCV print notes about elements, tags and codecs
   // OpenCV's FFmpeg writer with one fourcc; it takes no encoder settings.
   auto openFfmpeg = [&](const char* f, const char* codec, const char* encoder, const char* warning) {
@@ -129,10 +129,12 @@ bool openFirst(cv::VideoWriter& writer, const std::string& temp, const cv::Size&
     switch (backend) {
       case VideoBackend::kGstreamerX264: {
         int crf = crfForQuality(quality);
-        if (writer.open(x264Pipeline(temp, crf, settings.encoderThreads, settings.slicedThreads), cv::CAP_GSTREAMER, 0, settings.fps, size, true)) {
+        if (writer.open(x264Pipeline(temp, crf, preset, settings.encoderThreads, settings.slicedThreads),
+                        cv::CAP_GSTREAMER, 0, settings.fps, size, true)) {
           result.codec = "h264";
           result.encoder = "x264enc (GStreamer)";
           result.crf = crf;
+          result.preset = preset;
           return true;
         }
         break;
@@ -211,6 +213,13 @@ std::string gstreamerQuoted(const std::string& path) {
   return out + "\"";
 }
 
+bool isX264Preset(const std::string& name) {
+  for (const char* preset : {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower",
+                             "veryslow", "placebo"})
+    if (name == preset) return true;
+  return false;
+}
+
 int crfForQuality(int quality) {
   int q = quality < 1 ? 1 : (quality > 100 ? 100 : quality);
   return static_cast<int>(std::lround(50.0 - 40.0 * (q - 1) / 99.0));
@@ -245,7 +254,9 @@ StatusOr<std::vector<EncodeResult>> encodeVideos(const std::vector<std::string>&
     v->result.width = v->size.width;
     v->result.height = v->size.height;
     int quality = target.quality > 0 ? target.quality : settings.quality;
-    bool opened = openFirst(v->writer, v->temp, v->size, settings, quality, v->result);
+    if (!isX264Preset(target.preset))
+      return abandon(Status::failed("'" + target.preset + "' is not one of x264's speed presets, for " + target.path));
+    bool opened = openFirst(v->writer, v->temp, v->size, settings, quality, target.preset, v->result);
     videos.push_back(std::move(v));
     if (!opened) return abandon(Status::failed("no video encoder could be opened for " + target.path));
   }

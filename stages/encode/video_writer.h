@@ -1,7 +1,8 @@
 // Writes a frame sequence to MP4 files with OpenCV's VideoWriter, checking that every frame
 // landed. The preferred route is OpenCV's GStreamer backend with x264enc, the one route
 // through OpenCV 4.6 that takes encoder settings: the scene's quality (as x264's constant
-// rate factor) and one encoder thread, so the bytes depend only on the frames. When that
+// rate factor), a speed preset per target and a fixed thread count, so the bytes depend only on
+// the frames. When that
 // cannot be opened, OpenCV's FFmpeg backend writes H.264 at its fixed defaults, and failing
 // that MPEG-4 Part 2; both fallbacks say so in a warning.
 #pragma once
@@ -25,12 +26,20 @@ enum class VideoBackend {
   kFfmpegMpeg4,    // OpenCV + FFmpeg, fourcc mp4v: MPEG-4 Part 2, which browsers do not play
 };
 
-// A video to write from the frames: its path, when > 0 the width to downscale to, and when
-// > 0 a quality (1..100) of its own instead of the settings' one.
+// x264's speed presets for the film and the preview. At the film's crf 14, `faster` gave the
+// bridge 45.58 dB PSNR against medium's 45.65 and 0.9948 SSIM against 0.9949, in 11 % more
+// bytes and 38 % less of x264's CPU time (issue 18: a cold build of the bridge in less than the
+// film's 10 s); the 480-wide preview is a quick look, where `veryfast` costs little.
+inline constexpr const char* kFilmPreset = "faster";
+inline constexpr const char* kPreviewPreset = "veryfast";
+
+// A video to write from the frames: its path, when > 0 the width to downscale to, when > 0 a
+// quality (1..100) of its own instead of the settings' one, and x264's speed preset.
 struct VideoTarget {
   std::string path;
   int maxWidth = 0;
   int quality = 0;
+  std::string preset = kFilmPreset;
 };
 
 // x264's frame threads for every encode, fixed rather than taken from the machine: x264 gives
@@ -59,6 +68,7 @@ struct EncodeResult {
   std::string codec;    // "h264" or "mpeg4"
   std::string encoder;  // the route taken, e.g. "x264enc (GStreamer)"
   int crf = -1;         // the constant rate factor applied, -1 when the route takes none
+  std::string preset;   // x264's speed preset applied, empty when the route takes none
   int width = 0;
   int height = 0;
   int frames = 0;       // frames the written file holds (countFrames)
@@ -68,6 +78,9 @@ struct EncodeResult {
 // x264's constant rate factor for a quality of 1..100: 100 -> 10 (visually lossless), 90 -> 14,
 // 50 -> 30, 1 -> 50 (x264enc's coarsest).
 int crfForQuality(int quality);
+
+// Whether `name` is one of x264's speed presets (ultrafast ... placebo).
+bool isX264Preset(const std::string& name);
 
 // Frames the video file holds: its video track's sample count, or where that table cannot be
 // read, counted by decoding (0 when it does not open).

@@ -1,6 +1,7 @@
 // encode_bench: the encode stage's video writing (encodeVideos: the film at the scene's quality
 // and the 480-wide preview, in one pass over the PNG frames) beside FFmpeg's command line
-// encoding the same frames to the same two files at the same preset (medium) and crf, in one
+// encoding the same frames to the same two files at the same presets (kFilmPreset and
+// kPreviewPreset) and crfs, in one
 // run. Prints seconds and the ratio, and the CPU seconds each took (on a busy machine the
 // wall ratio also measures how many threads each side has to claim cores with); with --runs
 // above 1 the runs alternate and the best of each is summarised. Asserts nothing.
@@ -102,9 +103,9 @@ int main(int argc, char** argv) {
   std::string temp = (std::filesystem::temp_directory_path() / ("encode_bench_" + std::to_string(::getpid()))).string();
   std::filesystem::create_directories(temp);
   const int filmCrf = sp::crfForQuality(quality), previewCrf = sp::crfForQuality(60);
-  std::printf("encode_bench: %zu frames of %s, film crf %d + 480-wide preview crf %d, preset medium, %u cores, "
-              "load average %s\n",
-              frames.size(), dir.c_str(), filmCrf, previewCrf, std::thread::hardware_concurrency(),
+  std::printf("encode_bench: %zu frames of %s, film crf %d preset %s + 480-wide preview crf %d preset %s, "
+              "%u cores, load average %s\n",
+              frames.size(), dir.c_str(), filmCrf, sp::kFilmPreset, previewCrf, sp::kPreviewPreset, std::thread::hardware_concurrency(),
               loadAverage().c_str());
 
   double bestFfmpeg = 1e30;
@@ -121,7 +122,7 @@ int main(int argc, char** argv) {
       settings.slicedThreads = threads.sliced;
       auto t0 = Clock::now();
       double cpu0 = cpuSeconds(RUSAGE_SELF);
-      auto videos = sp::encodeVideos(frames, {{temp + "/film.mp4", 0}, {temp + "/preview.mp4", 480, 60}}, settings);
+      auto videos = sp::encodeVideos(frames, {{temp + "/film.mp4", 0, 0, sp::kFilmPreset}, {temp + "/preview.mp4", 480, 60, sp::kPreviewPreset}}, settings);
       ours.push_back(since(t0));
       oursCpu.push_back(cpuSeconds(RUSAGE_SELF) - cpu0);
       if (!videos.isOk()) {
@@ -137,9 +138,9 @@ int main(int argc, char** argv) {
     double counting = since(tc);
     // FFmpeg decodes the PNGs once and writes both files, with its default threads.
     std::string command = "ffmpeg -nostdin -y -loglevel error -framerate 25 -i '" + dir +
-                          "/frames/%05d.png' -map 0 -c:v libx264 -preset medium -crf " + std::to_string(filmCrf) +
+                          "/frames/%05d.png' -map 0 -c:v libx264 -preset " + sp::kFilmPreset + " -crf " + std::to_string(filmCrf) +
                           " -pix_fmt yuv420p -movflags +faststart '" + temp +
-                          "/ffmpeg-film.mp4' -map 0 -vf scale=480:-2:flags=area -c:v libx264 -preset medium -crf " +
+                          "/ffmpeg-film.mp4' -map 0 -vf scale=480:-2:flags=area -c:v libx264 -preset " + sp::kPreviewPreset + " -crf " +
                           std::to_string(previewCrf) + " -pix_fmt yuv420p -movflags +faststart '" + temp +
                           "/ffmpeg-preview.mp4'";
     auto t1 = Clock::now();
@@ -181,7 +182,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> films, previews;
     sp::RealFileSystem fs;
     for (int n = 0; n < sameBytes; ++n) {
-      auto videos = sp::encodeVideos(frames, {{temp + "/film.mp4", 0}, {temp + "/preview.mp4", 480, 60}}, settings);
+      auto videos = sp::encodeVideos(frames, {{temp + "/film.mp4", 0, 0, sp::kFilmPreset}, {temp + "/preview.mp4", 480, 60, sp::kPreviewPreset}}, settings);
       if (!videos.isOk()) {
         std::fprintf(stderr, "encode_bench: %s\n", videos.status().message().c_str());
         return 1;

@@ -143,6 +143,32 @@ TEST_F(VideoWriterTest, TheRateFactorIsNotCappedByAVbvLimit) {
   EXPECT_GT(bytes, 1000u * 1000u) << bytes << " bytes for 1 s at crf 10: a rate cap is still on";
 }
 
+// Each target is encoded at its own x264 preset: ultrafast (no CABAC, no deblocking) writes the
+// same frames at the same crf in clearly more bytes than slower, and the result says which ran.
+TEST_F(VideoWriterTest, EachTargetIsEncodedAtItsOwnPreset) {
+  auto result = encodeVideos(frames, {{dir + "/quick.mp4", 0, 0, "ultrafast"}, {dir + "/small.mp4", 0, 0, "slower"}},
+                             EncodeSettings{});
+  ASSERT_TRUE(result.isOk()) << result.status().message();
+  EXPECT_EQ((*result)[0].preset, "ultrafast");
+  EXPECT_EQ((*result)[1].preset, "slower");
+  EXPECT_EQ((*result)[0].crf, (*result)[1].crf);
+  size_t quick = readBytes(dir + "/quick.mp4").size(), small = readBytes(dir + "/small.mp4").size();
+  EXPECT_GT(quick, small * 5 / 4) << quick << " vs " << small;
+  // The stage's own: the film at kFilmPreset unless a target names another.
+  EXPECT_EQ(VideoTarget{}.preset, kFilmPreset);
+}
+
+TEST_F(VideoWriterTest, AnUnknownPresetIsAnErrorAndWritesNothing) {
+  auto result = encodeVideos(frames, {{dir + "/film.mp4", 0}, {dir + "/preview.mp4", 160, 60, "speedy"}}, EncodeSettings{});
+  ASSERT_FALSE(result.isOk());
+  EXPECT_NE(result.status().message().find("'speedy' is not one of x264's speed presets"), std::string::npos)
+      << result.status().message();
+  RealFileSystem fs;
+  EXPECT_FALSE(fs.exists(dir + "/film.mp4"));
+  EXPECT_FALSE(fs.exists(dir + "/preview.mp4"));
+  expectNoTempFiles(dir);
+}
+
 TEST_F(VideoWriterTest, TwoEncodesOfTheSameFramesAreByteIdentical) {
   ASSERT_TRUE(encodeVideos(frames, {{dir + "/a.mp4", 0}, {dir + "/pa.mp4", 160}}, EncodeSettings{}).isOk());
   // The muxer stamps the time in seconds; make sure the clock has moved on.

@@ -1,10 +1,9 @@
 // Writes a frame sequence to MP4 files with OpenCV's VideoWriter, checking that every frame
 // landed. The preferred route is OpenCV's GStreamer backend with x264enc, the one route
 // through OpenCV 4.6 that takes encoder settings: the scene's quality (as x264's constant
-// rate factor), a speed preset per target and a fixed thread count, so the bytes depend only on
-// the frames. When that
-// cannot be opened, OpenCV's FFmpeg backend writes H.264 at its fixed defaults, and failing
-// that MPEG-4 Part 2; both fallbacks say so in a warning.
+// rate factor), a speed preset per target and a fixed thread count, so the bytes depend only
+// on the frames. When that cannot be opened, OpenCV's FFmpeg backend writes H.264 at its fixed
+// defaults, and failing that MPEG-4 Part 2; both fallbacks say so in a warning.
 #pragma once
 
 #include <functional>

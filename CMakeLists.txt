@@ -14,6 +14,11 @@ if(SHADOWPLAY_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The benchmarks (tests/bench/) and the asset generators (tools/): no test runs them, so the
+# sanitizer build (`make test-sanitize`) leaves them out to save CI time; the release build
+# keeps them compiling.
+option(SHADOWPLAY_TOOLS "Build the benchmarks and the asset generators" ON)
+
 option(SHADOWPLAY_FUZZ "Build the libFuzzer target parse_fuzzer (needs clang)" OFF)
 if(SHADOWPLAY_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
@@ -108,27 +113,35 @@ target_link_libraries(shadowplay PRIVATE sp_stages sp_cli sp_serve CLI11::CLI11)
 target_compile_definitions(shadowplay PRIVATE SHADOWPLAY_VERSION="${PROJECT_VERSION}")
 
 # Asset generator for the shipped puppet's meshes and textures (tools/).
-add_executable(make_puppet_assets tools/make_puppet_assets.cpp)
-target_link_libraries(make_puppet_assets PRIVATE sp_stages)
+if(SHADOWPLAY_TOOLS)
+  add_executable(make_puppet_assets tools/make_puppet_assets.cpp)
+  target_link_libraries(make_puppet_assets PRIVATE sp_stages)
+endif()
 # Draws the shipped puppets as carved RGBA part images and writes their puppet.yaml (tools/).
-add_executable(make_puppet_images tools/make_puppet_images.cpp)
-target_link_libraries(make_puppet_images PRIVATE ${OpenCV_LIBS})
-target_include_directories(make_puppet_images PRIVATE ${OpenCV_INCLUDE_DIRS})
+if(SHADOWPLAY_TOOLS)
+  add_executable(make_puppet_images tools/make_puppet_images.cpp)
+  target_link_libraries(make_puppet_images PRIVATE ${OpenCV_LIBS})
+  target_include_directories(make_puppet_images PRIVATE ${OpenCV_INCLUDE_DIRS})
+endif()
 
 # Benchmark: a no-op rebuild with and without the stat cache (a plain program printing figures).
-if(TARGET sp_stage_report)
+if(TARGET sp_stage_report AND SHADOWPLAY_TOOLS)
   add_executable(noop_bench tests/bench/noop_bench.cpp)
   target_link_libraries(noop_bench PRIVATE sp_stages)
 endif()
 
 # Benchmark: preparing large traced obstacles, CGAL's triangulation beside the former ear clipping.
-add_executable(obstacle_bench tests/bench/obstacle_bench.cpp)
-target_link_libraries(obstacle_bench PRIVATE sp_stages)
-target_compile_definitions(obstacle_bench PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(SHADOWPLAY_TOOLS)
+  add_executable(obstacle_bench tests/bench/obstacle_bench.cpp)
+  target_link_libraries(obstacle_bench PRIVATE sp_stages)
+  target_compile_definitions(obstacle_bench PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
 
 # Synthesiser of the bridge scene's soundtrack clips (tools/, scenes/sound/).
-add_executable(make_bridge_sound tools/make_bridge_sound.cpp)
-target_link_libraries(make_bridge_sound PRIVATE PkgConfig::SNDFILE)
+if(SHADOWPLAY_TOOLS)
+  add_executable(make_bridge_sound tools/make_bridge_sound.cpp)
+  target_link_libraries(make_bridge_sound PRIVATE PkgConfig::SNDFILE)
+endif()
 
 add_subdirectory(tests)
 

@@ -24,14 +24,15 @@ test: compile
 # The suite under AddressSanitizer (leaks included) and UndefinedBehaviorSanitizer, at -O1
 # so that it builds and runs in reasonable time, less the tests labelled release_only (the full
 # films of all scenes but the meeting: tests/golden/CMakeLists.txt) and with 8 kills in the
-# kill-and-resume test, not 24 (tests/crash/CMakeLists.txt). tests/sanitize/lsan.supp names the leaks of
+# kill-and-resume test, not 24 (tests/crash/CMakeLists.txt), and without the benchmarks and asset
+# generators, which no test runs (SHADOWPLAY_TOOLS). tests/sanitize/lsan.supp names the leaks of
 # third-party libraries (Mesa, GStreamer, fontconfig) that are not ours to fix.
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 test-sanitize: setup
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-	  -DSHADOWPLAY_SANITIZE=ON $(CMAKE_FLAGS) > /dev/null
+	  -DSHADOWPLAY_SANITIZE=ON -DSHADOWPLAY_TOOLS=OFF $(CMAKE_FLAGS) > /dev/null
 	@cmake --build build-asan -j $(JOBS)
 	cd build-asan && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) -LE release_only
 

@@ -26,5 +26,7 @@ add_executable(sound_check ${CMAKE_SOURCE_DIR}/tests/encode/sound_check.cpp)
 target_link_libraries(sound_check PRIVATE sp_stages)
 
 # Prints the video writing beside FFmpeg's command line on a built scene's frames (issue 18).
-add_executable(encode_bench ${CMAKE_SOURCE_DIR}/tests/bench/encode_bench.cpp)
-target_link_libraries(encode_bench PRIVATE sp_stages)
+if(SHADOWPLAY_TOOLS)
+  add_executable(encode_bench ${CMAKE_SOURCE_DIR}/tests/bench/encode_bench.cpp)
+  target_link_libraries(encode_bench PRIVATE sp_stages)
+endif()

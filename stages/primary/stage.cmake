@@ -20,5 +20,7 @@ sp_add_gtest(primary_tests LIBS sp_stages
   ${CMAKE_SOURCE_DIR}/tests/primary/puppet_validity_test.cpp)
 
 # Benchmark: biased vs plain on bridge and boiler (a plain program printing a table).
-add_executable(primary_bench ${CMAKE_SOURCE_DIR}/tests/bench/primary_bench.cpp)
-target_link_libraries(primary_bench PRIVATE sp_stages)
+if(SHADOWPLAY_TOOLS)
+  add_executable(primary_bench ${CMAKE_SOURCE_DIR}/tests/bench/primary_bench.cpp)
+  target_link_libraries(primary_bench PRIVATE sp_stages)
+endif()

@@ -32,10 +32,14 @@ sp_add_gtest(render_tests LIBS sp_stages
   ${CMAKE_SOURCE_DIR}/tests/render/extra_parts_render_test.cpp
   PROPERTIES TIMEOUT 120)
 
-add_executable(render_bench ${CMAKE_SOURCE_DIR}/tests/bench/render_bench.cpp)
-target_link_libraries(render_bench PRIVATE sp_stages)
-target_compile_definitions(render_bench PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(SHADOWPLAY_TOOLS)
+  add_executable(render_bench ${CMAKE_SOURCE_DIR}/tests/bench/render_bench.cpp)
+  target_link_libraries(render_bench PRIVATE sp_stages)
+  target_compile_definitions(render_bench PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
 
 # Writes the sample frames in docs/images/ (run by hand, see docs/rendering.md).
-add_executable(make_docs_images ${CMAKE_SOURCE_DIR}/tests/render/make_docs_images.cpp)
-target_link_libraries(make_docs_images PRIVATE sp_stages)
+if(SHADOWPLAY_TOOLS)
+  add_executable(make_docs_images ${CMAKE_SOURCE_DIR}/tests/render/make_docs_images.cpp)
+  target_link_libraries(make_docs_images PRIVATE sp_stages)
+endif()

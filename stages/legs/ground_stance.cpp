@@ -134,7 +134,10 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
       continue;
     }
     hasSurface[i] = 1;
-    groundY[i] = surface.meanHeight(q[0], settings.footSpan, below, 0.0);
+    // The mean under the feet, but no higher over the lowest point there than a foot on it can
+    // still hold (a riser or a steep slope under the stride: the knee of the higher foot bends).
+    groundY[i] = std::min(surface.meanHeight(q[0], settings.footSpan, below, 0.0),
+                          surface.lowestHeight(q[0], settings.footSpan, below, 0.0) + settings.lowSlack);
   }
   groundY = boxAverage(boxAverage(groundY, radius), radius);
   // `stance: free` from a key frame to the next: no grounding there (the smoothing below then

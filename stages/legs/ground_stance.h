@@ -16,6 +16,7 @@ struct GroundStanceSettings {
   double reachMargin = 0.12;  // m: feet hanging up to this above the surface are grounded
   double reachBand = 0.06;    // m: over this much more the grounding fades out (above: free)
   double footSpan = 0.12;     // m: the surface is averaged over the pelvis x +- this (where the feet land)
+  double lowSlack = 0.005;    // m: ... but taken no higher than this over the lowest point there
   double keyBlend = 0.6;      // s: a key frame's own leg pose sets the height this long around it
   double smoothTime = 0.16;   // s: the radius of the smoothing of the grounding
 };

@@ -42,4 +42,14 @@ double GroundSurface::meanHeight(double x, double halfWidth, double below, doubl
   return count > 0 ? sum / count : fallback;
 }
 
+double GroundSurface::lowestHeight(double x, double halfWidth, double below, double fallback) const {
+  const int samples = 9;
+  std::optional<double> lowest;
+  for (int i = 0; i < samples; ++i) {
+    const double xi = x - halfWidth + 2 * halfWidth * i / (samples - 1);
+    if (auto h = heightBelow(xi, below)) lowest = lowest ? std::min(*lowest, *h) : *h;
+  }
+  return lowest.value_or(fallback);
+}
+
 }  // namespace sp

@@ -22,6 +22,8 @@ class GroundSurface {
   // The mean surface height over [x - halfWidth, x + halfWidth] (samples), nothing-under-x
   // samples left out; `fallback` when all are.
   double meanHeight(double x, double halfWidth, double below, double fallback) const;
+  // The lowest surface height over the same samples; `fallback` when none has a surface.
+  double lowestHeight(double x, double halfWidth, double below, double fallback) const;
   bool empty() const { return edges_.empty(); }
 
  private:

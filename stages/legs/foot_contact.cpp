@@ -29,6 +29,12 @@ Sole soleOfShin(const Joint& shin) {
   return sole;
 }
 
+double holdReach(const Joint& shin) {
+  const Sole sole = soleOfShin(shin);
+  const double a = shin.pivot.norm(), b = (0.5 * (sole.heel + sole.toe)).norm();
+  return std::sqrt(a * a + b * b + 2 * a * b * std::cos(kHoldBend)) - kReachMargin;
+}
+
 LegReach reachPoint(const Eigen::Vector2d& hip, const Eigen::Vector2d& kneeInThigh, const Eigen::Vector2d& pointInShin,
                     const Eigen::Vector2d& target) {
   const double l1 = kneeInThigh.norm(), l2 = pointInShin.norm();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 
 #include "pipeline/scene_model.h"
 
@@ -21,6 +22,16 @@ struct LegReach {
   double thigh = 0, shin = 0;
   bool reached = true;  // false when the point is out of the leg's reach (the leg points at it)
 };
+
+// The least knee bend of a leg that holds or lands its foot: at full stretch the knee's angle
+// turns infinitely fast with the hip's distance (a kink of the leg as the foot lands or lets go).
+inline constexpr double kHoldBend = 20 * M_PI / 180;
+// The margin short of that reach at which a planted foot lets go.
+inline constexpr double kReachMargin = 0.002;  // m
+
+// How far from the hip `shin`'s sole middle may be with the knee bent by kHoldBend, less the
+// margin: the reach over which a planted foot holds.
+double holdReach(const Joint& shin);
 
 // The world angles that put `pointInShin` (shin frame, from the knee) on `target`, the hip at
 // `hip` and the knee at `kneeInThigh` (thigh frame, from the hip). Of the two knee positions it

@@ -84,7 +84,15 @@ double walkingPelvisHeight(const Puppet& puppet, double lean) {
 }
 
 double stancePelvisHeight(const Puppet& puppet) {
-  return walkingPelvisHeight(puppet, std::atan(std::max(0.0, puppet.contact.friction)));
+  const double lean = std::atan(std::max(0.0, puppet.contact.friction));
+  double height = 0;
+  for (const Joint& thigh : puppet.joints) {
+    if (!thigh.pendulum || thigh.parent != 1) continue;
+    for (const Joint& shin : puppet.joints)
+      if (shin.pendulum && shin.parent == thigh.id)
+        height = std::max(height, -thigh.pivot.y() + (holdReach(shin) - kReachMargin) * std::cos(lean));
+  }
+  return height;
 }
 
 std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const NamedPolygons& obstacles,

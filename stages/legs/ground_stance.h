@@ -31,10 +31,11 @@ struct GroundStanceStats {
 // rocks from heel to toe).
 double walkingPelvisHeight(const Puppet& puppet, double lean = 0);
 
-// The pelvis height of ground stance: that of a straight leg leaning at the friction cone's edge,
-// atan(contact.friction). Then a planted foot can hold from that lean ahead of the hip to that
-// lean behind it with the hip at one height (the knee bends between), and a step is as long as
-// the friction lets a foot hold.
+// The pelvis height of ground stance: that of a leg at its hold reach (holdReach: the knee bent
+// by kHoldBend, less the margin) leaning at the friction cone's edge, atan(contact.friction).
+// Then a planted foot can hold from that lean ahead of the hip to that lean behind it with the
+// hip at one height (the knee bends more between), and a step is as long as the friction lets a
+// foot hold (a straight leg at that lean would leave the planted leg no reach to spare).
 double stancePelvisHeight(const Puppet& puppet);
 
 // The trajectory with the pelvis height grounded. `keys` are the actor's key frames (their leg

@@ -34,8 +34,6 @@ struct FootState {
 
 constexpr double kFootGap = 0.002;  // m: a planted sole rests this far above the surface
 constexpr double kStepClearance = 0.03;  // m: a stepping foot lifts its sole this far over the surface
-constexpr double kHoldBend = 20 * M_PI / 180;  // rad: the least knee bend of a planted or landing leg
-constexpr double kReachMargin = 0.002;  // m: a planted leg lets go this short of its full reach
 constexpr long kLandingLead = 5;        // internal steps: a step lands this long before the other foot would have to let go
 
 // Wraps an angle near `reference` (within pi).
@@ -201,6 +199,9 @@ class LegSimulation {
 
  private:
   double timeOfStep(long k) const { return sampler_.startTime() + static_cast<double>(k) * settings_.internalStep; }
+  long stepOfTime(double t) const {
+    return static_cast<long>(std::ceil((t - sampler_.startTime()) / settings_.internalStep - 1e-6));
+  }
   // Makes the surface and the checkers those of the segment of step k.
   void enterSegmentAt(long k) {
     segment_ = segmentAt(segments_, timeOfStep(k));
@@ -306,10 +307,7 @@ class LegSimulation {
   // The leg never holds or lands at full stretch: there the knee's angle turns infinitely fast
   // with the hip's distance (a kink of the leg as the foot lands or lets go), so a foot holds
   // only as far as the leg reaches with the knee bent by at least kHoldBend.
-  double holdReach(size_t l) const {
-    const double a = shinOf(l).pivot.norm(), b = soleMiddle(l).norm();
-    return std::sqrt(a * a + b * b + 2 * a * b * std::cos(kHoldBend)) - kReachMargin;
-  }
+  double holdReach(size_t l) const { return sp::holdReach(shinOf(l)); }
   // Whether leg l's planted anchor is within hold reach of its hip at step k.
   bool holds(size_t l, long k) const { return (feet_[l].anchor - hipAt(k, l)).norm() <= holdReach(l); }
 
@@ -325,9 +323,15 @@ class LegSimulation {
     const long shortest = std::max(1L, static_cast<long>(std::lround(puppet_.contact.minSwing / h)));
     long swing = std::max(longest, shortest);
     const size_t other = 1 - l;
-    if (legs_.size() == 2 && feet_[other].planted) {
-      long j = k + 1;
-      while (j - k < swing && j <= steps_ && holds(other, j)) ++j;
+    if (legs_.size() == 2 && (feet_[other].planted || feet_[other].stepping)) {
+      // The other foot holds from now (planted) or from its landing (stepping) until the body
+      // carries its hold out of reach: this one lands before then.
+      const FootState& support = feet_[other];
+      const Eigen::Vector2d hold = support.planted ? support.anchor : support.to;
+      long j = support.planted ? k + 1
+                               : std::max(k + 1, stepOfTime(support.liftTime + support.swingTime));
+      auto holdsAt = [&](long step) { return (hold - hipAt(step, other)).norm() <= holdReach(other); };
+      while (j - k < swing && j <= steps_ && holdsAt(j)) ++j;
       swing = std::clamp(j - k - kLandingLead, std::min(shortest, longest), swing);
     }
     foot.planted = false;
@@ -405,12 +409,16 @@ class LegSimulation {
     LegState next = now;
     if (foot.stepping) {
       const double u = std::clamp((t - foot.liftTime) / foot.swingTime, 0.0, 1.0);
-      const double along = 0.5 * (1 - std::cos(M_PI * u));
+      // Minimum jerk along the way and a lift of the same smoothness: the foot leaves and meets
+      // the surface with no speed and no acceleration (a cosine's is largest just there, where
+      // the leg is near its full reach and its angles follow the foot fastest).
+      const double along = u * u * u * (10 - 15 * u + 6 * u * u);
       const double x = foot.from.x() + along * (foot.to.x() - foot.from.x());
       const double base = foot.from.y() + along * (foot.to.y() - foot.from.y());
       const double ground = surface_->heightOr(x, std::max(base, foot.to.y()) + 0.2, base) + kFootGap;
-      const double rise = std::sin(M_PI * u);  // sin^2: it lifts and sets down without a jolt
-      const double y = std::max(base + foot.clearance * rise * rise, ground);
+      const double arch = u * (1 - u);
+      const double rise = 64 * arch * arch * arch;  // 1 at mid-swing
+      const double y = std::max(base + foot.clearance * rise, ground);
       legOnto(l, k + 1, x, y, now, next);
       if (u >= 1) {
         foot.stepping = false;
@@ -438,11 +446,11 @@ class LegSimulation {
     if (otherHolds && ((moving && leanTangent > puppet_.contact.friction * share) || leaving)) {
       startStep(l, k, forwards);
     } else if (!otherHolds && leaving) {
-      if (hip.y() - foot.anchor.y() > holdReach(l)) {
-        foot.planted = false;  // lifted clear of the surface: a free pendulum again
+      if (hip.y() - foot.anchor.y() > holdReach(l) + kStepClearance) {
+        foot.planted = false;  // lifted well clear of the surface (a climb, a leap): a free pendulum again
         ++liftoffs_;
       } else {
-        startStep(l, k, forwards);  // the only support, carried off: it steps after the body
+        startStep(l, k, forwards);  // the only support, carried off or lifted a little: it steps after the body
       }
     }
     return withVelocity(l, k, now, next);

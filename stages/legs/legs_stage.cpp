@@ -37,7 +37,7 @@ std::string settingsText(const LegMotionSettings& s) {
               {"key_blend", s.keyBlend},
               {"swing_smoothing", {s.swingSmoothing, s.swingSmoothingTap}},
               {"stance", {s.stance.reachMargin, s.stance.reachBand, s.stance.footSpan, s.stance.keyBlend,
-                          s.stance.smoothTime}}}
+                          s.stance.smoothTime, s.stance.lowSlack}}}
       .dump();
 }
 

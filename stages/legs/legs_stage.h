@@ -9,7 +9,7 @@
 
 namespace sp {
 
-inline constexpr const char* kLegsCodeVersion = "legs-7";  // 4: dangling parts, props in the parts; 5: every actor, avoid; 6: planted feet recorded, lifted legs smoothed; 7: anchors held, knee branch kept, soft landings, stance at the friction lean
+inline constexpr const char* kLegsCodeVersion = "legs-8";  // 4: dangling parts, props in the parts; 5: every actor, avoid; 6: planted feet recorded, lifted legs smoothed; 7: anchors held, knee branch kept, soft landings, stance at the friction lean; 8: stance over the lowest point and at the hold reach, minimum-jerk steps, a step lands before its support leaves reach
 
 std::unique_ptr<Stage> makeLegsStage();
 

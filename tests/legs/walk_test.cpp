@@ -332,14 +332,15 @@ TEST(Walking, AFirstKeyFrameWithRestLegsStandsAndStepsOff) {
 
 TEST(Walking, TheLegsOfAFlatWalkHaveNoJumps) {
   // No knee flips, no snapped landings, no leg stretched to full reach as a foot lands or lets
-  // go: each gave a jump of 0.3 rad/frame^2 or more. (Issue 13's target, 0.08, is not met yet:
-  // a short swing's own accelerations reach about 0.13 here.)
+  // go: each gave a jump of 0.3 rad/frame^2 or more. Minimum-jerk steps (legs-8) take the
+  // largest accelerations off the ends of a swing: 0.128 before, 0.089 now (issue 13's target,
+  // 0.08, is not quite met: a short swing's own accelerations).
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet));
   ASSERT_TRUE(motion.isOk()) << motion.status().message();
   const WalkMetrics m = measureWalk(puppet, kFlatGround, motion->frames, {}, motion->stats.plantedFeet);
   SCOPED_TRACE(walkMetricsLine(m));
-  EXPECT_LE(m.legSecondDifferenceP99, 0.2);
+  EXPECT_LE(m.legSecondDifferenceP99, 0.1);
   EXPECT_LE(m.plantedSlipP95, 0.004);
   EXPECT_GE(m.lowerFootOnSurface, 0.9);
 }
@@ -365,6 +366,84 @@ TEST(GroundStance, AWalkBetweenGroundedKeyFramesFollowsADip) {
   const auto unkeyed = groundTrajectory(puppet, dip, frames, {}, {}, nullptr);
   const double ground = surface.meanHeight(frames[50].q[0], 0.12, frames[50].q[1] - 0.05, 0.0);
   EXPECT_GT(unkeyed[50].q[1] - ground - stancePelvisHeight(puppet), 0.1);
+}
+
+// Issue 13, third round (legs-8): stairs, steps that keep a support, smoother swings.
+
+// The stairs of scenes/stairs.yaml: four 5 cm risers up, a landing, four down (20 cm treads).
+const NamedPolygons kStairs{{"stairs",
+                             {{0.0, 0.0}, {3.2, 0.0}, {3.2, 0.2}, {2.5, 0.2}, {2.5, 0.25}, {2.3, 0.25}, {2.3, 0.3},
+                              {2.1, 0.3}, {2.1, 0.35}, {1.9, 0.35}, {1.9, 0.4}, {1.4, 0.4}, {1.4, 0.35}, {1.2, 0.35},
+                              {1.2, 0.3}, {1.0, 0.3}, {1.0, 0.25}, {0.8, 0.25}, {0.8, 0.2}, {0.0, 0.2}}}};
+
+// The scholar's planner line over the stairs: 2.5 m in 10 s at one height (smooth start and stop).
+std::vector<TimedConfiguration> stairWalk(const Puppet& puppet) {
+  return sampleTrajectory(25, 10.0, [&](double t) { return restConfiguration(puppet, 0.35 + 2.5 * smoothStep(t / 10.0), 0.56); });
+}
+
+TEST(GroundStance, TheStanceLeavesAPlantedLegReachAtTheFrictionLean) {
+  // A foot planted at the friction cone's lean ahead of (or behind) the hip must be within the
+  // leg's hold reach at the stance height, or it cannot hold at all: the stance used to be that
+  // of a straight leg at the lean, longer than the hold reach (the knee bent by kHoldBend).
+  for (const char* scene : {"bridge", "meeting"}) {
+    for (const Actor& actor : shippedScene(scene).actors) {
+      const Puppet& puppet = actor.puppet;
+      const Joint &thigh = puppet.joint(7), &shin = puppet.joint(8);
+      const double height = stancePelvisHeight(puppet);
+      const double hipAbove = height + thigh.pivot.y();  // the hip over the surface
+      const double ahead = puppet.contact.friction * hipAbove;
+      EXPECT_LE(std::hypot(ahead, hipAbove), holdReach(shin)) << actor.name;
+      EXPECT_LT(height, walkingPelvisHeight(puppet, std::atan(puppet.contact.friction))) << actor.name;
+    }
+  }
+}
+
+TEST(GroundStance, OverTheStairsAFootUnderTheHipIsInReach) {
+  // The pelvis over a stair follows the treads under the stride, but never so high over the
+  // lower one that a foot there could not hold: over the mean of two treads a riser apart the
+  // lower foot hung out of reach, and the climb was made with both feet in the air.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const auto out = groundTrajectory(puppet, kStairs, stairWalk(puppet), {}, {}, nullptr);
+  const GroundSurface surface(kStairs);
+  const Joint &thigh = puppet.joint(7), &shin = puppet.joint(8);
+  double worst = -1;
+  for (const TimedConfiguration& f : out) {
+    const double under = *surface.heightBelow(f.q[0], f.q[1]);
+    worst = std::max(worst, f.q[1] + thigh.pivot.y() - under - holdReach(shin));
+  }
+  EXPECT_LE(worst, 0.0);
+}
+
+TEST(Walking, OnTheStairsAFootIsAlwaysDownAndTheLegsStepInOpposition) {
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  auto motion = computeLegMotion(puppet, kStairs, stairWalk(puppet));
+  ASSERT_TRUE(motion.isOk()) << motion.status().message();
+  const WalkMetrics m = measureWalk(puppet, kStairs, motion->frames, {}, motion->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m));
+  // (91 % within 1 cm, 0 frames airborne; the old stance: 66 frames with both feet in the air)
+  EXPECT_GE(m.lowerFootOnSurface, 0.85);
+  EXPECT_LE(m.thighCorrelation, -0.3);
+  EXPECT_LE(m.plantedSlipP95, 0.004);
+  EXPECT_EQ(motion->stats.framesWithLegContact, 0);
+  long airborne = 0;  // frames with neither foot planted
+  for (size_t i = 1; i < motion->frames.size(); ++i)
+    if (motion->stats.plantedFeet[i] == 0) ++airborne;
+  EXPECT_LE(airborne, 10);
+}
+
+TEST(Walking, AStepLandsBeforeTheFootItLeftBehindMustLetGo) {
+  // The lady's short steps: a foot that lifts while the other is still in the air must land
+  // before that one, once down, is carried out of its reach (a swing timed only against a
+  // planted support let the two feet leave the ground in turn, a cascade of short hops).
+  const Puppet puppet = shippedScene("meeting").actors[0].puppet;
+  auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet));
+  ASSERT_TRUE(motion.isOk()) << motion.status().message();
+  long airborne = 0;
+  for (int p : motion->stats.plantedFeet) airborne += p == 0;
+  const WalkMetrics m = measureWalk(puppet, kFlatGround, motion->frames, {}, motion->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m) + " airborne " + std::to_string(airborne));
+  EXPECT_LE(airborne, 5);  // 0 (legs-7: 38)
+  EXPECT_LE(m.thighCorrelation, -0.3);
 }
 
 }  // namespace

@@ -84,7 +84,15 @@ double walkingPelvisHeight(const Puppet& puppet, double lean) {
 }
 
 double stancePelvisHeight(const Puppet& puppet) {
-  return walkingPelvisHeight(puppet, std::atan(std::max(0.0, puppet.contact.friction)));
+  const double lean = std::atan(std::max(0.0, puppet.contact.friction));
+  double height = 0;
+  for (const Joint& thigh : puppet.joints) {
+    if (!thigh.pendulum || thigh.parent != 1) continue;
+    for (const Joint& shin : puppet.joints)
+      if (shin.pendulum && shin.parent == thigh.id)
+        height = std::max(height, -thigh.pivot.y() + (holdReach(shin) - kReachMargin) * std::cos(lean));
+  }
+  return height;
 }
 
 std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const NamedPolygons& obstacles,
@@ -134,7 +142,10 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
       continue;
     }
     hasSurface[i] = 1;
-    groundY[i] = surface.meanHeight(q[0], settings.footSpan, below, 0.0);
+    // The mean under the feet, but no higher over the lowest point there than a foot on it can
+    // still hold (a riser or a steep slope under the stride: the knee of the higher foot bends).
+    groundY[i] = std::min(surface.meanHeight(q[0], settings.footSpan, below, 0.0),
+                          surface.lowestHeight(q[0], settings.footSpan, below, 0.0) + settings.lowSlack);
   }
   groundY = boxAverage(boxAverage(groundY, radius), radius);
   // `stance: free` from a key frame to the next: no grounding there (the smoothing below then

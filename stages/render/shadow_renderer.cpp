@@ -66,6 +66,7 @@ struct DrawItem {
 struct Range {
   GLint first = 0;
   GLsizei count = 0;
+  bool convex = false;  // a fan of it covers each pixel once: drawn without the stencil passes
 };
 
 // The GL state of one scenery object: its polygons in the shared static buffer.
@@ -328,7 +329,7 @@ struct ShadowRenderer::Impl {
     for (const SceneObject& object : scene.objects) {
       ObjectGeometry geometry;
       if (object.fromImage) {  // the image's rectangle, UVs over it; its outlines only collide
-        Range r{static_cast<GLint>(vertices.size() / 4), 4};
+        Range r{static_cast<GLint>(vertices.size() / 4), 4, true};
         const Eigen::Vector2d &lo = object.imageMin, &hi = object.imageMax;
         vertices.insert(vertices.end(), {static_cast<float>(lo.x()), static_cast<float>(lo.y()), 0, 0,
                                          static_cast<float>(hi.x()), static_cast<float>(lo.y()), 1, 0,
@@ -417,10 +418,16 @@ struct ShadowRenderer::Impl {
   }
 
   // Fills a polygon of any shape with the even-odd rule: a fan toggles the stencil, then a
-  // second fan draws where the stencil is odd and clears it for the next polygon.
+  // second fan draws where the stencil is odd and clears it for the next polygon. A triangle
+  // or a convex polygon (an image's rectangle) is its own fan's coverage: one pass, the same
+  // fragments, and its fragment shader (the leather's) runs once instead of twice.
   void fillPolygon(const Range& r) {
     if (r.count == 3) {
       gl.DrawArrays(GL_TRIANGLES, r.first, 3);
+      return;
+    }
+    if (r.convex) {  // the stencil passes' second fan, alone
+      gl.DrawArrays(GL_TRIANGLE_FAN, r.first, r.count);
       return;
     }
     gl.Enable(GL_STENCIL_TEST);

@@ -70,10 +70,13 @@ sp::StatusOr<std::string> libpngEncode(const cv::Mat& bottomUpRgb, int level) {
 int main(int argc, char** argv) {
   int frameCount = 60;
   std::string backend = "osmesa", sceneFile = "scenes/bridge.yaml";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--frames")) frameCount = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--backend")) backend = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--scene")) sceneFile = argv[i + 1];
+  bool stageOnly = false;  // --stage-only: only the whole stage at -j 2 (for perf record)
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--stage-only")) stageOnly = true;
+    else if (i + 1 >= argc) break;
+    else if (!std::strcmp(argv[i], "--frames")) frameCount = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--backend")) backend = argv[++i];
+    else if (!std::strcmp(argv[i], "--scene")) sceneFile = argv[++i];
   }
   sp::RealFileSystem fs;
   sp::ParseDeps deps;
@@ -104,19 +107,24 @@ int main(int argc, char** argv) {
     std::vector<sp::FramePoses> frames = sp::poseSource(scene);
     std::vector<long> picks = spreadFrames(frames.size(), frameCount);
 
-    double gl = 0, read = 0, floorSeconds = 0;
+    double gl = 0, read = 0, floorSeconds = 0, glCpu = 0;
     std::map<int, double> encodeSeconds;
     std::map<int, size_t> encodeBytes;
     double libpngSeconds = 0;
     size_t libpngBytes = 0;
     std::string description;
     cv::Mat lastImage;
+    double setupSeconds = 0, setupCpu = 0;
     {
+      auto setup0 = Clock::now();
+      double setupCpu0 = cpuSeconds();
       auto context = sp::makeGlContext(backend);
       if (!context.isOk()) return fail(context.status());
       description = (*context)->describe();
       auto renderer = sp::ShadowRenderer::create((*context)->gl(), scene, *assets);
       if (!renderer.isOk()) return fail(renderer.status());
+      setupSeconds = since(setup0);
+      setupCpu = cpuSeconds() - setupCpu0;
       cv::Mat image;
       for (int w = 0; w < 3; ++w) {  // warm-up: shader compilation, first allocations
         if (auto s = (*renderer)->draw(picks[0], frames[static_cast<size_t>(picks[0])].actors); !s.isOk()) return fail(s);
@@ -124,16 +132,19 @@ int main(int argc, char** argv) {
       }
       std::vector<cv::Mat> samples;
       for (long f : picks) {
+        double cpu0 = cpuSeconds();
         auto t0 = Clock::now();
         if (auto s = (*renderer)->draw(f, frames[static_cast<size_t>(f)].actors); !s.isOk()) return fail(s);
         auto t1 = Clock::now();
         if (auto s = (*renderer)->readBackBottomUpRgb(image); !s.isOk()) return fail(s);
         gl += std::chrono::duration<double>(t1 - t0).count();
         read += since(t1);
+        glCpu += cpuSeconds() - cpu0;
         if (samples.size() < 8) samples.push_back(image.clone());
       }
       // Each writer side by side on the same frames: libpng at level 1 as before, libdeflate at 0-9.
       for (int level : {1}) {
+        if (stageOnly) break;
         auto t0 = Clock::now();
         for (const cv::Mat& m : samples) {
           auto png = libpngEncode(m, level);
@@ -144,6 +155,7 @@ int main(int argc, char** argv) {
         libpngBytes /= samples.size();
       }
       for (int level : {0, 1, 3, 6, 9}) {
+        if (stageOnly) break;
         sp::FrameEncoder encode = sp::pngFrameEncoder(level);
         auto t0 = Clock::now();
         for (const cv::Mat& m : samples) {
@@ -158,7 +170,7 @@ int main(int argc, char** argv) {
       // The floor: clear, read back, encode at the scene's level, write.
       sp::FrameEncoder encode = sp::pngFrameEncoder(scene.render.pngCompression);
       auto t0 = Clock::now();
-      for (size_t i = 0; i < picks.size(); ++i) {
+      for (size_t i = 0; i < picks.size() && !stageOnly; ++i) {
         if (auto s = (*renderer)->drawNothing(); !s.isOk()) return fail(s);
         if (auto s = (*renderer)->readBackBottomUpRgb(image); !s.isOk()) return fail(s);
         auto png = encode(image);
@@ -169,9 +181,13 @@ int main(int argc, char** argv) {
     }
     double n = static_cast<double>(picks.size());
     std::printf("\n%dx%d  (%s)\n", size[0], size[1], description.c_str());
+    std::printf("  context + renderer setup (once per render thread) %.0f ms, CPU %.0f ms\n", 1e3 * setupSeconds,
+                1e3 * setupCpu);
     std::printf("  GL draw (all layers, blur, composite) %7.2f ms  -> %6.1f frames/s\n", 1e3 * gl / n, n / gl);
     std::printf("  read-back (bottom-up RGB, as GL holds it) %4.2f ms\n", 1e3 * read / n);
-    std::printf("  GL + read-back                        %7.2f ms  -> %6.1f frames/s\n", 1e3 * (gl + read) / n, n / (gl + read));
+    std::printf("  GL + read-back                        %7.2f ms  -> %6.1f frames/s  (CPU %.2f ms, llvmpipe's threads included)\n",
+                1e3 * (gl + read) / n, n / (gl + read), 1e3 * glCpu / n);
+    if (!stageOnly) {
     if (std::getenv("SP_BENCH_STRATEGIES")) {
       const char* names[] = {"default", "filtered", "huffman", "rle"};
       for (int strategy = 0; strategy < 4; ++strategy)
@@ -192,11 +208,14 @@ int main(int argc, char** argv) {
                   1e3 * seconds, encodeBytes[level] / 1024, libpngSeconds / seconds);
     std::printf("  floor (clear+read+PNG %d+write)        %7.2f ms  -> %6.1f frames/s\n", scene.render.pngCompression,
                 1e3 * floorSeconds, 1 / floorSeconds);
+    }
 
     std::vector<long> stagePicks = spreadFrames(frames.size(), 3 * frameCount);
     for (int jobs : {1, 2}) {
+      if (stageOnly && jobs == 1) continue;
       double wallBefore = 0;
       for (bool libpng : {true, false}) {
+        if (stageOnly && libpng) continue;
         sp::FramePoolOptions options;
         options.jobs = jobs;
         options.backend = backend;

@@ -17,6 +17,7 @@ namespace sp {
   X(PFNGLGETSTRINGPROC, GetString)                                  \
   X(PFNGLGETINTEGERVPROC, GetIntegerv)                              \
   X(PFNGLVIEWPORTPROC, Viewport)                                    \
+  X(PFNGLSCISSORPROC, Scissor)                                      \
   X(PFNGLCLEARCOLORPROC, ClearColor)                                \
   X(PFNGLCLEARSTENCILPROC, ClearStencil)                            \
   X(PFNGLCLEARPROC, Clear)                                          \

@@ -36,6 +36,12 @@ struct Target {
   double scale = 1;           // output px per buffer px (0.5: supersampled 2x)
 };
 
+// Pixels [x0, x1) x [y0, y1) of a buffer.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  long area() const { return static_cast<long>(x1 - x0) * (y1 - y0); }
+};
+
 // Gaussian weights folded into bilinear pairs, for blur.frag.
 struct BlurKernel {
   float centre = 1;
@@ -123,6 +129,7 @@ struct ShadowRenderer::Impl {
   const GlApi& gl;
   const Scene& scene;
   const RenderAssets& assets;
+  RenderShortcuts shortcuts;
   int width = 0, height = 0;
   Eigen::Vector2d metresPerPixel{1, 1};
 
@@ -539,8 +546,60 @@ struct ShadowRenderer::Impl {
     gl.Disable(GL_BLEND);
   }
 
-  void blurGroup(LayerGroup& g) {
+  // Where a still group's scenery lands in its buffer (each object's bounding box, a pixel
+  // beyond), or nothing for a live group (its actors move). Outside these the buffer holds
+  // its clear value.
+  std::vector<PixelRect> stillRects(const LayerGroup& g) const {
+    if (g.live || !shortcuts.blurNearSceneryOnly) return {};
+    std::vector<PixelRect> rects;
+    const double pxX = 1.0 / (metresPerPixel.x() * g.target.scale), pxY = 1.0 / (metresPerPixel.y() * g.target.scale);
+    for (int layer : g.layers) {
+      double depth = scene.layers[static_cast<size_t>(layer)].depth;
+      for (const DrawItem& item : layerItems[static_cast<size_t>(layer)]) {
+        if (item.actor) return {};
+        const SceneObject& object = scene.objects[static_cast<size_t>(item.index)];
+        std::vector<Eigen::Vector2d> corners;
+        if (object.fromImage) {
+          corners = {object.imageMin, object.imageMax};
+        } else {
+          for (const Polygon& polygon : object.outlines) corners.insert(corners.end(), polygon.begin(), polygon.end());
+        }
+        if (corners.empty()) continue;
+        Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+        for (const Eigen::Vector2d& c : corners) {
+          Eigen::Vector2d p = screenFromLayer(scene.lantern, depth, c);
+          lo = lo.cwiseMin(p);
+          hi = hi.cwiseMax(p);
+        }
+        auto clampX = [&](double v) { return static_cast<int>(std::clamp(v, -1.0, g.target.width + 1.0)); };
+        auto clampY = [&](double v) { return static_cast<int>(std::clamp(v, -1.0, g.target.height + 1.0)); };
+        rects.push_back({clampX(std::floor(lo.x() * pxX) - 1), clampY(std::floor(lo.y() * pxY) - 1),
+                         clampX(std::ceil(hi.x() * pxX) + 1), clampY(std::ceil(hi.y() * pxY) + 1)});
+      }
+    }
+    return rects;
+  }
+
+  // Blurs a group's buffer. A still group's is blurred only near its scenery (`rects`, when
+  // they cover less than the buffer): the blur of the clear value elsewhere is the clear value
+  // again (the weights sum to 1), so the picture is the same to the bit, for a fraction of the
+  // lantern blur's fetches.
+  void blurGroup(LayerGroup& g, const std::vector<PixelRect>& rects = {}) {
     if (!g.blurred) return;
+    // How far a tap reaches: the farthest merged pair's offset, its bilinear neighbour, a pixel more.
+    float reach = 0;
+    for (float o : g.kernel.offsets) reach = std::max(reach, o);
+    const int margin = static_cast<int>(std::ceil(reach)) + 2;
+    std::vector<PixelRect> regions;
+    long area = 0;
+    for (const PixelRect& r : rects) {
+      PixelRect e{std::max(0, r.x0 - margin), std::max(0, r.y0 - margin), std::min(g.target.width, r.x1 + margin),
+                  std::min(g.target.height, r.y1 + margin)};
+      if (e.x0 >= e.x1 || e.y0 >= e.y1) continue;
+      regions.push_back(e);
+      area += e.area();
+    }
+    const bool scissored = !rects.empty() && area < static_cast<long>(g.target.width) * g.target.height;
     gl.UseProgram(blurProgram.id());
     gl.BindVertexArray(emptyVao);
     gl.Uniform1i(blurProgram.uniform("uSource"), 0);
@@ -549,22 +608,36 @@ struct ShadowRenderer::Impl {
     gl.Uniform1fv(blurProgram.uniform("uOffsets"), static_cast<GLsizei>(g.kernel.offsets.size()), g.kernel.offsets.data());
     gl.Uniform1fv(blurProgram.uniform("uWeights"), static_cast<GLsizei>(g.kernel.weights.size()), g.kernel.weights.data());
     gl.ActiveTexture(GL_TEXTURE0);
+    // Draws the full-screen triangle, inside each region when scissored.
+    auto pass = [&] {
+      if (!scissored) return gl.DrawArrays(GL_TRIANGLES, 0, 3);
+      gl.Enable(GL_SCISSOR_TEST);
+      for (const PixelRect& r : regions) {
+        gl.Scissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+        gl.DrawArrays(GL_TRIANGLES, 0, 3);
+      }
+      gl.Disable(GL_SCISSOR_TEST);
+    };
     // Across, into the scratch buffer; then down, back into the group's buffer.
     bindForDrawing(g.scratch);
+    if (scissored) {  // what the pass across leaves outside the regions: the clear value
+      gl.ClearColor(1, 1, 1, 0);
+      gl.Clear(GL_COLOR_BUFFER_BIT);
+    }
     gl.BindTexture(GL_TEXTURE_2D, g.target.colour);
     gl.Uniform2f(blurProgram.uniform("uStep"), 1.0f / g.target.width, 0.0f);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    pass();
     bindForDrawing(g.target);
     gl.BindTexture(GL_TEXTURE_2D, g.scratch.colour);
     gl.Uniform2f(blurProgram.uniform("uStep"), 0.0f, 1.0f / g.target.height);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    pass();
   }
 
   void drawGroup(LayerGroup& g, Items which, const std::vector<Configuration>* poses) {
     bindForDrawing(g.target);
     clearFilter();
     drawLayers(g.target, g.layers, which, poses);
-    blurGroup(g);
+    blurGroup(g, stillRects(g));
   }
 
   // The rods: from where they hold the puppet, down and back to the puppeteer's hand; their
@@ -731,8 +804,9 @@ int ShadowRenderer::width() const { return impl_->width; }
 int ShadowRenderer::height() const { return impl_->height; }
 
 StatusOr<std::unique_ptr<ShadowRenderer>> ShadowRenderer::create(const GlApi& gl, const Scene& scene,
-                                                                 const RenderAssets& assets) {
+                                                                 const RenderAssets& assets, RenderShortcuts shortcuts) {
   auto impl = std::make_unique<Impl>(gl, scene, assets);
+  impl->shortcuts = shortcuts;
   impl->width = scene.screen.width;
   impl->height = scene.screen.height;
   if (impl->width <= 0 || impl->height <= 0 || scene.screen.size.x() <= 0 || scene.screen.size.y() <= 0)

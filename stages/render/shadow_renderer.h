@@ -14,11 +14,17 @@
 
 namespace sp {
 
+// Work the renderer may skip; every choice gives the same picture to the bit (tests compare).
+struct RenderShortcuts {
+  bool blurNearSceneryOnly = true;  // a still layer group is blurred only near its scenery
+};
+
 class ShadowRenderer {
  public:
   // Uploads the scene's geometry, textures and shaders. `scene` and `assets` must outlive it.
   static StatusOr<std::unique_ptr<ShadowRenderer>> create(const GlApi& gl, const Scene& scene,
-                                                          const RenderAssets& assets);
+                                                          const RenderAssets& assets,
+                                                          RenderShortcuts shortcuts = {});
   ~ShadowRenderer();
   ShadowRenderer(const ShadowRenderer&) = delete;
   ShadowRenderer& operator=(const ShadowRenderer&) = delete;

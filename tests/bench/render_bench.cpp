@@ -3,7 +3,12 @@
 // (clear + read-back + PNG + write only), the frame writer (libdeflate, formats/frame_png.h)
 // side by side with the libpng-through-OpenCV writing it replaced. Prints figures; asserts nothing.
 //
-//   render_bench [--frames N] [--backend osmesa|egl] [--scene scenes/bridge.yaml]
+// Also: the once-per-render-thread setup (context, uploads, the baked background), GL's CPU per
+// frame (llvmpipe's threads included), and each whole-stage run's CPU per frame with that setup
+// taken out (the steady state a longer film tends to).
+//
+//   render_bench [--frames N] [--backend osmesa|egl] [--scene scenes/bridge.yaml] [--stage-only]
+//   --stage-only: GL and the whole stage at -j 2 with the frame writer in use (for perf record)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -235,11 +240,14 @@ int main(int argc, char** argv) {
         double wall = since(t0), cpu = cpuSeconds() - cpu0;
         if (libpng) wallBefore = wall;
         double m = static_cast<double>(stagePicks.size());
+        const unsigned cores = std::thread::hardware_concurrency();
+        const double steadyCpu = std::max(1e-9, cpu - setupCpu);  // one render thread at -j 1 and -j 2
         std::printf("  whole stage -j %d, %-21s %6.1f frames/s%s  CPU %5.1f ms/frame -> <= %5.1f frames/s on %d idle cores  "
+                    "(setup taken out: %5.1f ms -> <= %5.1f frames/s)  "
                     "[per frame, thread-summed: GL %.1f, read %.1f, PNG %.1f, write %.1f ms; incl. context start]\n",
                     jobs, libpng ? "libpng (before):" : "libdeflate (now):", m / wall,
-                    libpng ? "       " : ("  " + std::to_string(wallBefore / wall).substr(0, 4) + "x").c_str(),
-                    1e3 * cpu / m, std::thread::hardware_concurrency() * m / cpu, std::thread::hardware_concurrency(),
+                    wallBefore <= 0 ? "       " : ("  " + std::to_string(wallBefore / wall).substr(0, 4) + "x").c_str(),
+                    1e3 * cpu / m, cores * m / cpu, cores, 1e3 * steadyCpu / m, cores * m / steadyCpu,
                     1e3 * t.gl / m, 1e3 * t.readBack / m, 1e3 * t.encode / m, 1e3 * t.write / m);
       }
     }

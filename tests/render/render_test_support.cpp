@@ -43,7 +43,8 @@ SceneObject squareObject(const std::string& layer, Eigen::Vector2d centre, doubl
   return o;
 }
 
-cv::Mat renderFrame(const Scene& scene, const std::string& backend, std::string* error, long frame) {
+cv::Mat renderFrame(const Scene& scene, const std::string& backend, std::string* error, long frame,
+                    RenderShortcuts shortcuts) {
   auto fail = [&](const Status& s) {
     if (error) *error = s.message();
     return cv::Mat();
@@ -53,7 +54,7 @@ cv::Mat renderFrame(const Scene& scene, const std::string& backend, std::string*
   if (!assets.isOk()) return fail(assets.status());
   auto context = makeGlContext(backend);
   if (!context.isOk()) return fail(context.status());
-  auto renderer = ShadowRenderer::create((*context)->gl(), scene, *assets);
+  auto renderer = ShadowRenderer::create((*context)->gl(), scene, *assets, shortcuts);
   if (!renderer.isOk()) return fail(renderer.status());
   std::vector<Configuration> poses;
   std::vector<int> facings;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "pipeline/scene_model.h"
+#include "stages/render/shadow_renderer.h"
 
 namespace sp::test {
 
@@ -15,7 +16,8 @@ Scene plainScene(int width, int height, double lanternSize);
 SceneObject squareObject(const std::string& layer, Eigen::Vector2d centre, double side, Eigen::Vector3d colour);
 // Renders frame 0 of `scene` (actors at their first pose) with `backend`; empty on failure
 // (the reason goes to `error`).
-cv::Mat renderFrame(const Scene& scene, const std::string& backend, std::string* error = nullptr, long frame = 0);
+cv::Mat renderFrame(const Scene& scene, const std::string& backend, std::string* error = nullptr, long frame = 0,
+                    RenderShortcuts shortcuts = {});
 // The bridge scene at a small resolution, its key frames cut to `seconds`.
 Scene smallBridge(int width, int height, double seconds);
 // Linear light of one 8-bit sRGB channel value.

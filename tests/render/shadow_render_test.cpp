@@ -249,6 +249,32 @@ TEST(ShadowRender, SameFrameTwiceGivesTheSameBytes) {
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
 }
 
+// A still group is blurred only near its scenery; the picture must be the one the blur of the
+// whole buffer gives, penumbra included, also for scenery cut by the buffer's edge.
+TEST(ShadowRender, BlurringOnlyNearStillSceneryGivesTheSameBytes) {
+  RenderShortcuts everywhere;
+  everywhere.blurNearSceneryOnly = false;
+  Scene bridge = test::smallBridge(320, 180, 1.0);  // image scenery in two still groups
+  cv::Mat near = test::renderFrame(bridge, "osmesa", nullptr, 12), all = test::renderFrame(bridge, "osmesa", nullptr, 12, everywhere);
+  ASSERT_FALSE(near.empty());
+  ASSERT_FALSE(all.empty());
+  EXPECT_EQ(cv::norm(near, all, cv::NORM_INF), 0.0);
+
+  Scene scene = test::plainScene(320, 160, 0.2);
+  scene.layers.push_back({"deep", 0.3});  // sigma ~3.4 px at 160 px/m
+  scene.objects.push_back(test::squareObject("deep", {0.6, 0.5}, 0.2, {0.2, 0.2, 0.2}));
+  scene.objects.push_back(test::squareObject("deep", {1.95, 0.02}, 0.2, {0.3, 0.5, 0.2}));  // off the corner
+  cv::Mat a = test::renderFrame(scene, "osmesa"), b = test::renderFrame(scene, "osmesa", nullptr, 0, everywhere);
+  ASSERT_FALSE(a.empty());
+  ASSERT_FALSE(b.empty());
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  // The first square's shadow spans x 0.286..0.571 m (magnified 1/0.7 about the lantern at
+  // x 1 m), px 45.7..91.4; its penumbra still darkens a pixel 4 px outside, none 35 px away.
+  const int y = 80;
+  EXPECT_LT(linearAt(a, 41, y)[1], 0.97 * linearAt(a, 10, y)[1]);
+  EXPECT_EQ(linearAt(a, 10, y), linearAt(a, 5, y));
+}
+
 TEST(ShadowRender, PoolGivesTheSameBytesWithOneOrEightJobs) {
   Scene scene = test::smallBridge(320, 180, 0.5);
   RealFileSystem fs;

@@ -246,7 +246,7 @@ int main(int argc, char** argv) {
                     "(setup taken out: %5.1f ms -> <= %5.1f frames/s)  "
                     "[per frame, thread-summed: GL %.1f, read %.1f, PNG %.1f, write %.1f ms; incl. context start]\n",
                     jobs, libpng ? "libpng (before):" : "libdeflate (now):", m / wall,
-                    wallBefore <= 0 ? "       " : ("  " + std::to_string(wallBefore / wall).substr(0, 4) + "x").c_str(),
+                    libpng || wallBefore <= 0 ? "       " : ("  " + std::to_string(wallBefore / wall).substr(0, 4) + "x").c_str(),
                     1e3 * cpu / m, cores * m / cpu, cores, 1e3 * steadyCpu / m, cores * m / steadyCpu,
                     1e3 * t.gl / m, 1e3 * t.readBack / m, 1e3 * t.encode / m, 1e3 * t.write / m);
       }

@@ -1,5 +1,7 @@
 #include "formats/frame_png.h"
 
+#include <isa-l/igzip_lib.h>
+#include <limits>
 #include <libdeflate.h>
 
 #include <algorithm>
@@ -32,8 +34,26 @@ void appendChunk(std::string& out, const char type[4], const unsigned char* data
 
 }  // namespace
 
-FramePngWriter::FramePngWriter(int level) : level_(std::clamp(level, 0, 9)) {
+FramePngWriter::FramePngWriter(int level, LevelOneDeflater levelOne) : level_(std::clamp(level, 0, 9)) {
   compressor_ = libdeflate_alloc_compressor(level_);
+  if (level_ == 1 && levelOne == LevelOneDeflater::kIgzip) igzipLevelBuffer_.resize(ISAL_DEF_LVL1_DEFAULT);
+}
+
+size_t FramePngWriter::igzipCompress(size_t capacity) {
+  isal_zstream stream;
+  isal_deflate_stateless_init(&stream);
+  stream.level = 1;
+  stream.level_buf = igzipLevelBuffer_.data();
+  stream.level_buf_size = static_cast<std::uint32_t>(igzipLevelBuffer_.size());
+  stream.gzip_flag = IGZIP_ZLIB;
+  stream.end_of_stream = 1;
+  stream.flush = NO_FLUSH;
+  stream.next_in = filtered_.data();
+  stream.avail_in = static_cast<std::uint32_t>(filtered_.size());
+  stream.next_out = compressed_.data();
+  stream.avail_out = static_cast<std::uint32_t>(capacity);
+  if (isal_deflate_stateless(&stream) != COMP_OK) return 0;
+  return stream.total_out;
 }
 
 FramePngWriter::~FramePngWriter() { libdeflate_free_compressor(compressor_); }
@@ -57,9 +77,15 @@ StatusOr<std::string> FramePngWriter::encode(const RgbRows& image) {
       for (size_t x = 0; x < rowBytes; ++x) line[1 + x] = static_cast<unsigned char>(row[x] - above[x]);
     }
   }
-  compressed_.resize(libdeflate_zlib_compress_bound(compressor_, filtered_.size()));
-  size_t streamBytes =
-      libdeflate_zlib_compress(compressor_, filtered_.data(), filtered_.size(), compressed_.data(), compressed_.size());
+  // Room for either compressor's worst case (stored blocks: 5 bytes per 64 KB, plus the zlib
+  // header and trailer).
+  compressed_.resize(libdeflate_zlib_compress_bound(compressor_, filtered_.size()) + filtered_.size() / 1024 + 64);
+  size_t streamBytes = 0;
+  if (!igzipLevelBuffer_.empty() && filtered_.size() <= std::numeric_limits<std::uint32_t>::max() / 2)
+    streamBytes = igzipCompress(compressed_.size());
+  if (streamBytes == 0)
+    streamBytes = libdeflate_zlib_compress(compressor_, filtered_.data(), filtered_.size(), compressed_.data(),
+                                           compressed_.size());
   if (streamBytes == 0) return Status::internal("PNG: the deflate stream did not fit its bound");
 
   unsigned char header[13];

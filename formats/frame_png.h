@@ -1,6 +1,8 @@
 // The render stage's frame images (frames/00001.png): 8-bit RGB PNGs, non-interlaced, one
-// IDAT. Written with libdeflate: every row Up-filtered (measured smaller and faster than
-// libpng's adaptive filters on the cloth weave), deflated at the scene's png_compression.
+// IDAT. Every row Up-filtered (measured smaller and faster than libpng's adaptive filters on
+// the cloth weave), deflated at the scene's png_compression: level 1, the default, with ISA-L's
+// igzip (2.3x libdeflate's speed on the bridge's frames for 5 % more bytes: issue 18), the
+// other levels with libdeflate.
 // Read back with libdeflate too (the encode stage): any 8-bit RGB, non-interlaced PNG, with
 // any of PNG's five row filters; other kinds of PNG are refused, for the caller to read another way.
 #pragma once
@@ -26,11 +28,15 @@ struct RgbRows {
   std::ptrdiff_t stride = 0;
 };
 
+// Which library deflates level 1: igzip (the default, the fastest) or libdeflate (render_bench
+// times the two side by side). Every other level is libdeflate's.
+enum class LevelOneDeflater { kIgzip, kLibdeflate };
+
 // Encodes frames as PNG; keeps its compressor and scratch rows between frames. One per thread.
 class FramePngWriter {
  public:
   // `level` 0..9 (clamped): 0 stores the rows unfiltered and uncompressed.
-  explicit FramePngWriter(int level);
+  explicit FramePngWriter(int level, LevelOneDeflater levelOne = LevelOneDeflater::kIgzip);
   ~FramePngWriter();
   FramePngWriter(const FramePngWriter&) = delete;
   FramePngWriter& operator=(const FramePngWriter&) = delete;
@@ -39,8 +45,13 @@ class FramePngWriter {
   StatusOr<std::string> encode(const RgbRows& image);
 
  private:
+  // Deflates filtered_ into compressed_ (`capacity` bytes) with igzip at level 1; the stream's
+  // bytes, or 0 when it did not fit.
+  size_t igzipCompress(size_t capacity);
+
   int level_;
   libdeflate_compressor* compressor_ = nullptr;
+  std::vector<unsigned char> igzipLevelBuffer_;  // igzip's level-1 hash tables (level 1 only)
   std::vector<unsigned char> filtered_;    // filter byte + row, per row
   std::vector<unsigned char> compressed_;  // the zlib stream
 };

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libompl-dev libfcl-dev libcgal-dev libosmesa6-dev libegl-dev libgles-dev libgl-dev
   libopencv-dev libopencv-contrib-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libssl-dev
-  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-dev libpng-dev libjpeg-dev libdeflate-dev
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-dev libpng-dev libjpeg-dev libdeflate-dev libisal-dev
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-plugins-ugly
   gstreamer1.0-libav libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev
   libcpp-httplib-dev libsndfile1-dev libsamplerate0-dev libpango1.0-dev libcairo2-dev fonts-noto-cjk

@@ -172,8 +172,8 @@ auto guarded(PoolState& state, Body body) {
 
 }  // namespace
 
-FrameEncoder pngFrameEncoder(int level) {
-  auto writer = std::make_shared<FramePngWriter>(level);
+FrameEncoder pngFrameEncoder(int level, LevelOneDeflater levelOne) {
+  auto writer = std::make_shared<FramePngWriter>(level, levelOne);
   return [writer](const cv::Mat& bottomUpRgb) -> StatusOr<std::string> {
     if (bottomUpRgb.type() != CV_8UC3 || !bottomUpRgb.isContinuous() || bottomUpRgb.empty())
       return Status::internal("render: a read-back frame that is not continuous 8-bit RGB");

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/frame_png.h"
 #include "pipeline/progress.h"
 #include "pipeline/scene_model.h"
 #include "stages/render/pose_source.h"
@@ -21,7 +22,8 @@ namespace sp {
 using FrameEncoder = std::function<StatusOr<std::string>(const cv::Mat& bottomUpRgb)>;
 
 // PNG through FramePngWriter (formats/frame_png.h) at a deflate level 0..9; one per thread.
-FrameEncoder pngFrameEncoder(int level);
+// `levelOne`: which library deflates level 1 (render_bench times both).
+FrameEncoder pngFrameEncoder(int level, LevelOneDeflater levelOne = LevelOneDeflater::kIgzip);
 
 struct FramePoolOptions {
   int jobs = 1;                   // writer threads; render threads = max(1, jobs / 4)

@@ -18,7 +18,7 @@ namespace {
 
 // 3: frames deflated by libdeflate (same pixels); 4: puppets facing left; 5: parts and scenery
 // given as images (leather grain, cut edges, rivets at the pivots)
-constexpr const char* kCodeVersion = "render-6";  // 6: props and dangling parts
+constexpr const char* kCodeVersion = "render-7";  // 7: frames deflated with igzip at level 1
 
 class RenderStage : public Stage {
  public:

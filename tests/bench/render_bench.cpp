@@ -117,6 +117,8 @@ int main(int argc, char** argv) {
     std::map<int, size_t> encodeBytes;
     double libpngSeconds = 0;
     size_t libpngBytes = 0;
+    double libdeflateOneSeconds = 0;
+    size_t libdeflateOneBytes = 0;
     std::string description;
     cv::Mat lastImage;
     double setupSeconds = 0, setupCpu = 0;
@@ -171,6 +173,17 @@ int main(int argc, char** argv) {
         encodeSeconds[level] = since(t0) / samples.size();
         encodeBytes[level] /= samples.size();
       }
+      if (!stageOnly) {  // level 1 as it was before igzip, beside igzip's
+        sp::FrameEncoder encode = sp::pngFrameEncoder(1, sp::LevelOneDeflater::kLibdeflate);
+        auto t0 = Clock::now();
+        for (const cv::Mat& m : samples) {
+          auto png = encode(m);
+          if (!png.isOk()) return fail(png.status());
+          libdeflateOneBytes += png->size();
+        }
+        libdeflateOneSeconds = since(t0) / samples.size();
+        libdeflateOneBytes /= samples.size();
+      }
       lastImage = samples.back();
       // The floor: clear, read back, encode at the scene's level, write.
       sp::FrameEncoder encode = sp::pngFrameEncoder(scene.render.pngCompression);
@@ -208,9 +221,12 @@ int main(int argc, char** argv) {
         }
     }
     std::printf("  PNG libpng (OpenCV, before) level 1    %7.2f ms  %8zu KB\n", 1e3 * libpngSeconds, libpngBytes / 1024);
+    std::printf("  PNG libdeflate level 1 (before igzip)  %7.2f ms  %8zu KB  (%.1fx libpng's speed)\n",
+                1e3 * libdeflateOneSeconds, libdeflateOneBytes / 1024, libpngSeconds / libdeflateOneSeconds);
     for (auto& [level, seconds] : encodeSeconds)
-      std::printf("  PNG libdeflate level %d                 %7.2f ms  %8zu KB  (%.1fx libpng's speed)\n", level,
-                  1e3 * seconds, encodeBytes[level] / 1024, libpngSeconds / seconds);
+      std::printf("  PNG %-10s level %d                 %7.2f ms  %8zu KB  (%.1fx libpng's speed, %.2fx libdeflate's "
+                  "level 1)\n", level == 1 ? "igzip" : "libdeflate", level, 1e3 * seconds, encodeBytes[level] / 1024,
+                  libpngSeconds / seconds, libdeflateOneSeconds / seconds);
     std::printf("  floor (clear+read+PNG %d+write)        %7.2f ms  -> %6.1f frames/s\n", scene.render.pngCompression,
                 1e3 * floorSeconds, 1 / floorSeconds);
     }

@@ -45,6 +45,19 @@ TEST(FramePng, DecodesToTheSamePixelsAtEveryLevelAndSize) {
     }
 }
 
+// Level 1 is igzip's: a frame-sized picture gives the same bytes from any writer, every time,
+// and libpng reads them as the picture.
+TEST(FramePng, LevelOneGivesTheSameBytesFromEveryWriter) {
+  cv::Mat rgb = testPicture(1280, 720);
+  const RgbRows rows{rgb.data, rgb.cols, rgb.rows, static_cast<std::ptrdiff_t>(rgb.step[0])};
+  FramePngWriter first(1), second(1);
+  auto a = first.encode(rows), b = second.encode(rows), again = first.encode(rows);
+  ASSERT_TRUE(a.isOk() && b.isOk() && again.isOk());
+  EXPECT_TRUE(*a == *b);
+  EXPECT_TRUE(*a == *again);
+  EXPECT_EQ(cv::norm(decodedRgb(*a), rgb, cv::NORM_INF), 0.0);
+}
+
 TEST(FramePng, WalksBottomUpRowsUpwardsAndKeepsNoStateBetweenFrames) {
   cv::Mat picture = testPicture(64, 48), bottomUp;
   cv::flip(picture, bottomUp, 0);

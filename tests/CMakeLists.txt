@@ -15,7 +15,8 @@ sp_add_gtest(unit_tests LIBS sp_stages sp_cli
   unit/hash_cache_test.cpp
   unit/exception_guard_test.cpp
   unit/image_header_test.cpp
-  fuzz/caching_asset_decoder_test.cpp)
+  fuzz/caching_asset_decoder_test.cpp
+  fuzz/kept_yaml_loader_test.cpp)
 
 # The shared libraries below the stages: the motion model and the stage file formats.
 sp_add_gtest(motion_tests LIBS sp_motion sp_stage_parse

@@ -54,6 +54,8 @@ AssetDecoder& ParseDeps::assets() {
   return decoder ? *decoder : direct;
 }
 
+StatusOr<YAML::Node> ParseDeps::loadYaml(const YamlSource& source) { return yaml ? yaml->load(source) : source.load(); }
+
 StatusOr<TracedImage> readTracedImage(const YamlMap& map, const std::string& ownerFile, FileSystem& fs,
                                       ParseDeps& deps, std::string& path, std::string& hash) {
   std::string relative;
@@ -278,7 +280,7 @@ StatusOr<Puppet> parsePuppetFile(FileSystem& fs, const std::string& path, ParseD
   if (!text.isOk()) return text.status();  // an I/O error: the scene locates it at its 'puppet' line
   deps.files.push_back(path);
   YamlSource src{path, *text};
-  auto root = src.load();
+  auto root = deps.loadYaml(src);
   if (!root.isOk()) return root.status();
   YamlMap top(*root, src, "", {"name", "joints", "rods", "contact", "props", "dangling"});
   SP_RETURN_IF_ERROR(top.status());

@@ -16,8 +16,11 @@ namespace sp {
 struct ParseDeps {
   std::vector<std::string> files;
   AssetDecoder* decoder = nullptr;  // null: a DirectAssetDecoder (decoded afresh every parse)
+  YamlLoader* yaml = nullptr;       // null: every file's text parsed afresh (YamlSource::load)
   // The decoder to use.
   AssetDecoder& assets();
+  // The tree of a scene or puppet file, through `yaml` when there is one.
+  StatusOr<YAML::Node> loadYaml(const YamlSource& source);
 };
 
 // Resolves `relative` against the folder of `fromFile`, lexically normalised.

@@ -584,7 +584,7 @@ StatusOr<Scene> parseSceneFile(FileSystem& fs, const std::string& path, ParseDep
   auto text = fs.readFile(path, kMaxYamlFileBytes);
   if (!text.isOk()) return Status::badInput(path + ": error: cannot read the scene file: " + readErrorReason(text.status(), path));
   YamlSource src{path, *text};
-  auto root = src.load();
+  auto root = deps.loadYaml(src);
   if (!root.isOk()) return root.status();
   YamlMap top(*root, src, "",
               {"screen", "lantern", "layers", "objects", "actors", "pattern", "planner", "timing", "render", "video",

@@ -27,6 +27,17 @@ struct YamlSource {
   StatusOr<YAML::Node> load() const;
 };
 
+// Turns a YAML file's text into its tree. The parser loads every scene and puppet file through
+// one (ParseDeps::yaml), so that a caller that parses the same files over and over (the fuzz
+// harness) can keep the trees of the files that did not change.
+class YamlLoader {
+ public:
+  virtual ~YamlLoader() = default;
+  // What source.load() answers. The parser only reads a tree, so a kept one can be handed out
+  // again.
+  virtual StatusOr<YAML::Node> load(const YamlSource& source) = 0;
+};
+
 // Inclusive numeric range with a unit for messages ("m", "deg", "").
 struct Range {
   double min = -1e300;

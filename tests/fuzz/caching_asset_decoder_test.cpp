@@ -1,5 +1,6 @@
-// The fuzz harness's asset cache: the answers of the decoder it wraps, each (path, content)
-// decoded once, a changed content decoded again, errors kept as errors.
+// The fuzz harness's asset cache: the answers of the decoder it wraps, each content decoded
+// once whatever its path, a changed content decoded again, errors kept as errors about their
+// own path.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -74,6 +75,37 @@ TEST(CachingAssetDecoder, DecodesEachPathAndContentOnceAndAnswersAsTheDecoderDoe
   EXPECT_FALSE(cache.audioSeconds("").isOk());
   EXPECT_FALSE(cache.audioSeconds("").isOk());
   EXPECT_EQ(counting.calls, 5);
+}
+
+TEST(CachingAssetDecoder, TheSameBytesUnderAnotherPathAreNotDecodedAgainButAnErrorIsWordedForItsPath) {
+  CountingDecoder counting;
+  fuzz::CachingAssetDecoder cache(counting);
+  const std::string boot = readAll(sp::testing::sourceDir() + "/puppets/scholar/parts/near_boot.png");
+  ASSERT_FALSE(boot.empty());
+  auto first = cache.tracedImage(boot, "image 'parts/near_boot.png'");
+  auto second = cache.tracedImage(boot, "image 'parts/./near_boot.png'");
+  ASSERT_TRUE(first.isOk() && second.isOk());
+  EXPECT_EQ(second->pieces[0].contour, first->pieces[0].contour);
+  EXPECT_TRUE(cache.texture(boot, "a.png", true).isOk());
+  EXPECT_TRUE(cache.texture(boot, "b/../a.png", true).isOk());
+  EXPECT_EQ(counting.calls, 2);
+  // An error names the path it was asked for: another path is decoded again and named.
+  Status a = cache.texture("not an image", "a.png", true);
+  Status b = cache.texture("not an image", "b.png", true);
+  EXPECT_EQ(counting.calls, 4);
+  EXPECT_NE(a.message().find("'a.png'"), std::string::npos) << a.message();
+  EXPECT_NE(b.message().find("'b.png'"), std::string::npos) << b.message();
+  EXPECT_EQ(cache.texture("not an image", "b.png", true).message(), b.message());
+  EXPECT_EQ(counting.calls, 4);
+  // A mesh's extension picks its format, so the same bytes as .obj and as .ply are two answers.
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  auto asObj = cache.meshTriangles(obj, "m.obj", false);
+  ASSERT_TRUE(asObj.isOk()) << asObj.status().message();
+  EXPECT_TRUE(cache.meshTriangles(obj, "other/m.obj", false).isOk());
+  EXPECT_EQ(counting.calls, 5);
+  cache.meshTriangles(obj, "m.ply", false).status();
+  EXPECT_EQ(counting.calls, 6);
+  EXPECT_EQ(cache.decoded(), counting.calls);
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 // shipped original). The shipped puppet's and scenes' files are loaded once into a fake file
 // system, so every run parses from memory; the input replaces its file there for the one run.
 // What the parse decodes (meshes, textures, traced images, audio) is kept by path and content
-// (caching_asset_decoder.h), so the shipped assets are decoded once, not on every input.
+// (caching_asset_decoder.h), so the shipped assets are decoded once, not on every input, and
+// the YAML tree of the one of the two files that the input did not replace is parsed once
+// (kept_yaml_loader.h); the file the input replaced is parsed and checked in full every run.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -11,6 +13,7 @@
 
 #include "stages/parse/scene_parser.h"
 #include "tests/fuzz/caching_asset_decoder.h"
+#include "tests/fuzz/kept_yaml_loader.h"
 
 namespace {
 
@@ -37,6 +40,16 @@ sp::AssetDecoder& assets() {
   return *cache;
 }
 
+sp::YamlLoader& yamlTrees() {
+  static sp::fuzz::KeptYamlLoader* kept = [] {
+    auto* k = new sp::fuzz::KeptYamlLoader;
+    for (auto& [path, text] : baseFiles().files)
+      if (path.size() > 5 && path.compare(path.size() - 5, 5, ".yaml") == 0) k->keep(path, text);
+    return k;
+  }();
+  return *kept;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -48,6 +61,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   slot.assign(reinterpret_cast<const char*>(data + 1), size - 1);
   sp::ParseDeps deps;
   deps.decoder = &assets();
+  deps.yaml = &yamlTrees();
   auto scene = sp::parseSceneFile(fs, "scenes/terrain.yaml", deps);
   fs.files[file] = std::move(original);
   if (!scene.isOk() && scene.status().code() != sp::StatusCode::kBadInput) __builtin_trap();

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <regex>
 
 #include "pipeline/input_limits.h"
@@ -399,6 +400,53 @@ TEST_F(ParseTest, AnActorsOwnPatternAndAvoidAreKept) {
   EXPECT_EQ(back->patternOf(back->actors[1]).stride, 0.4);
   EXPECT_FALSE(back->actors[0].pattern.has_value());
   EXPECT_EQ(sceneToJson(*back), sceneToJson(*scene));
+}
+
+// Hands out what YamlSource::load gives, noting the files asked for; a file named in
+// `replaced` gets the tree of the text given there instead, or the Status given there.
+class StandInYamlLoader : public YamlLoader {
+ public:
+  StatusOr<YAML::Node> load(const YamlSource& source) override {
+    files.push_back(source.file);
+    auto text = replaced.find(source.file);
+    if (text != replaced.end()) return YamlSource{source.file, text->second}.load();
+    auto status = refused.find(source.file);
+    if (status != refused.end()) return status->second;
+    return source.load();
+  }
+  std::vector<std::string> files;
+  std::map<std::string, std::string> replaced;
+  std::map<std::string, Status> refused;
+};
+
+TEST_F(ParseTest, TheSceneAndItsPuppetFileAreLoadedThroughTheGivenYamlLoader) {
+  fs.files["scenes/t.yaml"] = base;
+  StandInYamlLoader loader;
+  ParseDeps deps;
+  deps.yaml = &loader;
+  auto scene = parseSceneFile(fs, "scenes/t.yaml", deps);
+  ASSERT_TRUE(scene.isOk()) << scene.status().message();
+  EXPECT_EQ(loader.files, (std::vector<std::string>{"scenes/t.yaml", "puppets/scholar/puppet.yaml"}));
+  ParseDeps direct;
+  auto fresh = parseSceneFile(fs, "scenes/t.yaml", direct);
+  ASSERT_TRUE(fresh.isOk());
+  EXPECT_EQ(sceneToJson(*scene), sceneToJson(*fresh));
+  EXPECT_EQ(deps.files, direct.files);
+}
+
+TEST_F(ParseTest, TheParserReadsTheTreeTheYamlLoaderGivesAndItsErrors) {
+  fs.files["scenes/t.yaml"] = base;
+  StandInYamlLoader loader;
+  loader.replaced["scenes/t.yaml"] = edit("fps: 25", "fps: 30");
+  ParseDeps deps;
+  deps.yaml = &loader;
+  auto scene = parseSceneFile(fs, "scenes/t.yaml", deps);
+  ASSERT_TRUE(scene.isOk()) << scene.status().message();
+  EXPECT_EQ(scene->screen.fps, 30);  // the loader's tree, not the file's text (fps: 25)
+  loader.refused["puppets/scholar/puppet.yaml"] = Status::badInput("puppets/scholar/puppet.yaml:1:1: error: no");
+  auto refused = parseSceneFile(fs, "scenes/t.yaml", deps);
+  ASSERT_FALSE(refused.isOk());
+  EXPECT_EQ(refused.status().message(), "puppets/scholar/puppet.yaml:1:1: error: no");
 }
 
 }  // namespace sp

@@ -52,6 +52,13 @@ sp::YamlLoader& yamlTrees() {
 
 }  // namespace
 
+// AddressSanitizer's settings for this target (ASAN_OPTIONS, when set, goes on top of them): a
+// 16 MB quarantine instead of 256 MB. A use after free is still caught while the freed block has
+// not been handed out again, i.e. within about a hundred inputs' allocations (an input allocates
+// well under 1 MB); the default's quarantine is never recycled in a short run, so every
+// allocation touched fresh pages, and the inputs ran 1.6 times slower (replayed side by side).
+extern "C" const char* __asan_default_options() { return "quarantine_size_mb=16"; }
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;
   sp::FakeFileSystem& fs = baseFiles();

@@ -23,6 +23,11 @@ TEST(Diagnostic, EditDistance) {
   EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
   EXPECT_EQ(editDistance("", "abc"), 3u);
   EXPECT_EQ(editDistance("fps", "FPS"), 0u);
+  EXPECT_EQ(editDistance("abc", ""), 3u);
+  EXPECT_EQ(editDistance("fsp", "fps"), 1u);             // a swap of neighbours
+  EXPECT_EQ(editDistance("ca", "abc"), 3u);              // no swap after an insertion (alignment)
+  EXPECT_EQ(editDistance("pivot_pxx", "pivot_px"), 1u);
+  EXPECT_EQ(editDistance(std::string(3000, 'a'), "name"), 2999u);  // a long fuzzed key
 }
 
 TEST(Diagnostic, DidYouMeanPicksTheClosestPlausibleKey) {

@@ -293,7 +293,9 @@ TEST(FootContact, TheKneeStaysOnOneBranchThroughFullStretch) {
   for (double d = full - 0.02; d < full + 0.002; d += 0.0001) {
     const Eigen::Vector2d target{hip.x(), hip.y() - d};
     const LegReach r = reachPoint(hip, shin.pivot, middle, target);
-    if (r.reached) EXPECT_LT((solePointWorld(hip, shin.pivot, middle, r.thigh, r.shin) - target).norm(), 1e-9) << d;
+    if (r.reached) {
+      EXPECT_LT((solePointWorld(hip, shin.pivot, middle, r.thigh, r.shin) - target).norm(), 1e-9) << d;
+    }
     const double knee = r.shin - r.thigh;
     if (!std::isnan(previous)) worst = std::max(worst, std::fabs(knee - previous));
     previous = knee;

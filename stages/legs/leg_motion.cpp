@@ -35,6 +35,7 @@ struct FootState {
 constexpr double kFootGap = 0.002;  // m: a planted sole rests this far above the surface
 constexpr double kStepClearance = 0.03;  // m: a stepping foot lifts its sole this far over the surface
 constexpr long kLandingLead = 5;        // internal steps: a step lands this long before the other foot would have to let go
+constexpr long kStopEvery = 50;       // internal steps between looks at settings.stop (50 ms of simulated time)
 
 // Wraps an angle near `reference` (within pi).
 double near(double angle, double reference) { return reference + std::remainder(angle - reference, 2 * M_PI); }
@@ -143,7 +144,8 @@ class LegSimulation {
   }
 
   // Runs every internal step.
-  void run() {
+  // Runs the pendulums over the whole trajectory; false when settings.stop asked it to stop.
+  bool run() {
     enterSegmentAt(0);
     for (size_t l = 0; l < legs_.size(); ++l) {
       startLeg(l);
@@ -157,7 +159,9 @@ class LegSimulation {
         if (feet_[l].planted) plantedAt_[static_cast<size_t>(k + 1)] |= 1 << l;
       }
       if ((k + 1) % settings_.contactEvery == 0) correctAtTick(k + 1);
+      if (k % kStopEvery == 0 && settings_.stop && settings_.stop()) return false;
     }
+    return true;
   }
   long footfalls() const { return footfalls_; }
   long liftoffs() const { return liftoffs_; }
@@ -711,7 +715,7 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
     trajectory.insert(trajectory.end(), part.begin(), part.end());
   }
   LegSimulation sim(puppet, *legs, segments, trajectory, settings, keys);
-  sim.run();
+  if (!sim.run()) return Status::interrupted("legs: interrupted");
 
   stats.frames = static_cast<long>(trajectory.size());
   stats.footfalls = sim.footfalls();
@@ -719,6 +723,7 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
   long lastStep = -1;  // ticks up to here belong to earlier frames
   std::vector<std::pair<double, double>> previous;
   for (size_t i = 0; i < trajectory.size(); ++i) {
+    if (settings.stop && settings.stop()) return Status::interrupted("legs: interrupted");
     const TimedConfiguration& in = trajectory[i];
     Configuration q = sim.legsAtTime(in.t, in.q);
     honourKeyLegAngles(keys, sim, settings.keyBlend, in.t, q);

@@ -3,6 +3,8 @@
 // same-layer obstacle is moved to the nearest free grid pose by a breadth-first search.
 #pragma once
 
+#include <functional>
+
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -28,6 +30,9 @@ struct LegMotionSettings {
   int swingSmoothing = 3;              // passes of the [1 4 6 4 1] / 16 smoothing of a lifted leg's angles
   double swingSmoothingTap = 0.04;     // s between the smoothing's taps
   GroundStanceSettings stance;
+  // When set and it answers true, the computation stops as interrupted (Ctrl-C); not part of
+  // what the legs are, so not in the stage's key.
+  std::function<bool()> stop;
 };
 
 struct LegMotionStats {

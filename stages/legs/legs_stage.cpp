@@ -8,6 +8,7 @@
 #include "formats/scene_file.h"
 #include "formats/trajectory_file.h"
 #include "pipeline/hash.h"
+#include "pipeline/interrupt.h"
 #include "pipeline/diagnostic.h"
 #include "pipeline/parallel.h"
 #include "pipeline/unit_cache.h"
@@ -20,7 +21,11 @@ namespace sp {
 
 using json = nlohmann::json;
 
-LegMotionSettings legsStageSettings() { return LegMotionSettings{}; }
+LegMotionSettings legsStageSettings() {
+  LegMotionSettings settings;
+  settings.stop = [] { return interruptRequested(); };
+  return settings;
+}
 
 namespace {
 

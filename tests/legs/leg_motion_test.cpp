@@ -48,6 +48,25 @@ TEST(TimedPath, PassesThroughTheFramesAndReproducesCubicMotion) {
   EXPECT_NEAR(sampler.at(0.5)[0], cubic(0.48) + 0.02 * slope, 1e-12);
 }
 
+// Ctrl-C: a stop that answers true ends the computation as interrupted, soon (within the
+// simulation, not after it); one that never does changes nothing.
+TEST(LegMotion, AStopRequestEndsTheComputationAsInterrupted) {
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  auto frames = sampleTrajectory(25, 9.0, [&](double t) { return walkAndStop(puppet, t, 1.0); });
+  LegMotionSettings settings;
+  int asked = 0;
+  settings.stop = [&] { return ++asked >= 3; };
+  auto stopped = computeLegMotion(puppet, {}, frames, settings);
+  ASSERT_FALSE(stopped.isOk());
+  EXPECT_EQ(stopped.status().code(), StatusCode::kInterrupted) << stopped.status().message();
+  EXPECT_EQ(asked, 3);  // it stopped at the first answer of true
+  settings.stop = [] { return false; };
+  auto whole = computeLegMotion(puppet, {}, frames, settings), plain = computeLegMotion(puppet, {}, frames);
+  ASSERT_TRUE(whole.isOk() && plain.isOk());
+  ASSERT_EQ(whole->frames.size(), plain->frames.size());
+  for (size_t i = 0; i < whole->frames.size(); ++i) EXPECT_EQ(whole->frames[i].q, plain->frames[i].q) << i;
+}
+
 TEST(LegMotion, LegsSwingWhileTheBodyMovesAndSettleWhenItStops) {
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   auto frames = sampleTrajectory(25, 9.0, [&](double t) { return walkAndStop(puppet, t, 1.0); });

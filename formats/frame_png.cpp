@@ -1,13 +1,13 @@
 #include "formats/frame_png.h"
 
 #include <isa-l/igzip_lib.h>
-#include <limits>
 #include <libdeflate.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 
 namespace sp {
 

@@ -143,7 +143,6 @@ class LegSimulation {
     unresolvedAt_.assign(static_cast<size_t>(steps_ + 1), 0);
   }
 
-  // Runs every internal step.
   // Runs the pendulums over the whole trajectory; false when settings.stop asked it to stop.
   bool run() {
     enterSegmentAt(0);
@@ -203,6 +202,7 @@ class LegSimulation {
 
  private:
   double timeOfStep(long k) const { return sampler_.startTime() + static_cast<double>(k) * settings_.internalStep; }
+  // The first internal step at or after time t.
   long stepOfTime(double t) const {
     return static_cast<long>(std::ceil((t - sampler_.startTime()) / settings_.internalStep - 1e-6));
   }
@@ -312,8 +312,10 @@ class LegSimulation {
   // with the hip's distance (a kink of the leg as the foot lands or lets go), so a foot holds
   // only as far as the leg reaches with the knee bent by at least kHoldBend.
   double holdReach(size_t l) const { return sp::holdReach(shinOf(l)); }
+  // Whether a sole of leg l at `hold` is within hold reach of its hip at step k.
+  bool holdsAt(size_t l, const Eigen::Vector2d& hold, long k) const { return (hold - hipAt(k, l)).norm() <= holdReach(l); }
   // Whether leg l's planted anchor is within hold reach of its hip at step k.
-  bool holds(size_t l, long k) const { return (feet_[l].anchor - hipAt(k, l)).norm() <= holdReach(l); }
+  bool holds(size_t l, long k) const { return holdsAt(l, feet_[l].anchor, k); }
 
   // Lifts leg l's foot at step k into a step towards `forwards` (+1 or -1 along x). The swing
   // takes half a pendulum period, shortened (never below the puppet's min_swing) so that it
@@ -334,8 +336,7 @@ class LegSimulation {
       const Eigen::Vector2d hold = support.planted ? support.anchor : support.to;
       long j = support.planted ? k + 1
                                : std::max(k + 1, stepOfTime(support.liftTime + support.swingTime));
-      auto holdsAt = [&](long step) { return (hold - hipAt(step, other)).norm() <= holdReach(other); };
-      while (j - k < swing && j <= steps_ && holdsAt(j)) ++j;
+      while (j - k < swing && j <= steps_ && holdsAt(other, hold, j)) ++j;
       swing = std::clamp(j - k - kLandingLead, std::min(shortest, longest), swing);
     }
     foot.planted = false;

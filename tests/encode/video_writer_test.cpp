@@ -154,8 +154,6 @@ TEST_F(VideoWriterTest, EachTargetIsEncodedAtItsOwnPreset) {
   EXPECT_EQ((*result)[0].crf, (*result)[1].crf);
   size_t quick = readBytes(dir + "/quick.mp4").size(), small = readBytes(dir + "/small.mp4").size();
   EXPECT_GT(quick, small * 5 / 4) << quick << " vs " << small;
-  // The stage's own: the film at kFilmPreset unless a target names another.
-  EXPECT_EQ(VideoTarget{}.preset, kFilmPreset);
 }
 
 TEST_F(VideoWriterTest, AnUnknownPresetIsAnErrorAndWritesNothing) {

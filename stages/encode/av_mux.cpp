@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
+#include <thread>
 #include <vector>
 
 #include "pipeline/file_system.h"
@@ -161,31 +163,44 @@ StatusOr<MuxResult> muxFilm(const MuxInput& input, const std::string& outPath, c
 
 StatusOr<MuxResult> muxInto(const MuxInput& input, const std::vector<MuxTarget>& targets, int frames,
                             const std::function<bool()>& stop) {
-  struct RemoveVideoOnly {
+  std::vector<std::string> temps;
+  for (auto& target : targets) temps.push_back(target.film + kTempMarker + std::to_string(::getpid()) + ".mp4");
+  struct RemoveTemps {
     const std::vector<MuxTarget>& targets;
-    ~RemoveVideoOnly() {
+    const std::vector<std::string>& temps;
+    ~RemoveTemps() {
       for (auto& t : targets) std::remove(t.videoOnly.c_str());
+      for (auto& t : temps) std::remove(t.c_str());  // gone already once renamed
     }
-  } removeVideoOnly{targets};
-  MuxResult result;
-  for (auto& target : targets) {
-    MuxInput one = input;
-    one.videoPath = target.videoOnly;
-    const std::string temp = target.film + kTempMarker + std::to_string(::getpid()) + ".mp4";
-    auto muxed = muxFilm(one, temp, stop);
-    Status status = muxed.status();
-    if (status.isOk() && countFrames(temp) != frames)
-      status = Status::failed("the muxer did not keep every frame of " + target.film);
-    if (status.isOk()) status = clearMp4TimesInFile(temp);
-    if (status.isOk() && std::rename(temp.c_str(), target.film.c_str()) != 0)
-      status = Status::ioError("cannot rename the video into " + target.film);
-    if (!status.isOk()) {
-      std::remove(temp.c_str());
-      return status;
-    }
-    result = *muxed;
+  } removeTemps{targets, temps};
+
+  // The targets are muxed side by side, each on a thread of its own: each pipeline encodes the
+  // sound and reads its own video, so this takes the time of the longest one.
+  std::vector<std::optional<StatusOr<MuxResult>>> outcomes(targets.size());
+  {
+    std::vector<std::thread> threads;
+    for (size_t i = 0; i < targets.size(); ++i)
+      threads.emplace_back([&, i] {
+        MuxInput one = input;
+        one.videoPath = targets[i].videoOnly;
+        StatusOr<MuxResult> muxed = muxFilm(one, temps[i], stop);
+        if (muxed.isOk() && countFrames(temps[i]) != frames)
+          muxed = Status::failed("the muxer did not keep every frame of " + targets[i].film);
+        if (muxed.isOk()) {
+          Status cleared = clearMp4TimesInFile(temps[i]);
+          if (!cleared.isOk()) muxed = cleared;
+        }
+        outcomes[i] = std::move(muxed);
+      });
+    for (auto& t : threads) t.join();
   }
-  return result;
+  for (auto& outcome : outcomes)
+    if (!outcome->isOk()) return outcome->status();
+  for (size_t i = 0; i < targets.size(); ++i)
+    if (std::rename(temps[i].c_str(), targets[i].film.c_str()) != 0)
+      return Status::ioError("cannot rename the video into " + targets[i].film);
+  if (outcomes.empty()) return MuxResult{};
+  return **outcomes.front();
 }
 
 }  // namespace sp

@@ -52,8 +52,9 @@ struct MuxTarget {
   std::string film;       // where the muxed film goes
 };
 
-// Muxes each target's video with `input`'s sound and captions into a temp name, checks that
-// it kept all `frames`, clears its times and renames it into place. Every video-only file and
+// Muxes each target's video with `input`'s sound and captions into a temp name (all targets
+// at once, a thread each), checks that it kept all `frames`, clears its times and, once every
+// target has succeeded, renames them into place. Every video-only file and
 // temp file is removed however it ends (an interruption in any mux included).
 StatusOr<MuxResult> muxInto(const MuxInput& input, const std::vector<MuxTarget>& targets, int frames,
                             const std::function<bool()>& stop = nullptr);

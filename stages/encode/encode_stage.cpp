@@ -23,7 +23,7 @@ constexpr const char* kVideoOnly = ".tmp.video.mp4";  // the H.264 alone, before
 class EncodeStage : public Stage {
  public:
   std::string name() const override { return "encode"; }
-  std::string codeVersion() const override { return "encode-6"; }
+  std::string codeVersion() const override { return "encode-7"; }
   std::vector<std::string> dependsOn() const override { return {"render", "mix"}; }
 
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {

@@ -163,6 +163,7 @@ struct OpenVideo {
   std::string temp;
   cv::Size size;
   cv::VideoWriter writer;
+  cv::Mat shrunk;  // the frame at this size, when it is smaller than the frames
 };
 
 }  // namespace
@@ -211,6 +212,19 @@ std::string gstreamerQuoted(const std::string& path) {
     out += c;
   }
   return out + "\"";
+}
+
+void shrinkFrame(const cv::Mat& frame, int width, int height, cv::Mat& out) {
+  cv::Mat halved = frame;
+  while (halved.cols >= 2 * width && halved.rows >= 2 * height) {
+    cv::Mat next;
+    cv::resize(halved, next, cv::Size(halved.cols / 2, halved.rows / 2), 0, 0, cv::INTER_AREA);  // 2x2 means
+    halved = next;
+  }
+  if (halved.cols == width && halved.rows == height)
+    halved.copyTo(out);
+  else
+    cv::resize(halved, out, cv::Size(width, height), 0, 0, cv::INTER_LINEAR);
 }
 
 bool isX264Preset(const std::string& name) {
@@ -274,9 +288,8 @@ StatusOr<std::vector<EncodeResult>> encodeVideos(const std::vector<std::string>&
       if (frame.size() == v->size) {
         v->writer.write(frame);
       } else {
-        cv::Mat small;
-        cv::resize(frame, small, v->size, 0, 0, cv::INTER_AREA);
-        v->writer.write(small);
+        shrinkFrame(frame, v->size.width, v->size.height, v->shrunk);
+        v->writer.write(v->shrunk);
       }
     }
     ++done;

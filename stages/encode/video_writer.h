@@ -25,11 +25,12 @@ enum class VideoBackend {
   kFfmpegMpeg4,    // OpenCV + FFmpeg, fourcc mp4v: MPEG-4 Part 2, which browsers do not play
 };
 
-// x264's speed presets for the film and the preview. At the film's crf 14, `faster` gave the
-// bridge 45.58 dB PSNR against medium's 45.65 and 0.9948 SSIM against 0.9949, in 11 % more
-// bytes and 38 % less of x264's CPU time (issue 18: a cold build of the bridge in less than the
-// film's 10 s); the 480-wide preview is a quick look, where `veryfast` costs little.
-inline constexpr const char* kFilmPreset = "faster";
+// x264's speed presets for the film and the preview. At the film's crf 14 on the bridge,
+// `veryfast` gave 45.46 dB PSNR against `faster`'s 45.48 (FFmpeg's psnr filter, film against
+// frames), in 17 % more bytes and about 40 % less of x264's CPU time (`faster` spends most of
+// the difference on trellis quantization): the film looks the same, and a cold build of the
+// bridge fits in the film's own 10 s (issue 18). The 480-wide preview is a quick look.
+inline constexpr const char* kFilmPreset = "veryfast";
 inline constexpr const char* kPreviewPreset = "veryfast";
 
 // A video to write from the frames: its path, when > 0 the width to downscale to, when > 0 a
@@ -77,6 +78,12 @@ struct EncodeResult {
 // x264's constant rate factor for a quality of 1..100: 100 -> 10 (visually lossless), 90 -> 14,
 // 50 -> 30, 1 -> 50 (x264enc's coarsest).
 int crfForQuality(int quality);
+
+// Shrinks `frame` to width x height (no larger in either dimension) for a smaller target: halved by
+// averaging 2x2 pixels while it stays at least twice the target's width, then bilinear for the
+// last step of under 2x, which stays close to an area average. At 1280x720 -> 480x270 this
+// takes a tenth of cv::INTER_AREA's time, which is slow at ratios that are not whole numbers.
+void shrinkFrame(const cv::Mat& frame, int width, int height, cv::Mat& out);
 
 // Whether `name` is one of x264's speed presets (ultrafast ... placebo).
 bool isX264Preset(const std::string& name);

@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
     std::string command = "ffmpeg -nostdin -y -loglevel error -framerate 25 -i '" + dir +
                           "/frames/%05d.png' -map 0 -c:v libx264 -preset " + sp::kFilmPreset + " -crf " + std::to_string(filmCrf) +
                           " -pix_fmt yuv420p -movflags +faststart '" + temp +
-                          "/ffmpeg-film.mp4' -map 0 -vf scale=480:-2:flags=area -c:v libx264 -preset " + sp::kPreviewPreset + " -crf " +
+                          "/ffmpeg-film.mp4' -map 0 -vf scale=640:-2:flags=area,scale=480:-2:flags=bilinear -c:v libx264 -preset " + sp::kPreviewPreset + " -crf " +
                           std::to_string(previewCrf) + " -pix_fmt yuv420p -movflags +faststart '" + temp +
                           "/ffmpeg-preview.mp4'";
     auto t1 = Clock::now();

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 
@@ -163,15 +164,56 @@ TEST_F(AvMuxTest, AnInterruptedMuxLeavesNoVideoOnlyOrTempFile) {
   MuxInput input;
   input.seconds = 2.0;
   input.captions = {{0.5, 1.5, "x"}};
-  auto stopOnceTheFilmIsThere = [&] { return std::ifstream(sub + "/film.mp4").good(); };
+  std::atomic<int> asked{0};
+  auto stopWhileMuxing = [&] { return ++asked > 0; };
   auto result = muxInto(input, {{sub + "/film.mp4.tmp.video.mp4", sub + "/film.mp4"},
                                 {sub + "/preview.mp4.tmp.video.mp4", sub + "/preview.mp4"}},
-                        50, stopOnceTheFilmIsThere);
+                        50, stopWhileMuxing);
   ASSERT_FALSE(result.isOk());
   EXPECT_EQ(result.status().code(), StatusCode::kInterrupted) << result.status().message();
+  EXPECT_GE(asked.load(), 2);  // both muxes were asked
   std::vector<std::string> left;
   for (auto& entry : std::filesystem::directory_iterator(sub)) left.push_back(entry.path().filename().string());
-  EXPECT_EQ(left, std::vector<std::string>{"film.mp4"});
+  EXPECT_EQ(left, std::vector<std::string>{});
+}
+
+TEST_F(AvMuxTest, WhenOneTargetFailsNoTargetLands) {
+  RealFileSystem fs;
+  const std::string sub = dir + "/one-fails";
+  ASSERT_TRUE(fs.makeDirs(sub).isOk());
+  auto video = fs.readFile(dir + "/video.mp4");
+  ASSERT_TRUE(video.isOk());
+  ASSERT_TRUE(fs.writeFileAtomic(sub + "/film.mp4.tmp.video.mp4", *video).isOk());
+  ASSERT_TRUE(fs.writeFileAtomic(sub + "/preview.mp4.tmp.video.mp4", "not an mp4").isOk());
+  MuxInput input;
+  input.seconds = 2.0;
+  input.captions = {{0.5, 1.5, "x"}};
+  auto result = muxInto(input, {{sub + "/film.mp4.tmp.video.mp4", sub + "/film.mp4"},
+                                {sub + "/preview.mp4.tmp.video.mp4", sub + "/preview.mp4"}},
+                        50);
+  ASSERT_FALSE(result.isOk());
+  std::vector<std::string> left;
+  for (auto& entry : std::filesystem::directory_iterator(sub)) left.push_back(entry.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{}) << "the film must not land without its preview";
+}
+
+TEST_F(AvMuxTest, MuxingTwoTargetsAtOnceGivesTheBytesOfMuxingEachAlone) {
+  RealFileSystem fs;
+  const std::string sub = dir + "/side-by-side";
+  ASSERT_TRUE(fs.makeDirs(sub).isOk());
+  auto video = fs.readFile(dir + "/video.mp4");
+  ASSERT_TRUE(video.isOk());
+  MuxInput input;
+  input.seconds = 2.0;
+  input.captions = {{0.5, 1.5, "x"}};
+  for (const char* name : {"/a.mp4.tmp.video.mp4", "/b.mp4.tmp.video.mp4", "/alone.mp4.tmp.video.mp4"})
+    ASSERT_TRUE(fs.writeFileAtomic(sub + name, *video).isOk());
+  ASSERT_TRUE(muxInto(input, {{sub + "/a.mp4.tmp.video.mp4", sub + "/a.mp4"}, {sub + "/b.mp4.tmp.video.mp4", sub + "/b.mp4"}}, 50).isOk());
+  ASSERT_TRUE(muxInto(input, {{sub + "/alone.mp4.tmp.video.mp4", sub + "/alone.mp4"}}, 50).isOk());
+  auto a = fs.readFile(sub + "/a.mp4"), b = fs.readFile(sub + "/b.mp4"), alone = fs.readFile(sub + "/alone.mp4");
+  ASSERT_TRUE(a.isOk() && b.isOk() && alone.isOk());
+  EXPECT_EQ(*a, *alone);
+  EXPECT_EQ(*b, *alone);
 }
 
 }  // namespace sp

@@ -235,6 +235,55 @@ TEST_F(VideoWriterTest, StopEndsTheEncodeAsInterruptedAndLeavesNothing) {
   expectNoTempFiles(dir);
 }
 
+namespace {
+
+// A 1280x720 picture with smooth shading, hard edges and thin lines, like a rendered frame.
+cv::Mat testPicture() {
+  cv::Mat picture(720, 1280, CV_8UC3);
+  for (int y = 0; y < picture.rows; ++y)
+    for (int x = 0; x < picture.cols; ++x)
+      picture.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<uchar>(x / 5), static_cast<uchar>(y / 3), 90);
+  cv::circle(picture, {640, 360}, 200, {20, 40, 200}, cv::FILLED);
+  for (int x = 100; x < 1200; x += 37) cv::line(picture, {x, 0}, {x + 80, 719}, {250, 250, 250}, 1);
+  cv::rectangle(picture, {900, 100}, {1100, 300}, {0, 0, 0}, cv::FILLED);
+  return picture;
+}
+
+}  // namespace
+
+TEST(ShrinkFrame, StaysCloseToAnAreaAverage) {
+  const cv::Mat picture = testPicture();
+  cv::Mat shrunk, area;
+  shrinkFrame(picture, 480, 270, shrunk);
+  cv::resize(picture, area, cv::Size(480, 270), 0, 0, cv::INTER_AREA);
+  ASSERT_EQ(shrunk.size(), cv::Size(480, 270));
+  ASSERT_EQ(shrunk.type(), CV_8UC3);
+  cv::Mat difference;
+  cv::absdiff(shrunk, area, difference);
+  const cv::Scalar mean = cv::mean(difference);
+  for (int c = 0; c < 3; ++c) EXPECT_LT(mean[c], 2.0) << "channel " << c;
+}
+
+TEST(ShrinkFrame, AFinePatternBecomesItsAverageInsteadOfAliasing) {
+  cv::Mat checkers(720, 1280, CV_8UC3);
+  for (int y = 0; y < checkers.rows; ++y)
+    for (int x = 0; x < checkers.cols; ++x) checkers.at<cv::Vec3b>(y, x) = cv::Vec3b::all((x + y) % 2 ? 255 : 0);
+  cv::Mat shrunk;
+  shrinkFrame(checkers, 480, 270, shrunk);
+  cv::Scalar mean, deviation;
+  cv::meanStdDev(shrunk, mean, deviation);
+  EXPECT_NEAR(mean[0], 127.5, 2.0);
+  EXPECT_LT(deviation[0], 2.0);  // a plain bilinear shrink gives bands of black and white here
+}
+
+TEST(ShrinkFrame, AHalfSizeTargetIsTheExactTwoByTwoMeans) {
+  const cv::Mat picture = testPicture();
+  cv::Mat shrunk, area;
+  shrinkFrame(picture, 640, 360, shrunk);
+  cv::resize(picture, area, cv::Size(640, 360), 0, 0, cv::INTER_AREA);
+  EXPECT_EQ(cv::norm(shrunk, area, cv::NORM_INF), 0.0);
+}
+
 TEST(CrfForQuality, MapsTheScenesQualityOntoX264sRateFactor) {
   EXPECT_EQ(crfForQuality(100), 10);
   EXPECT_EQ(crfForQuality(90), 14);

@@ -33,12 +33,17 @@ HashCache::HashCache(FileSystem& fs, std::string cachePath) : fs_(fs), cachePath
   }
 }
 
-StatusOr<std::string> HashCache::hashFile(const std::string& path) {
+StatusOr<std::string> HashCache::hashFile(const std::string& path, const WrittenHashes* written) {
   used_[path] = true;
   const std::optional<FileStat> stat = fs_.statFile(path);
   if (stat) {
     auto it = entries_.find(path);
     if (it != entries_.end() && it->second.stat == *stat) return it->second.hash;
+    if (std::optional<std::string> told = written ? written->find(path, *stat) : std::nullopt) {
+      entries_[path] = Entry{*stat, *told};
+      dirty_ = true;
+      return *told;
+    }
   }
   auto bytes = fs_.readFile(path);
   if (!bytes.isOk()) return bytes.status();

@@ -10,6 +10,7 @@
 
 #include "pipeline/file_system.h"
 #include "pipeline/status.h"
+#include "pipeline/written_hashes.h"
 
 namespace sp {
 
@@ -19,8 +20,9 @@ class HashCache {
   HashCache(FileSystem& fs, std::string cachePath);
 
   // Lower-case hex SHA-256 of the file's bytes; reads the file only when its stat is not the
-  // one recorded with its hash. An error when the file is missing or unreadable.
-  StatusOr<std::string> hashFile(const std::string& path);
+  // one recorded with its hash, nor the one `written` holds for it (a stage that wrote the
+  // file said what it hashes to). An error when the file is missing or unreadable.
+  StatusOr<std::string> hashFile(const std::string& path, const WrittenHashes* written = nullptr);
 
   // Writes the cache (atomically) when an entry was added or changed since it was loaded;
   // only the files asked for since then are kept.

@@ -8,6 +8,7 @@
 #include "pipeline/file_system.h"
 #include "pipeline/progress.h"
 #include "pipeline/status.h"
+#include "pipeline/written_hashes.h"
 
 namespace sp {
 
@@ -35,6 +36,9 @@ struct StageContext {
   std::vector<std::string> discoveredInputs;
   // Lines the stage wants in the build log (e.g. "phase 2 of 3 reused").
   std::vector<std::string> notes;
+  // Hashes of outputs the stage wrote with the bytes in hand (writeFileAndRecordHash): the
+  // engine then records them without reading the files back.
+  WrittenHashes written;
 
   std::string outPath(const std::string& relative) const { return joinPath(outDir, relative); }
 };

@@ -188,7 +188,7 @@ Status StageEngine::buildStages(const std::string& sceneFile, const std::string&
                                 const std::string& until, HashCache& hashes, std::vector<StageOutcome>& outcomes) {
   for (auto& stage : stages_) {
     if (interruptRequested()) return Status::interrupted("interrupted before stage " + stage->name());
-    StageContext ctx{fs_, sceneFile, outDir, options, progress_, {}, {}};
+    StageContext ctx{fs_, sceneFile, outDir, options, progress_, {}, {}, {}};
     Stamp next;
     std::string reason;
     SP_RETURN_IF_ERROR(checkFresh(*stage, ctx, hashes, next, reason));
@@ -214,7 +214,7 @@ Status StageEngine::buildStages(const std::string& sceneFile, const std::string&
       }
       next.outputs.clear();
       for (auto& path : stage->outputs(ctx)) {
-        auto hash = hashes.hashFile(ctx.outPath(path));
+        auto hash = hashes.hashFile(ctx.outPath(path), &ctx.written);
         if (!hash.isOk())
           return Status::internal("stage " + stage->name() + " did not write its output " + path);
         next.outputs[path] = *hash;
@@ -236,7 +236,7 @@ std::vector<StageState> StageEngine::status(const std::string& sceneFile, const 
   for (auto& stage : stages_) {
     StageState state;
     state.stage = stage->name();
-    StageContext ctx{fs_, sceneFile, outDir, options, progress_, {}, {}};
+    StageContext ctx{fs_, sceneFile, outDir, options, progress_, {}, {}, {}};
     Stamp next;
     std::string reason;
     Status s = checkFresh(*stage, ctx, hashes, next, reason);

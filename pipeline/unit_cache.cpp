@@ -22,8 +22,12 @@ bool UnitCache::fresh(const std::string& unit, const std::string& key, const std
 Status UnitCache::record(const std::string& unit, const std::string& key, const std::string& output) {
   auto bytes = fs_.readFile(joinPath(outDir_, output));
   if (!bytes.isOk()) return bytes.status();
+  return recordHash(unit, key, sha256Hex(*bytes));
+}
+
+Status UnitCache::recordHash(const std::string& unit, const std::string& key, const std::string& outputHash) {
   SP_RETURN_IF_ERROR(fs_.makeDirs(parentDir(recordPath(unit))));
-  return fs_.writeFileAtomic(recordPath(unit), key + "\n" + sha256Hex(*bytes) + "\n");
+  return fs_.writeFileAtomic(recordPath(unit), key + "\n" + outputHash + "\n");
 }
 
 }  // namespace sp

@@ -16,8 +16,10 @@ class UnitCache {
   // True when `unit` was recorded with `key` and its output (relative to outDir) still has the
   // recorded content.
   bool fresh(const std::string& unit, const std::string& key, const std::string& output);
-  // Records a unit whose output was just written.
+  // Records a unit whose output was just written (read back to hash it).
   Status record(const std::string& unit, const std::string& key, const std::string& output);
+  // Records a unit whose output was just written with bytes of hash `outputHash`.
+  Status recordHash(const std::string& unit, const std::string& key, const std::string& outputHash);
 
  private:
   std::string recordPath(const std::string& unit) const;

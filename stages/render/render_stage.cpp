@@ -10,6 +10,7 @@
 #include "formats/scene_file.h"
 #include "pipeline/hash.h"
 #include "pipeline/unit_cache.h"
+#include "pipeline/written_hashes.h"
 #include "stages/render/frame_pool.h"
 
 namespace sp {
@@ -120,8 +121,9 @@ class RenderStage : public Stage {
     // Called from several writer threads: each frame has its own file and its own record.
     FrameSink sink = [&](long index, const std::string& png) -> Status {
       std::string path = framePath(index);
-      SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(path), png));
-      return cache.record(path, keys[static_cast<size_t>(index)], path);
+      auto hash = writeFileAndRecordHash(ctx.fs, ctx.written, ctx.outPath(path), png);
+      if (!hash.isOk()) return hash.status();
+      return cache.recordHash(path, keys[static_cast<size_t>(index)], *hash);
     };
     FramePoolOptions options;
     options.jobs = ctx.options.jobs;

@@ -48,7 +48,7 @@ class MixStageTest : public ::testing::Test {
   Scene scene;
   BuildOptions options;
   SilentProgress progress;
-  StageContext ctx{fs, "tiny.yaml", "out/tiny", options, progress, {}, {}};
+  StageContext ctx{fs, "tiny.yaml", "out/tiny", options, progress, {}, {}, {}};
   std::unique_ptr<Stage> stage = makeMixStage();
 };
 

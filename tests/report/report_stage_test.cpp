@@ -22,7 +22,7 @@ class ReportStageTest : public ::testing::Test {
   }
   // Runs the report stage once; returns report.html.
   std::string runReport() {
-    StageContext ctx{fs, "tiny.yaml", "out/tiny", options, *progress, {}, {}};
+    StageContext ctx{fs, "tiny.yaml", "out/tiny", options, *progress, {}, {}, {}};
     Status s = stage->run(ctx);
     EXPECT_TRUE(s.isOk()) << s.message();
     auto html = fs.readFile("out/tiny/report.html");
@@ -59,7 +59,7 @@ TEST_F(ReportStageTest, WithOnlyTheParsedSceneSaysWhatIsMissing) {
   EXPECT_EQ(html.find("class=\"pelvis-path\""), std::string::npos);
   EXPECT_EQ(html.find("<img"), std::string::npos);
   EXPECT_FALSE(fs.exists("out/tiny/contact-sheet.png"));
-  StageContext ctx{fs, "tiny.yaml", "out/tiny", options, *progress, {}, {}};
+  StageContext ctx{fs, "tiny.yaml", "out/tiny", options, *progress, {}, {}, {}};
   EXPECT_EQ(stage->outputs(ctx), (std::vector<std::string>{"report.html", "report.json"}));
 }
 
@@ -115,7 +115,7 @@ TEST_F(ReportStageTest, MarksStagesThatRanSinceTheLastReport) {
 }
 
 TEST_F(ReportStageTest, KeyFollowsTheUpstreamRecords) {
-  StageContext ctx{fs, "tiny.yaml", "out/tiny", options, *progress, {}, {}};
+  StageContext ctx{fs, "tiny.yaml", "out/tiny", options, *progress, {}, {}, {}};
   auto before = stage->keyParts(ctx);
   ASSERT_TRUE(before.isOk());
   EXPECT_EQ(before->at("stamp render"), "none");
@@ -134,7 +134,7 @@ TEST_F(ReportStageTest, KeyFollowsTheUpstreamRecords) {
 
 TEST_F(ReportStageTest, RefusesAMotionFileWithShortFrames) {
   ASSERT_TRUE(fs.writeFileAtomic("out/tiny/motion.json", R"({"format":"shadowplay-motion/2","fps":10,"actors":[{"actor":"scholar","frames":[{"t":0,"q":[1,2]}]}]})").isOk());
-  StageContext ctx{fs, "tiny.yaml", "out/tiny", options, *progress, {}, {}};
+  StageContext ctx{fs, "tiny.yaml", "out/tiny", options, *progress, {}, {}, {}};
   Status s = stage->run(ctx);
   EXPECT_FALSE(s.isOk());
   EXPECT_NE(s.message().find("motion.json"), std::string::npos) << s.message();

@@ -9,6 +9,8 @@
 
 #include <ctime>
 #include <fstream>
+#include <thread>
+#include <vector>
 
 #include "../test_support.h"
 #include "pipeline/hash.h"
@@ -125,6 +127,49 @@ TEST(HashCacheFake, EditsThroughTheFakeAreSeen) {
   fs.files["a"] = "two";
   EXPECT_EQ(*hashes.hashFile("a"), sha256Hex("two"));
   EXPECT_EQ(hashes.filesHashed(), 2);
+}
+
+TEST_F(HashCacheTest, AFileTheStageHashedAsItWroteItIsNotReadBack) {
+  WrittenHashes written;
+  auto told = writeFileAndRecordHash(fs, written, file, "frame bytes");
+  ASSERT_TRUE(told.isOk());
+  EXPECT_EQ(*told, sha256Hex("frame bytes"));
+  HashCache hashes(fs, cache);
+  auto h = hashes.hashFile(file, &written);
+  ASSERT_TRUE(h.isOk());
+  EXPECT_EQ(*h, sha256Hex("frame bytes"));
+  EXPECT_EQ(hashes.filesHashed(), 0);
+}
+
+TEST_F(HashCacheTest, AFileChangedAfterTheStageWroteItIsReadAgain) {
+  WrittenHashes written;
+  ASSERT_TRUE(writeFileAndRecordHash(fs, written, file, "frame bytes").isOk());
+  writeText(file, "edited, and longer");  // another size: another stat
+  HashCache hashes(fs, cache);
+  auto h = hashes.hashFile(file, &written);
+  ASSERT_TRUE(h.isOk());
+  EXPECT_EQ(*h, sha256Hex("edited, and longer"));
+  EXPECT_EQ(hashes.filesHashed(), 1);
+}
+
+TEST_F(HashCacheTest, WrittenHashesAreKeptFromSeveralThreads) {
+  WrittenHashes written;
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < 50; ++i) {
+        const std::string path = dir + "/f" + std::to_string(t) + "-" + std::to_string(i);
+        ASSERT_TRUE(writeFileAndRecordHash(fs, written, path, path).isOk());
+      }
+    });
+  for (auto& thread : threads) thread.join();
+  HashCache hashes(fs, cache);
+  for (int t = 0; t < 4; ++t)
+    for (int i = 0; i < 50; ++i) {
+      const std::string path = dir + "/f" + std::to_string(t) + "-" + std::to_string(i);
+      EXPECT_EQ(*hashes.hashFile(path, &written), sha256Hex(path));
+    }
+  EXPECT_EQ(hashes.filesHashed(), 0);
 }
 
 }  // namespace

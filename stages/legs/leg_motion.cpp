@@ -30,11 +30,14 @@ struct FootState {
   bool settling = false;            // a free leg come down on the surface, settling onto `anchor`
   double settleStart = 0;           // settling: when it touched, s
   std::pair<double, double> settleOffset{0, 0};  // settling: its thigh and shin angles less the planted pose's then, rad
+  int pivot = -1;                   // planted on a tilted sole: the corner it rests on (0 heel, 1 toe); -1 flat
+  Eigen::Vector2d pivotAt{0, 0};    // that corner's world point, held by friction while the sole rolls about it
 };
 
 constexpr double kFootGap = 0.002;  // m: a planted sole rests this far above the surface
 constexpr double kStepClearance = 0.03;  // m: a stepping foot lifts its sole this far over the surface
 constexpr long kLandingLead = 5;        // internal steps: a step lands this long before the other foot would have to let go
+constexpr double kFoldMargin = 10 * M_PI / 180;  // rad: a planted knee lets go this far short of its stop
 constexpr long kStopEvery = 50;       // internal steps between looks at settings.stop (50 ms of simulated time)
 
 // Wraps an angle near `reference` (within pi).
@@ -152,7 +155,9 @@ class LegSimulation {
     }
     correctAtTick(0);
     for (long k = 0; k < steps_; ++k) {
+      const size_t before = segment_;
       enterSegmentAt(k + 1);
+      if (segment_ != before) reseatFeet();
       for (size_t l = 0; l < legs_.size(); ++l) {
         history_[l][static_cast<size_t>(k + 1)] = advanceLeg(l, k);
         if (feet_[l].planted) plantedAt_[static_cast<size_t>(k + 1)] |= 1 << l;
@@ -298,6 +303,50 @@ class LegSimulation {
     return legOnto(l, k, foot.anchor.x(), foot.anchor.y(), previous, out);
   }
 
+  // The planted leg at step k as friction holds it: a flat sole keeps its middle over the
+  // anchor; once the body tilts it onto one corner, the sole rolls about that corner, which
+  // stays where it touched (a held corner does not slide), until the other corner comes down
+  // and the sole lies flat again, its middle the new anchor.
+  void holdFoot(size_t l, long k, FootState& foot, const LegState& previous, LegState& out) const {
+    // The leg with corner `toe` (or the heel) at `at`; the height of the other corner over the surface.
+    auto rollAbout = [&](bool toe, const Eigen::Vector2d& at, LegState& rolled) {
+      const LegReach r = reachPoint(hipAt(k, l), shinOf(l).pivot, cornerOf(l, toe), at);
+      rolled.thigh.angle = near(r.thigh, previous.thigh.angle);
+      rolled.shin.angle = near(r.shin, previous.shin.angle);
+      return std::make_pair(r.reached, heightAbove(cornerWorld(l, k, rolled, !toe)));
+    };
+    if (foot.pivot >= 0) {
+      const bool toe = foot.pivot == 1;
+      LegState rolled;
+      const auto [reached, otherGap] = rollAbout(toe, foot.pivotAt, rolled);
+      if (reached && otherGap > kFootGap - 1e-4) {
+        out = rolled;
+        foot.anchor.x() = soleMiddleWorld(l, k, rolled).x();
+        return;
+      }
+      if (reached) {  // the other corner comes down where it touches: the sole rolls on over it
+        const Eigen::Vector2d at = cornerWorld(l, k, rolled, !toe);
+        LegState over;
+        const auto [overReached, backGap] = rollAbout(!toe, at, over);
+        if (overReached && backGap > kFootGap - 1e-4) {
+          foot.pivot = toe ? 0 : 1;
+          foot.pivotAt = at;
+          out = over;
+          foot.anchor.x() = soleMiddleWorld(l, k, over).x();
+          return;
+        }
+        foot.anchor.x() = soleMiddleWorld(l, k, rolled).x();  // flat on both corners: held by its middle again
+      }
+      foot.pivot = -1;
+    }
+    plantedLeg(l, k, foot, previous, out);
+    const double heel = heightAbove(cornerWorld(l, k, out, false)), toe = heightAbove(cornerWorld(l, k, out, true));
+    if (std::fabs(heel - toe) > 1e-3 && std::min(heel, toe) <= 2 * kFootGap) {  // on one corner, touching
+      foot.pivot = toe < heel ? 1 : 0;
+      foot.pivotAt = cornerWorld(l, k, out, toe < heel);
+    }
+  }
+
   // The time a leg of this puppet takes to swing through: half the period of a pendulum as
   // long as the leg (hip to sole), pi sqrt(L / g).
   double swingDuration(size_t l) const {
@@ -317,12 +366,65 @@ class LegSimulation {
   // Whether leg l's planted anchor is within hold reach of its hip at step k.
   bool holds(size_t l, long k) const { return holdsAt(l, feet_[l].anchor, k); }
 
+  // The nearest a planted foot's sole middle may come to the hip: the leg's reach with the
+  // knee folded to kFoldMargin short of its stop (nearer, the knee would pass its stop and the
+  // stop would drag the foot).
+  double foldReach(size_t l) const {
+    const double a = shinOf(l).pivot.norm(), b = soleMiddle(l).norm();
+    const double bend = M_PI + shinOf(l).minAngle + kFoldMargin;  // the knee's inner angle at the stop
+    const double gamma = std::atan2(soleMiddle(l).x(), -soleMiddle(l).y());  // the sole middle's offset from the shin's axis
+    const double inner = std::clamp(bend + gamma, 0.0, M_PI);
+    return std::sqrt(a * a + b * b - 2 * a * b * std::cos(inner));
+  }
+  // Whether leg l's planted foot at step k is nearer its hip than the folded knee allows.
+  bool tooFolded(size_t l, long k) const { return (feet_[l].anchor - hipAt(k, l)).norm() < foldReach(l); }
+
+  // Where a later key frame names this leg's angles, the foot steps to where that pose puts
+  // it, so that it stands there when the key frame comes (rather than being dragged there):
+  // leg 0 first, then leg 1, each a shortest swing, landing before the key frame. True when
+  // it stepped at step k.
+  bool keyStep(size_t l, long k) {
+    if (legs_.size() != 2 || !feet_[1 - l].planted) return false;
+    const double h = settings_.internalStep;
+    const long swing = std::max(1L, static_cast<long>(std::lround(std::max(puppet_.contact.minSwing, 0.2) / h)));
+    for (const KeyFrame& key : keys_) {
+      const auto& thigh = key.q[static_cast<size_t>(configIndexOfJoint(legs_[l].thigh))];
+      const auto& shin = key.q[static_cast<size_t>(configIndexOfJoint(legs_[l].shin))];
+      if (!thigh || !shin || key.time <= sampler_.startTime() + 1e-9) continue;
+      const long kk = std::min(steps_, stepOfTime(key.time));
+      const long start = kk - kLandingLead - static_cast<long>(legs_.size() - l) * (swing + kLandingLead);
+      if (k != start) continue;
+      const double theta = baseAt(kk)[2];
+      const LegState pose = legAt(theta, 0, *thigh, *shin);
+      Eigen::Vector2d target = soleMiddleWorld(l, kk, pose);
+      target.y() = std::min(cornerWorld(l, kk, pose, false).y(), cornerWorld(l, kk, pose, true).y());
+      auto under = surface_->heightBelow(target.x(), target.y() + 0.05);
+      if (!under) return false;
+      target.y() = std::max(target.y(), *under + kFootGap);
+      if ((target - feet_[l].anchor).norm() < 0.005 || !holdsAt(l, target, kk)) return false;
+      startStep(l, k, target.x() >= feet_[l].anchor.x() ? 1 : -1, &target, swing);
+      return true;
+    }
+    return false;
+  }
+
+  // At a turn the puppet flips about the vertical through its pelvis: a planted foot comes
+  // down where its mirrored sole now is, on the surface under it (in the new facing's frame).
+  void reseatFeet() {
+    for (size_t l = 0; l < legs_.size(); ++l) {
+      FootState& foot = feet_[l];
+      foot.pivot = -1;
+      if (!foot.planted && !foot.settling) continue;
+      foot.anchor.y() = surface_->heightOr(foot.anchor.x(), foot.anchor.y() + 0.05, foot.anchor.y() - kFootGap) + kFootGap;
+    }
+  }
+
   // Lifts leg l's foot at step k into a step towards `forwards` (+1 or -1 along x). The swing
   // takes half a pendulum period, shortened (never below the puppet's min_swing) so that it
   // lands before the other foot, if it holds the body meanwhile, leaves its leg's reach. It
   // lands where the hip will then be, ahead of it at the friction cone's lean (a foot placed
   // farther would slip at once), within reach.
-  void startStep(size_t l, long k, double forwards) {
+  void startStep(size_t l, long k, double forwards, const Eigen::Vector2d* target = nullptr, long forcedSwing = 0) {
     const double h = settings_.internalStep;
     FootState& foot = feet_[l];
     const long longest = std::max(1L, static_cast<long>(std::lround(swingDuration(l) / h)));
@@ -339,8 +441,10 @@ class LegSimulation {
       while (j - k < swing && j <= steps_ && holdsAt(other, hold, j)) ++j;
       swing = std::clamp(j - k - kLandingLead, std::min(shortest, longest), swing);
     }
+    if (forcedSwing > 0) swing = forcedSwing;
     foot.planted = false;
     foot.stepping = true;
+    foot.pivot = -1;
     foot.liftTime = timeOfStep(k);
     foot.swingTime = static_cast<double>(swing) * h;
     foot.from = foot.anchor;
@@ -359,6 +463,13 @@ class LegSimulation {
       landX = x, landY = y;
     }
     foot.to = {landX, landY};
+    if (target) {
+      foot.to = *target;
+    } else {  // the toe, the corner a toe-down sole lands and rolls on, comes down where the middle would
+      const LegState& lifting = history_[l][static_cast<size_t>(k)];
+      const double lead = cornerWorld(l, k, lifting, true).x() - soleMiddleWorld(l, k, lifting).x();
+      if (forwards * lead > 0) foot.to.x() -= lead, foot.to.y() = surfaceAt(foot.to.x());
+    }
     double highest = std::max(foot.from.y(), foot.to.y());
     for (int i = 1; i < 8; ++i) {
       const double xi = foot.from.x() + (foot.to.x() - foot.from.x()) * i / 8.0;
@@ -433,8 +544,9 @@ class LegSimulation {
       }
       return withVelocity(l, k, now, next);
     }
-    plantedLeg(l, k + 1, foot, now, next);
+    holdFoot(l, k + 1, foot, now, next);
     const size_t other = 1 - l;
+    if (keyStep(l, k)) return withVelocity(l, k, now, next);
     const bool otherHolds = legs_.size() == 2 && feet_[other].planted;
     const Eigen::Vector2d hip = hipAt(k + 1, l);
     const double travel = baseAt(k + 2)[0] - baseAt(k + 1)[0];
@@ -446,13 +558,15 @@ class LegSimulation {
       const double span = forwards * (feet_[other].anchor.x() - foot.anchor.x());
       if (span > 1e-6) share = std::clamp(forwards * (feet_[other].anchor.x() - hip.x()) / span, 0.0, 1.0);
     }
-    // At the next step the leg would have to stretch past its reach: let go now.
-    const bool leaving = !holds(l, k + 2);
+    // At the next step the leg would have to stretch past its reach, or fold its knee past
+    // its stop: let go now.
+    const bool leaving = !holds(l, k + 2) || tooFolded(l, k + 2);
     if (otherHolds && ((moving && leanTangent > puppet_.contact.friction * share) || leaving)) {
       startStep(l, k, forwards);
     } else if (!otherHolds && leaving) {
       if (hip.y() - foot.anchor.y() > holdReach(l) + kStepClearance) {
         foot.planted = false;  // lifted well clear of the surface (a climb, a leap): a free pendulum again
+        foot.pivot = -1;
         ++liftoffs_;
       } else {
         startStep(l, k, forwards);  // the only support, carried off or lifted a little: it steps after the body

@@ -157,7 +157,7 @@ class LegSimulation {
     for (long k = 0; k < steps_; ++k) {
       const size_t before = segment_;
       enterSegmentAt(k + 1);
-      if (segment_ != before) reseatFeet();
+      if (segment_ != before) reseatFeet(*surfaces_[before]);
       for (size_t l = 0; l < legs_.size(); ++l) {
         history_[l][static_cast<size_t>(k + 1)] = advanceLeg(l, k);
         if (feet_[l].planted) plantedAt_[static_cast<size_t>(k + 1)] |= 1 << l;
@@ -409,13 +409,17 @@ class LegSimulation {
   }
 
   // At a turn the puppet flips about the vertical through its pelvis: a planted foot comes
-  // down where its mirrored sole now is, on the surface under it (in the new facing's frame).
-  void reseatFeet() {
+  // down where its mirrored sole now is, raised or lowered by the difference of the surface
+  // under it (`was`: the surface before the turn, in the same own frame).
+  void reseatFeet(const GroundSurface& was) {
     for (size_t l = 0; l < legs_.size(); ++l) {
       FootState& foot = feet_[l];
-      foot.pivot = -1;
       if (!foot.planted && !foot.settling) continue;
-      foot.anchor.y() = surface_->heightOr(foot.anchor.x(), foot.anchor.y() + 0.05, foot.anchor.y() - kFootGap) + kFootGap;
+      const Eigen::Vector2d at = foot.pivot >= 0 ? foot.pivotAt : foot.anchor;
+      const double before = was.heightOr(at.x(), at.y() + 0.05, at.y());
+      const double dy = surface_->heightOr(at.x(), at.y() + 0.05, before) - before;
+      foot.anchor.y() += dy;
+      foot.pivotAt.y() += dy;
     }
   }
 
@@ -463,13 +467,7 @@ class LegSimulation {
       landX = x, landY = y;
     }
     foot.to = {landX, landY};
-    if (target) {
-      foot.to = *target;
-    } else {  // the toe, the corner a toe-down sole lands and rolls on, comes down where the middle would
-      const LegState& lifting = history_[l][static_cast<size_t>(k)];
-      const double lead = cornerWorld(l, k, lifting, true).x() - soleMiddleWorld(l, k, lifting).x();
-      if (forwards * lead > 0) foot.to.x() -= lead, foot.to.y() = surfaceAt(foot.to.x());
-    }
+    if (target) foot.to = *target;
     double highest = std::max(foot.from.y(), foot.to.y());
     for (int i = 1; i < 8; ++i) {
       const double xi = foot.from.x() + (foot.to.x() - foot.from.x()) * i / 8.0;

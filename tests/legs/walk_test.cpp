@@ -121,6 +121,43 @@ TEST(Walking, FeetPlantAndTheLegsStepInAlternation) {
   EXPECT_EQ(motion->stats.framesWithLegContact, 0);
 }
 
+TEST(Walking, AToeDownSoleRollsAboutTheCornerItRestsOnAndDoesNotSlide) {
+  // The scholar's sole is tilted toe down whenever his knee is bent (there is no ankle): only
+  // the toe touches. Friction holds that corner, so the sole rolls about it as the shin turns
+  // over the stance; holding the sole's middle instead slid the toe back ~4 mm a frame.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet));
+  ASSERT_TRUE(motion.isOk()) << motion.status().message();
+  const WalkMetrics m = measureWalk(puppet, kFlatGround, motion->frames, {}, motion->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m));
+  EXPECT_LE(m.plantedSlipP95, 0.0005);
+  EXPECT_GE(m.lowerFootOnSurface, 0.9);
+  EXPECT_LE(m.thighCorrelation, -0.3);
+}
+
+TEST(Walking, FeetStepToALaterKeyFramesLegPoseInsteadOfBeingDraggedThere) {
+  // A key frame at the end of a walk names the leg angles: the feet step to where that pose
+  // puts them before it comes, and stand still there, rather than being dragged over the
+  // blend by the key's angles.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  std::vector<KeyFrame> keys(1);
+  keys[0].time = 8;
+  for (int joint : {7, 9}) keys[0].q[configIndexOfJoint(joint)] = 40 * M_PI / 180;
+  for (int joint : {8, 10}) keys[0].q[configIndexOfJoint(joint)] = -80 * M_PI / 180;
+  auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet), {}, keys);
+  ASSERT_TRUE(motion.isOk()) << motion.status().message();
+  for (int joint = 7; joint <= 10; ++joint)
+    EXPECT_NEAR(motion->frames.back().q[configIndexOfJoint(joint)], *keys[0].q[configIndexOfJoint(joint)], 1e-9);
+  // Over the key's blend (the last 0.4 s) a planted foot does not move.
+  const size_t from = motion->frames.size() - 11;
+  const std::vector<TimedConfiguration> tail(motion->frames.begin() + static_cast<long>(from), motion->frames.end());
+  const std::vector<int> planted(motion->stats.plantedFeet.begin() + static_cast<long>(from), motion->stats.plantedFeet.end());
+  const WalkMetrics m = measureWalk(puppet, kFlatGround, tail, {}, planted);
+  SCOPED_TRACE(walkMetricsLine(m));
+  EXPECT_EQ(planted.back(), 3);  // both feet stand at the key frame
+  EXPECT_LE(m.plantedSlipP95, 0.0005);
+}
+
 TEST(Walking, KeyFrameLegAnglesAreHonouredAtTheirTimes) {
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   std::vector<KeyFrame> keys(2);

@@ -30,13 +30,14 @@ struct FootState {
   bool settling = false;            // a free leg come down on the surface, settling onto `anchor`
   double settleStart = 0;           // settling: when it touched, s
   std::pair<double, double> settleOffset{0, 0};  // settling: its thigh and shin angles less the planted pose's then, rad
-  int pivot = -1;                   // planted on a tilted sole: the corner it rests on (0 heel, 1 toe); -1 flat
-  Eigen::Vector2d pivotAt{0, 0};    // that corner's world point, held by friction while the sole rolls about it
+  int pivot = -1;                   // planted on a tilted sole: the foot point it rests on (index in footPoints_); -1 flat
+  Eigen::Vector2d pivotAt{0, 0};    // that point's world position, held by friction while the foot rolls about it
 };
 
 constexpr double kFootGap = 0.002;  // m: a planted sole rests this far above the surface
 constexpr double kStepClearance = 0.03;  // m: a stepping foot lifts its sole this far over the surface
 constexpr long kLandingLead = 5;        // internal steps: a step lands this long before the other foot would have to let go
+constexpr double kFootDepth = 0.04;     // m: the shin outline's points this far over its sole are the foot's
 constexpr double kFoldMargin = 10 * M_PI / 180;  // rad: a planted knee lets go this far short of its stop
 constexpr long kStopEvery = 50;       // internal steps between looks at settings.stop (50 ms of simulated time)
 
@@ -133,7 +134,12 @@ class LegSimulation {
         checkers_.back().push_back(std::make_unique<LegCollisionChecker>(seg.obstacles, puppet, leg));
     }
     surface_ = surfaces_.front().get();
-    for (const Leg& leg : legs_) soles_.push_back(soleOfShin(puppet.joint(leg.shin)));
+    for (const Leg& leg : legs_) {
+      soles_.push_back(soleOfShin(puppet.joint(leg.shin)));
+      footPoints_.emplace_back();
+      for (const Eigen::Vector2d& p : puppet.joint(leg.shin).part.outline)
+        if (p.y() <= soles_.back().heel.y() + kFootDepth) footPoints_.back().push_back(p);
+    }
     feet_.assign(legs_.size(), FootState{});
     const double h = settings_.internalStep;
     steps_ = static_cast<long>(std::ceil((sampler_.endTime() - sampler_.startTime()) / h - 1e-9));
@@ -226,6 +232,20 @@ class LegSimulation {
   Eigen::Vector2d cornerWorld(size_t l, long k, const LegState& s, bool toe) const {
     return solePointWorld(hipAt(k, l), shinOf(l).pivot, cornerOf(l, toe), s.thigh.angle, s.shin.angle);
   }
+  // World position of a point of the shin (shin frame) with the leg at world angles s, pelvis at step k.
+  Eigen::Vector2d shinPointWorld(size_t l, long k, const LegState& s, const Eigen::Vector2d& p) const {
+    return solePointWorld(hipAt(k, l), shinOf(l).pivot, p, s.thigh.angle, s.shin.angle);
+  }
+  // The foot point of leg l nearest the surface, but `except`: its index and its height over the surface.
+  std::pair<int, double> lowestFootPoint(size_t l, long k, const LegState& s, int except = -1) const {
+    std::pair<int, double> lowest{-1, std::numeric_limits<double>::infinity()};
+    for (size_t i = 0; i < footPoints_[l].size(); ++i) {
+      if (static_cast<int>(i) == except) continue;
+      const double c = heightAbove(shinPointWorld(l, k, s, footPoints_[l][i]));
+      if (c < lowest.second) lowest = {static_cast<int>(i), c};
+    }
+    return lowest;
+  }
   // How high a world point is above the surface under it (infinite when nothing is under it).
   double heightAbove(const Eigen::Vector2d& p) const {
     auto h = surface_->heightBelow(p.x(), p.y() + 0.05);
@@ -288,7 +308,11 @@ class LegSimulation {
       r = reachPoint(hip, shinOf(l).pivot, soleMiddle(l), {x, y + lift});
       LegState probe;
       probe.thigh.angle = r.thigh, probe.shin.angle = r.shin;
-      const double low = std::min(cornerWorld(l, k, probe, false).y(), cornerWorld(l, k, probe, true).y()) - surfaceY;
+      double low = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector2d& p : footPoints_[l]) {  // over the plane at the target and over the surface itself
+        const Eigen::Vector2d w = shinPointWorld(l, k, probe, p);
+        low = std::min(low, std::min(w.y() - surfaceY, heightAbove(w)));
+      }
       const double deficit = kFootGap - low;
       if (deficit <= 1e-5) break;
       lift += deficit;
@@ -303,47 +327,48 @@ class LegSimulation {
     return legOnto(l, k, foot.anchor.x(), foot.anchor.y(), previous, out);
   }
 
-  // The planted leg at step k as friction holds it: a flat sole keeps its middle over the
-  // anchor; once the body tilts it onto one corner, the sole rolls about that corner, which
-  // stays where it touched (a held corner does not slide), until the other corner comes down
-  // and the sole lies flat again, its middle the new anchor.
+  // The planted leg at step k as friction holds it: a foot lying flat keeps its sole's middle
+  // over the anchor; once the body tilts it onto one point (a toe-down sole on its toe), the
+  // foot rolls about that point, which stays where it touched (a held point does not slide),
+  // onto the next point that comes down, until it lies on two and is held by its middle again.
   void holdFoot(size_t l, long k, FootState& foot, const LegState& previous, LegState& out) const {
-    // The leg with corner `toe` (or the heel) at `at`; the height of the other corner over the surface.
-    auto rollAbout = [&](bool toe, const Eigen::Vector2d& at, LegState& rolled) {
-      const LegReach r = reachPoint(hipAt(k, l), shinOf(l).pivot, cornerOf(l, toe), at);
+    // The leg with foot point i at `at`; false when out of reach.
+    auto rollAbout = [&](int i, const Eigen::Vector2d& at, LegState& rolled) {
+      const LegReach r = reachPoint(hipAt(k, l), shinOf(l).pivot, footPoints_[l][static_cast<size_t>(i)], at);
       rolled.thigh.angle = near(r.thigh, previous.thigh.angle);
       rolled.shin.angle = near(r.shin, previous.shin.angle);
-      return std::make_pair(r.reached, heightAbove(cornerWorld(l, k, rolled, !toe)));
+      return r.reached;
     };
+    constexpr double kTolerance = 1e-4;
     if (foot.pivot >= 0) {
-      const bool toe = foot.pivot == 1;
       LegState rolled;
-      const auto [reached, otherGap] = rollAbout(toe, foot.pivotAt, rolled);
-      if (reached && otherGap > kFootGap - 1e-4) {
-        out = rolled;
-        foot.anchor.x() = soleMiddleWorld(l, k, rolled).x();
-        return;
-      }
-      if (reached) {  // the other corner comes down where it touches: the sole rolls on over it
-        const Eigen::Vector2d at = cornerWorld(l, k, rolled, !toe);
+      if (rollAbout(foot.pivot, foot.pivotAt, rolled)) {
+        const auto [next, gap] = lowestFootPoint(l, k, rolled, foot.pivot);
+        if (gap > kFootGap - kTolerance) {
+          out = rolled;
+          foot.anchor.x() = soleMiddleWorld(l, k, rolled).x();
+          return;
+        }
+        // Another point comes down where it touches: the foot rolls on over it.
+        Eigen::Vector2d at = shinPointWorld(l, k, rolled, footPoints_[l][static_cast<size_t>(next)]);
+        at.y() += kFootGap - gap;
         LegState over;
-        const auto [overReached, backGap] = rollAbout(!toe, at, over);
-        if (overReached && backGap > kFootGap - 1e-4) {
-          foot.pivot = toe ? 0 : 1;
+        if (rollAbout(next, at, over) && lowestFootPoint(l, k, over, next).second > kFootGap - kTolerance) {
+          foot.pivot = next;
           foot.pivotAt = at;
           out = over;
           foot.anchor.x() = soleMiddleWorld(l, k, over).x();
           return;
         }
-        foot.anchor.x() = soleMiddleWorld(l, k, rolled).x();  // flat on both corners: held by its middle again
+        foot.anchor.x() = soleMiddleWorld(l, k, rolled).x();  // on two points: flat, held by its middle again
       }
       foot.pivot = -1;
     }
     plantedLeg(l, k, foot, previous, out);
-    const double heel = heightAbove(cornerWorld(l, k, out, false)), toe = heightAbove(cornerWorld(l, k, out, true));
-    if (std::fabs(heel - toe) > 1e-3 && std::min(heel, toe) <= 2 * kFootGap) {  // on one corner, touching
-      foot.pivot = toe < heel ? 1 : 0;
-      foot.pivotAt = cornerWorld(l, k, out, toe < heel);
+    const auto [lowest, gap] = lowestFootPoint(l, k, out);
+    if (lowest >= 0 && gap <= 2 * kFootGap && lowestFootPoint(l, k, out, lowest).second > gap + 1e-3) {  // on one point
+      foot.pivot = lowest;
+      foot.pivotAt = shinPointWorld(l, k, out, footPoints_[l][static_cast<size_t>(lowest)]);
     }
   }
 
@@ -679,6 +704,7 @@ class LegSimulation {
   SearchTally tally_;
   std::vector<KeyFrame> keys_;
   std::vector<Sole> soles_;
+  std::vector<std::vector<Eigen::Vector2d>> footPoints_;  // per leg: the shin outline's points near its sole (shin frame)
   std::vector<FootState> feet_;
   long footfalls_ = 0, liftoffs_ = 0;
 };

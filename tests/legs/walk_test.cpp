@@ -2,6 +2,7 @@
 // figures, and a walk over flat ground whose feet plant and step in alternation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "pipeline/kinematics.h"
@@ -133,6 +134,27 @@ TEST(Walking, AToeDownSoleRollsAboutTheCornerItRestsOnAndDoesNotSlide) {
   EXPECT_LE(m.plantedSlipP95, 0.0005);
   EXPECT_GE(m.lowerFootOnSurface, 0.9);
   EXPECT_LE(m.thighCorrelation, -0.3);
+}
+
+TEST(Walking, OnASlopeAPlantedFootRestsOnTheSurfaceItselfAndHolds) {
+  // Up and down a ramp (a slope of 1 in 5): a foot held over a level plane at its anchor
+  // dipped its toe into the rising surface ahead, and the collision correction then moved the
+  // planted leg. Every point of the foot now rests on the surface under it.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const NamedPolygons ramp{{"ramp", {{0.0, 0.0}, {4.0, 0.0}, {4.0, 0.25}, {2.6, 0.25}, {2.0, 0.37}, {1.4, 0.37}, {0.8, 0.25}, {0.0, 0.25}}}};
+  const auto walk = sampleTrajectory(25, 8.0, [&](double t) {
+    const double x = 0.4 + 2.6 * smoothStep(t / 8.0);
+    const double rise = std::clamp(std::min(x - 0.8, 2.6 - x) / 0.6, 0.0, 1.0) * 0.12;  // the ramp's height over the ground
+    return restConfiguration(puppet, x, 0.6 + rise);
+  });
+  auto motion = computeLegMotion(puppet, ramp, walk);
+  ASSERT_TRUE(motion.isOk()) << motion.status().message();
+  const WalkMetrics m = measureWalk(puppet, ramp, motion->frames, {}, motion->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m));
+  EXPECT_LE(m.plantedSlipP95, 0.004);
+  EXPECT_GE(m.lowerFootOnSurface, 0.9);
+  EXPECT_EQ(motion->stats.framesWithLegContact, 0);
+  EXPECT_EQ(motion->stats.framesCorrected, 0);  // no leg pose needed bending out of the ramp (main: 59 frames)
 }
 
 TEST(Walking, FeetStepToALaterKeyFramesLegPoseInsteadOfBeingDraggedThere) {

@@ -38,6 +38,7 @@ constexpr double kFootGap = 0.002;  // m: a planted sole rests this far above th
 constexpr double kStepClearance = 0.03;  // m: a stepping foot lifts its sole this far over the surface
 constexpr long kLandingLead = 5;        // internal steps: a step lands this long before the other foot would have to let go
 constexpr double kFootDepth = 0.04;     // m: the shin outline's points this far over its sole are the foot's
+constexpr double kEdgeTolerance = 0.01;  // m: a surface this far off straight under a sole has an edge there
 constexpr double kFoldMargin = 10 * M_PI / 180;  // rad: a planted knee lets go this far short of its stop
 constexpr long kStopEvery = 50;       // internal steps between looks at settings.stop (50 ms of simulated time)
 
@@ -492,7 +493,21 @@ class LegSimulation {
       landX = x, landY = y;
     }
     foot.to = {landX, landY};
-    if (target) foot.to = *target;
+    if (target) {
+      foot.to = *target;
+    } else {
+      // A toe-down sole lands on its toe and rolls about it: the friction cone's lean is the
+      // toe's, so the toe comes down where the middle was to, the middle that much behind,
+      // unless the sole would then span an edge (a riser, a rock's side) it could not lie on.
+      const LegState& lifting = history_[l][static_cast<size_t>(k)];
+      const Eigen::Vector2d middle = soleMiddleWorld(l, k, lifting);
+      const double lead = cornerWorld(l, k, lifting, true).x() - middle.x();
+      const double back = cornerWorld(l, k, lifting, false).x() - middle.x();
+      const double x = landX - lead, y = surfaceAt(x);
+      const double heelY = surfaceAt(x + back), toeY = surfaceAt(x + lead);
+      const bool even = std::fabs(heelY + (toeY - heelY) * back / (back - lead) - y) < kEdgeTolerance;
+      if (forwards * lead > 0 && even) foot.to = {x, y};
+    }
     double highest = std::max(foot.from.y(), foot.to.y());
     for (int i = 1; i < 8; ++i) {
       const double xi = foot.from.x() + (foot.to.x() - foot.from.x()) * i / 8.0;

@@ -38,6 +38,7 @@ constexpr double kFootGap = 0.002;  // m: a planted sole rests this far above th
 constexpr double kStepClearance = 0.03;  // m: a stepping foot lifts its sole this far over the surface
 constexpr long kLandingLead = 5;        // internal steps: a step lands this long before the other foot would have to let go
 constexpr double kFootDepth = 0.04;     // m: the shin outline's points this far over its sole are the foot's
+constexpr double kSettleDepth = 0.008;   // m: the farthest a held foot comes down below its anchor's level to rest on a falling surface
 constexpr double kEdgeTolerance = 0.01;  // m: a surface this far off straight under a sole has an edge there
 constexpr double kFoldMargin = 10 * M_PI / 180;  // rad: a planted knee lets go this far short of its stop
 constexpr long kStopEvery = 50;       // internal steps between looks at settings.stop (50 ms of simulated time)
@@ -298,9 +299,11 @@ class LegSimulation {
   }
 
   // The leg at step k with the sole's middle over `x` at height `y` or, where the sole is
-  // tilted, raised until neither its heel nor its toe comes nearer than the foot gap to the
-  // surface (the rigid sole rocks like a curved one). False when the hip is out of reach.
-  bool legOnto(size_t l, long k, double x, double y, const LegState& previous, LegState& out) const {
+  // tilted, raised until no point of the foot comes nearer than the foot gap to the level `y`
+  // or to the surface under it (the rigid sole rocks like a curved one). `rest`: a held foot,
+  // raised or lowered (at most kSettleDepth below that level: a falling slope) until its
+  // lowest point rests the foot gap over the surface. False when the hip is out of reach.
+  bool legOnto(size_t l, long k, double x, double y, const LegState& previous, LegState& out, bool rest = false) const {
     const Eigen::Vector2d hip = hipAt(k, l);
     const double surfaceY = y - kFootGap;
     double lift = 0;
@@ -312,10 +315,10 @@ class LegSimulation {
       double low = std::numeric_limits<double>::infinity();
       for (const Eigen::Vector2d& p : footPoints_[l]) {  // over the plane at the target and over the surface itself
         const Eigen::Vector2d w = shinPointWorld(l, k, probe, p);
-        low = std::min(low, std::min(w.y() - surfaceY, heightAbove(w)));
+        low = std::min(low, rest ? std::min(heightAbove(w), w.y() - (surfaceY - kSettleDepth)) : std::min(w.y() - surfaceY, heightAbove(w)));
       }
       const double deficit = kFootGap - low;
-      if (deficit <= 1e-5) break;
+      if (rest ? std::fabs(deficit) <= 1e-5 || !std::isfinite(deficit) : deficit <= 1e-5) break;
       lift += deficit;
     }
     out.thigh.angle = near(r.thigh, previous.thigh.angle);
@@ -323,9 +326,10 @@ class LegSimulation {
     return r.reached;
   }
 
-  // The planted leg at step k: the sole's middle over its anchor (static friction holds x).
-  bool plantedLeg(size_t l, long k, const FootState& foot, const LegState& previous, LegState& out) const {
-    return legOnto(l, k, foot.anchor.x(), foot.anchor.y(), previous, out);
+  // The planted leg at step k: the sole's middle over its anchor (static friction holds x);
+  // `rest`: resting on the surface (see legOnto).
+  bool plantedLeg(size_t l, long k, const FootState& foot, const LegState& previous, LegState& out, bool rest = false) const {
+    return legOnto(l, k, foot.anchor.x(), foot.anchor.y(), previous, out, rest);
   }
 
   // The planted leg at step k as friction holds it: a foot lying flat keeps its sole's middle
@@ -365,7 +369,7 @@ class LegSimulation {
       }
       foot.pivot = -1;
     }
-    plantedLeg(l, k, foot, previous, out);
+    plantedLeg(l, k, foot, previous, out, true);
     const auto [lowest, gap] = lowestFootPoint(l, k, out);
     if (lowest >= 0 && gap <= 2 * kFootGap && lowestFootPoint(l, k, out, lowest).second > gap + 1e-3) {  // on one point
       foot.pivot = lowest;
@@ -598,7 +602,7 @@ class LegSimulation {
     }
     // At the next step the leg would have to stretch past its reach, or fold its knee past
     // its stop: let go now.
-    const bool leaving = !holds(l, k + 2) || tooFolded(l, k + 2);
+    const bool leaving = !holds(l, k + 2) || (otherHolds && tooFolded(l, k + 2));
     if (otherHolds && ((moving && leanTangent > puppet_.contact.friction * share) || leaving)) {
       startStep(l, k, forwards);
     } else if (!otherHolds && leaving) {

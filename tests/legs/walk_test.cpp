@@ -125,7 +125,8 @@ TEST(Walking, FeetPlantAndTheLegsStepInAlternation) {
 TEST(Walking, AToeDownSoleRollsAboutTheCornerItRestsOnAndDoesNotSlide) {
   // The scholar's sole is tilted toe down whenever his knee is bent (there is no ankle): only
   // the toe touches. Friction holds that corner, so the sole rolls about it as the shin turns
-  // over the stance; holding the sole's middle instead slid the toe back ~4 mm a frame.
+  // over the stance; holding the sole's middle instead slid the toe back up to ~4 mm a frame
+  // (p95 2.0 mm over this walk on legs-8).
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet));
   ASSERT_TRUE(motion.isOk()) << motion.status().message();

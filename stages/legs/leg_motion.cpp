@@ -30,11 +30,17 @@ struct FootState {
   bool settling = false;            // a free leg come down on the surface, settling onto `anchor`
   double settleStart = 0;           // settling: when it touched, s
   std::pair<double, double> settleOffset{0, 0};  // settling: its thigh and shin angles less the planted pose's then, rad
+  int pivot = -1;                   // planted on a tilted sole: the foot point it rests on (index in footPoints_); -1 flat
+  Eigen::Vector2d pivotAt{0, 0};    // that point's world position, held by friction while the foot rolls about it
 };
 
 constexpr double kFootGap = 0.002;  // m: a planted sole rests this far above the surface
 constexpr double kStepClearance = 0.03;  // m: a stepping foot lifts its sole this far over the surface
 constexpr long kLandingLead = 5;        // internal steps: a step lands this long before the other foot would have to let go
+constexpr double kFootDepth = 0.04;     // m: the shin outline's points this far over its sole are the foot's
+constexpr double kSettleDepth = 0.008;   // m: the farthest a held foot comes down below its anchor's level to rest on a falling surface
+constexpr double kEdgeTolerance = 0.01;  // m: a surface this far off straight under a sole has an edge there
+constexpr double kFoldMargin = 10 * M_PI / 180;  // rad: a planted knee lets go this far short of its stop
 constexpr long kStopEvery = 50;       // internal steps between looks at settings.stop (50 ms of simulated time)
 
 // Wraps an angle near `reference` (within pi).
@@ -130,7 +136,12 @@ class LegSimulation {
         checkers_.back().push_back(std::make_unique<LegCollisionChecker>(seg.obstacles, puppet, leg));
     }
     surface_ = surfaces_.front().get();
-    for (const Leg& leg : legs_) soles_.push_back(soleOfShin(puppet.joint(leg.shin)));
+    for (const Leg& leg : legs_) {
+      soles_.push_back(soleOfShin(puppet.joint(leg.shin)));
+      footPoints_.emplace_back();
+      for (const Eigen::Vector2d& p : puppet.joint(leg.shin).part.outline)
+        if (p.y() <= soles_.back().heel.y() + kFootDepth) footPoints_.back().push_back(p);
+    }
     feet_.assign(legs_.size(), FootState{});
     const double h = settings_.internalStep;
     steps_ = static_cast<long>(std::ceil((sampler_.endTime() - sampler_.startTime()) / h - 1e-9));
@@ -152,7 +163,9 @@ class LegSimulation {
     }
     correctAtTick(0);
     for (long k = 0; k < steps_; ++k) {
+      const size_t before = segment_;
       enterSegmentAt(k + 1);
+      if (segment_ != before) reseatFeet(*surfaces_[before]);
       for (size_t l = 0; l < legs_.size(); ++l) {
         history_[l][static_cast<size_t>(k + 1)] = advanceLeg(l, k);
         if (feet_[l].planted) plantedAt_[static_cast<size_t>(k + 1)] |= 1 << l;
@@ -221,6 +234,20 @@ class LegSimulation {
   Eigen::Vector2d cornerWorld(size_t l, long k, const LegState& s, bool toe) const {
     return solePointWorld(hipAt(k, l), shinOf(l).pivot, cornerOf(l, toe), s.thigh.angle, s.shin.angle);
   }
+  // World position of a point of the shin (shin frame) with the leg at world angles s, pelvis at step k.
+  Eigen::Vector2d shinPointWorld(size_t l, long k, const LegState& s, const Eigen::Vector2d& p) const {
+    return solePointWorld(hipAt(k, l), shinOf(l).pivot, p, s.thigh.angle, s.shin.angle);
+  }
+  // The foot point of leg l nearest the surface, but `except`: its index and its height over the surface.
+  std::pair<int, double> lowestFootPoint(size_t l, long k, const LegState& s, int except = -1) const {
+    std::pair<int, double> lowest{-1, std::numeric_limits<double>::infinity()};
+    for (size_t i = 0; i < footPoints_[l].size(); ++i) {
+      if (static_cast<int>(i) == except) continue;
+      const double c = heightAbove(shinPointWorld(l, k, s, footPoints_[l][i]));
+      if (c < lowest.second) lowest = {static_cast<int>(i), c};
+    }
+    return lowest;
+  }
   // How high a world point is above the surface under it (infinite when nothing is under it).
   double heightAbove(const Eigen::Vector2d& p) const {
     auto h = surface_->heightBelow(p.x(), p.y() + 0.05);
@@ -272,9 +299,11 @@ class LegSimulation {
   }
 
   // The leg at step k with the sole's middle over `x` at height `y` or, where the sole is
-  // tilted, raised until neither its heel nor its toe comes nearer than the foot gap to the
-  // surface (the rigid sole rocks like a curved one). False when the hip is out of reach.
-  bool legOnto(size_t l, long k, double x, double y, const LegState& previous, LegState& out) const {
+  // tilted, raised until no point of the foot comes nearer than the foot gap to the level `y`
+  // or to the surface under it (the rigid sole rocks like a curved one). `rest`: a held foot,
+  // raised or lowered (at most kSettleDepth below that level: a falling slope) until its
+  // lowest point rests the foot gap over the surface. False when the hip is out of reach.
+  bool legOnto(size_t l, long k, double x, double y, const LegState& previous, LegState& out, bool rest = false) const {
     const Eigen::Vector2d hip = hipAt(k, l);
     const double surfaceY = y - kFootGap;
     double lift = 0;
@@ -283,9 +312,13 @@ class LegSimulation {
       r = reachPoint(hip, shinOf(l).pivot, soleMiddle(l), {x, y + lift});
       LegState probe;
       probe.thigh.angle = r.thigh, probe.shin.angle = r.shin;
-      const double low = std::min(cornerWorld(l, k, probe, false).y(), cornerWorld(l, k, probe, true).y()) - surfaceY;
+      double low = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector2d& p : footPoints_[l]) {  // over the plane at the target and over the surface itself
+        const Eigen::Vector2d w = shinPointWorld(l, k, probe, p);
+        low = std::min(low, rest ? std::min(heightAbove(w), w.y() - (surfaceY - kSettleDepth)) : std::min(w.y() - surfaceY, heightAbove(w)));
+      }
       const double deficit = kFootGap - low;
-      if (deficit <= 1e-5) break;
+      if (rest ? std::fabs(deficit) <= 1e-5 || !std::isfinite(deficit) : deficit <= 1e-5) break;
       lift += deficit;
     }
     out.thigh.angle = near(r.thigh, previous.thigh.angle);
@@ -293,9 +326,55 @@ class LegSimulation {
     return r.reached;
   }
 
-  // The planted leg at step k: the sole's middle over its anchor (static friction holds x).
-  bool plantedLeg(size_t l, long k, const FootState& foot, const LegState& previous, LegState& out) const {
-    return legOnto(l, k, foot.anchor.x(), foot.anchor.y(), previous, out);
+  // The planted leg at step k: the sole's middle over its anchor (static friction holds x);
+  // `rest`: resting on the surface (see legOnto).
+  bool plantedLeg(size_t l, long k, const FootState& foot, const LegState& previous, LegState& out, bool rest = false) const {
+    return legOnto(l, k, foot.anchor.x(), foot.anchor.y(), previous, out, rest);
+  }
+
+  // The planted leg at step k as friction holds it: a foot lying flat keeps its sole's middle
+  // over the anchor; once the body tilts it onto one point (a toe-down sole on its toe), the
+  // foot rolls about that point, which stays where it touched (a held point does not slide),
+  // onto the next point that comes down, until it lies on two and is held by its middle again.
+  void holdFoot(size_t l, long k, FootState& foot, const LegState& previous, LegState& out) const {
+    // The leg with foot point i at `at`; false when out of reach.
+    auto rollAbout = [&](int i, const Eigen::Vector2d& at, LegState& rolled) {
+      const LegReach r = reachPoint(hipAt(k, l), shinOf(l).pivot, footPoints_[l][static_cast<size_t>(i)], at);
+      rolled.thigh.angle = near(r.thigh, previous.thigh.angle);
+      rolled.shin.angle = near(r.shin, previous.shin.angle);
+      return r.reached;
+    };
+    constexpr double kTolerance = 1e-4;
+    if (foot.pivot >= 0) {
+      LegState rolled;
+      if (rollAbout(foot.pivot, foot.pivotAt, rolled)) {
+        const auto [next, gap] = lowestFootPoint(l, k, rolled, foot.pivot);
+        if (gap > kFootGap - kTolerance) {
+          out = rolled;
+          foot.anchor.x() = soleMiddleWorld(l, k, rolled).x();
+          return;
+        }
+        // Another point comes down where it touches: the foot rolls on over it.
+        Eigen::Vector2d at = shinPointWorld(l, k, rolled, footPoints_[l][static_cast<size_t>(next)]);
+        at.y() += kFootGap - gap;
+        LegState over;
+        if (rollAbout(next, at, over) && lowestFootPoint(l, k, over, next).second > kFootGap - kTolerance) {
+          foot.pivot = next;
+          foot.pivotAt = at;
+          out = over;
+          foot.anchor.x() = soleMiddleWorld(l, k, over).x();
+          return;
+        }
+        foot.anchor.x() = soleMiddleWorld(l, k, rolled).x();  // on two points: flat, held by its middle again
+      }
+      foot.pivot = -1;
+    }
+    plantedLeg(l, k, foot, previous, out, true);
+    const auto [lowest, gap] = lowestFootPoint(l, k, out);
+    if (lowest >= 0 && gap <= 2 * kFootGap && lowestFootPoint(l, k, out, lowest).second > gap + 1e-3) {  // on one point
+      foot.pivot = lowest;
+      foot.pivotAt = shinPointWorld(l, k, out, footPoints_[l][static_cast<size_t>(lowest)]);
+    }
   }
 
   // The time a leg of this puppet takes to swing through: half the period of a pendulum as
@@ -317,12 +396,69 @@ class LegSimulation {
   // Whether leg l's planted anchor is within hold reach of its hip at step k.
   bool holds(size_t l, long k) const { return holdsAt(l, feet_[l].anchor, k); }
 
+  // The nearest a planted foot's sole middle may come to the hip: the leg's reach with the
+  // knee folded to kFoldMargin short of its stop (nearer, the knee would pass its stop and the
+  // stop would drag the foot).
+  double foldReach(size_t l) const {
+    const double a = shinOf(l).pivot.norm(), b = soleMiddle(l).norm();
+    const double bend = M_PI + shinOf(l).minAngle + kFoldMargin;  // the knee's inner angle at the stop
+    const double gamma = std::atan2(soleMiddle(l).x(), -soleMiddle(l).y());  // the sole middle's offset from the shin's axis
+    const double inner = std::clamp(bend + gamma, 0.0, M_PI);
+    return std::sqrt(a * a + b * b - 2 * a * b * std::cos(inner));
+  }
+  // Whether leg l's planted foot at step k is nearer its hip than the folded knee allows.
+  bool tooFolded(size_t l, long k) const { return (feet_[l].anchor - hipAt(k, l)).norm() < foldReach(l); }
+
+  // Where a later key frame names this leg's angles, the foot steps to where that pose puts
+  // it, so that it stands there when the key frame comes (rather than being dragged there):
+  // leg 0 first, then leg 1, each a shortest swing, landing before the key frame. True when
+  // it stepped at step k.
+  bool keyStep(size_t l, long k) {
+    if (legs_.size() != 2 || !feet_[1 - l].planted) return false;
+    const double h = settings_.internalStep;
+    const long swing = std::max(1L, static_cast<long>(std::lround(std::max(puppet_.contact.minSwing, 0.2) / h)));
+    for (const KeyFrame& key : keys_) {
+      const auto& thigh = key.q[static_cast<size_t>(configIndexOfJoint(legs_[l].thigh))];
+      const auto& shin = key.q[static_cast<size_t>(configIndexOfJoint(legs_[l].shin))];
+      if (!thigh || !shin || key.time <= sampler_.startTime() + 1e-9) continue;
+      const long kk = std::min(steps_, stepOfTime(key.time));
+      const long start = kk - kLandingLead - static_cast<long>(legs_.size() - l) * (swing + kLandingLead);
+      if (k != start) continue;
+      const double theta = baseAt(kk)[2];
+      const LegState pose = legAt(theta, 0, *thigh, *shin);
+      Eigen::Vector2d target = soleMiddleWorld(l, kk, pose);
+      target.y() = std::min(cornerWorld(l, kk, pose, false).y(), cornerWorld(l, kk, pose, true).y());
+      auto under = surface_->heightBelow(target.x(), target.y() + 0.05);
+      if (!under) return false;
+      target.y() = std::max(target.y(), *under + kFootGap);
+      if ((target - feet_[l].anchor).norm() < 0.005 || !holdsAt(l, target, kk)) return false;
+      startStep(l, k, target.x() >= feet_[l].anchor.x() ? 1 : -1, &target, swing);
+      return true;
+    }
+    return false;
+  }
+
+  // At a turn the puppet flips about the vertical through its pelvis: a planted foot comes
+  // down where its mirrored sole now is, raised or lowered by the difference of the surface
+  // under it (`was`: the surface before the turn, in the same own frame).
+  void reseatFeet(const GroundSurface& was) {
+    for (size_t l = 0; l < legs_.size(); ++l) {
+      FootState& foot = feet_[l];
+      if (!foot.planted && !foot.settling) continue;
+      const Eigen::Vector2d at = foot.pivot >= 0 ? foot.pivotAt : foot.anchor;
+      const double before = was.heightOr(at.x(), at.y() + 0.05, at.y());
+      const double dy = surface_->heightOr(at.x(), at.y() + 0.05, before) - before;
+      foot.anchor.y() += dy;
+      foot.pivotAt.y() += dy;
+    }
+  }
+
   // Lifts leg l's foot at step k into a step towards `forwards` (+1 or -1 along x). The swing
   // takes half a pendulum period, shortened (never below the puppet's min_swing) so that it
   // lands before the other foot, if it holds the body meanwhile, leaves its leg's reach. It
   // lands where the hip will then be, ahead of it at the friction cone's lean (a foot placed
   // farther would slip at once), within reach.
-  void startStep(size_t l, long k, double forwards) {
+  void startStep(size_t l, long k, double forwards, const Eigen::Vector2d* target = nullptr, long forcedSwing = 0) {
     const double h = settings_.internalStep;
     FootState& foot = feet_[l];
     const long longest = std::max(1L, static_cast<long>(std::lround(swingDuration(l) / h)));
@@ -339,8 +475,10 @@ class LegSimulation {
       while (j - k < swing && j <= steps_ && holdsAt(other, hold, j)) ++j;
       swing = std::clamp(j - k - kLandingLead, std::min(shortest, longest), swing);
     }
+    if (forcedSwing > 0) swing = forcedSwing;
     foot.planted = false;
     foot.stepping = true;
+    foot.pivot = -1;
     foot.liftTime = timeOfStep(k);
     foot.swingTime = static_cast<double>(swing) * h;
     foot.from = foot.anchor;
@@ -359,6 +497,21 @@ class LegSimulation {
       landX = x, landY = y;
     }
     foot.to = {landX, landY};
+    if (target) {
+      foot.to = *target;
+    } else {
+      // A toe-down sole lands on its toe and rolls about it: the friction cone's lean is the
+      // toe's, so the toe comes down where the middle was to, the middle that much behind,
+      // unless the sole would then span an edge (a riser, a rock's side) it could not lie on.
+      const LegState& lifting = history_[l][static_cast<size_t>(k)];
+      const Eigen::Vector2d middle = soleMiddleWorld(l, k, lifting);
+      const double lead = cornerWorld(l, k, lifting, true).x() - middle.x();
+      const double back = cornerWorld(l, k, lifting, false).x() - middle.x();
+      const double x = landX - lead, y = surfaceAt(x);
+      const double heelY = surfaceAt(x + back), toeY = surfaceAt(x + lead);
+      const bool even = std::fabs(heelY + (toeY - heelY) * back / (back - lead) - y) < kEdgeTolerance;
+      if (forwards * lead > 0 && even) foot.to = {x, y};
+    }
     double highest = std::max(foot.from.y(), foot.to.y());
     for (int i = 1; i < 8; ++i) {
       const double xi = foot.from.x() + (foot.to.x() - foot.from.x()) * i / 8.0;
@@ -433,8 +586,9 @@ class LegSimulation {
       }
       return withVelocity(l, k, now, next);
     }
-    plantedLeg(l, k + 1, foot, now, next);
+    holdFoot(l, k + 1, foot, now, next);
     const size_t other = 1 - l;
+    if (keyStep(l, k)) return withVelocity(l, k, now, next);
     const bool otherHolds = legs_.size() == 2 && feet_[other].planted;
     const Eigen::Vector2d hip = hipAt(k + 1, l);
     const double travel = baseAt(k + 2)[0] - baseAt(k + 1)[0];
@@ -446,13 +600,15 @@ class LegSimulation {
       const double span = forwards * (feet_[other].anchor.x() - foot.anchor.x());
       if (span > 1e-6) share = std::clamp(forwards * (feet_[other].anchor.x() - hip.x()) / span, 0.0, 1.0);
     }
-    // At the next step the leg would have to stretch past its reach: let go now.
-    const bool leaving = !holds(l, k + 2);
+    // At the next step the leg would have to stretch past its reach, or fold its knee past
+    // its stop: let go now.
+    const bool leaving = !holds(l, k + 2) || (otherHolds && tooFolded(l, k + 2));
     if (otherHolds && ((moving && leanTangent > puppet_.contact.friction * share) || leaving)) {
       startStep(l, k, forwards);
     } else if (!otherHolds && leaving) {
       if (hip.y() - foot.anchor.y() > holdReach(l) + kStepClearance) {
         foot.planted = false;  // lifted well clear of the surface (a climb, a leap): a free pendulum again
+        foot.pivot = -1;
         ++liftoffs_;
       } else {
         startStep(l, k, forwards);  // the only support, carried off or lifted a little: it steps after the body
@@ -567,6 +723,7 @@ class LegSimulation {
   SearchTally tally_;
   std::vector<KeyFrame> keys_;
   std::vector<Sole> soles_;
+  std::vector<std::vector<Eigen::Vector2d>> footPoints_;  // per leg: the shin outline's points near its sole (shin frame)
   std::vector<FootState> feet_;
   long footfalls_ = 0, liftoffs_ = 0;
 };

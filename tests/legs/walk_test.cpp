@@ -2,6 +2,7 @@
 // figures, and a walk over flat ground whose feet plant and step in alternation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "pipeline/kinematics.h"
@@ -119,6 +120,65 @@ TEST(Walking, FeetPlantAndTheLegsStepInAlternation) {
   EXPECT_GE(m.nearThighRange, 15 * M_PI / 180);
   EXPECT_GE(motion->stats.footfalls, 6);
   EXPECT_EQ(motion->stats.framesWithLegContact, 0);
+}
+
+TEST(Walking, AToeDownSoleRollsAboutTheCornerItRestsOnAndDoesNotSlide) {
+  // The scholar's sole is tilted toe down whenever his knee is bent (there is no ankle): only
+  // the toe touches. Friction holds that corner, so the sole rolls about it as the shin turns
+  // over the stance; holding the sole's middle instead slid the toe back up to ~4 mm a frame
+  // (p95 2.0 mm over this walk on legs-8).
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet));
+  ASSERT_TRUE(motion.isOk()) << motion.status().message();
+  const WalkMetrics m = measureWalk(puppet, kFlatGround, motion->frames, {}, motion->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m));
+  EXPECT_LE(m.plantedSlipP95, 0.0005);
+  EXPECT_GE(m.lowerFootOnSurface, 0.9);
+  EXPECT_LE(m.thighCorrelation, -0.3);
+}
+
+TEST(Walking, OnASlopeAPlantedFootRestsOnTheSurfaceItselfAndHolds) {
+  // Up and down a ramp (a slope of 1 in 5): a foot held over a level plane at its anchor
+  // dipped its toe into the rising surface ahead, and the collision correction then moved the
+  // planted leg. Every point of the foot now rests on the surface under it.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const NamedPolygons ramp{{"ramp", {{0.0, 0.0}, {4.0, 0.0}, {4.0, 0.25}, {2.6, 0.25}, {2.0, 0.37}, {1.4, 0.37}, {0.8, 0.25}, {0.0, 0.25}}}};
+  const auto walk = sampleTrajectory(25, 8.0, [&](double t) {
+    const double x = 0.4 + 2.6 * smoothStep(t / 8.0);
+    const double rise = std::clamp(std::min(x - 0.8, 2.6 - x) / 0.6, 0.0, 1.0) * 0.12;  // the ramp's height over the ground
+    return restConfiguration(puppet, x, 0.6 + rise);
+  });
+  auto motion = computeLegMotion(puppet, ramp, walk);
+  ASSERT_TRUE(motion.isOk()) << motion.status().message();
+  const WalkMetrics m = measureWalk(puppet, ramp, motion->frames, {}, motion->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m));
+  EXPECT_LE(m.plantedSlipP95, 0.004);
+  EXPECT_GE(m.lowerFootOnSurface, 0.9);
+  EXPECT_EQ(motion->stats.framesWithLegContact, 0);
+  EXPECT_EQ(motion->stats.framesCorrected, 0);  // no leg pose needed bending out of the ramp (main: 59 frames)
+}
+
+TEST(Walking, FeetStepToALaterKeyFramesLegPoseInsteadOfBeingDraggedThere) {
+  // A key frame at the end of a walk names the leg angles: the feet step to where that pose
+  // puts them before it comes, and stand still there, rather than being dragged over the
+  // blend by the key's angles.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  std::vector<KeyFrame> keys(1);
+  keys[0].time = 8;
+  for (int joint : {7, 9}) keys[0].q[configIndexOfJoint(joint)] = 40 * M_PI / 180;
+  for (int joint : {8, 10}) keys[0].q[configIndexOfJoint(joint)] = -80 * M_PI / 180;
+  auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet), {}, keys);
+  ASSERT_TRUE(motion.isOk()) << motion.status().message();
+  for (int joint = 7; joint <= 10; ++joint)
+    EXPECT_NEAR(motion->frames.back().q[configIndexOfJoint(joint)], *keys[0].q[configIndexOfJoint(joint)], 1e-9);
+  // Over the key's blend (the last 0.4 s) a planted foot does not move.
+  const size_t from = motion->frames.size() - 11;
+  const std::vector<TimedConfiguration> tail(motion->frames.begin() + static_cast<long>(from), motion->frames.end());
+  const std::vector<int> planted(motion->stats.plantedFeet.begin() + static_cast<long>(from), motion->stats.plantedFeet.end());
+  const WalkMetrics m = measureWalk(puppet, kFlatGround, tail, {}, planted);
+  SCOPED_TRACE(walkMetricsLine(m));
+  EXPECT_EQ(planted.back(), 3);  // both feet stand at the key frame
+  EXPECT_LE(m.plantedSlipP95, 0.0005);
 }
 
 TEST(Walking, KeyFrameLegAnglesAreHonouredAtTheirTimes) {

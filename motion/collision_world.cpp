@@ -191,7 +191,7 @@ std::pair<int, int> CollisionWorld::firstTouch(const Configuration& q) const {
   return {-1, -1};
 }
 
-int CollisionWorld::partTouch(size_t j, const Frame2& frame, double* clearance) const {
+int CollisionWorld::partTouch(size_t j, const Frame2& frame, double* clearance, double* depth) const {
   const Polygon& outline = partPoints_[j];  // the part's outline and its props'
   if (clearance) *clearance = std::numeric_limits<double>::infinity();
   if (outline.empty()) return -1;
@@ -226,7 +226,10 @@ int CollisionWorld::partTouch(size_t j, const Frame2& frame, double* clearance) 
           continue;
         }
         const double apart = separation(world, other.triangle);
-        if (apart <= 0 && piecesTouch(piece, tf, other)) return static_cast<int>(o);
+        if (apart <= 0 && piecesTouch(piece, tf, other)) {
+          if (depth) *depth = -apart;
+          return static_cast<int>(o);
+        }
         if (clearance) *clearance = std::min(*clearance, std::max(apart, 0.0));
       }
     }
@@ -237,6 +240,17 @@ int CollisionWorld::partTouch(size_t j, const Frame2& frame, double* clearance) 
 double CollisionWorld::partClearance(size_t j, const Frame2& frame) const {
   double clearance = 0;
   return partTouch(j, frame, &clearance) >= 0 ? -1 : clearance;
+}
+
+double CollisionWorld::partPenetration(size_t j, const Frame2& frame) const {
+  double depth = 0;
+  return partTouch(j, frame, nullptr, &depth) >= 0 ? depth : -1;
+}
+
+double CollisionWorld::partReach(size_t j) const {
+  double reach = 0;
+  for (const Eigen::Vector2d& p : partPoints_[j]) reach = std::max(reach, p.norm());
+  return reach;
 }
 
 bool CollisionWorld::touches(const Configuration& q) const { return firstTouch(q).first >= 0; }

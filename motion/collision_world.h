@@ -81,6 +81,12 @@ class CollisionWorld {
   // Lower bound on the distance from part `index` (in joint order) placed at `frame` to every
   // obstacle, or a negative value when the part touches one (the same decision as `touches`).
   double partClearance(size_t index, const Frame2& frame) const;
+  // Part `index` placed at `frame`: negative when it touches no obstacle (the same decision as
+  // `touches`), else the penetration depth of the first pair of triangles found touching: while
+  // every point of the part moves less than that, the pair cannot come apart.
+  double partPenetration(size_t index, const Frame2& frame) const;
+  // The farthest point of part `index` (its props included) from its joint's pivot, m.
+  double partReach(size_t index) const;
   // Number of parts (joint order, as `partClearance` indexes them).
   size_t partCount() const { return parts_.size(); }
   // True when a world-space polygon touches an obstacle (used for tests and probes; the
@@ -99,8 +105,8 @@ class CollisionWorld {
   std::pair<int, int> firstTouch(const Configuration& q) const;
   // Part `j` at `frame` against the obstacles in order: the index of the first it touches, or -1.
   // When `clearance` is given it receives a lower bound on the distance to all of them (when
-  // none is touched).
-  int partTouch(size_t j, const Frame2& frame, double* clearance) const;
+  // none is touched); when `depth` is, the penetration depth of the touching pair (when one is).
+  int partTouch(size_t j, const Frame2& frame, double* clearance, double* depth = nullptr) const;
 
   // q in this world's coordinates (x negated when facing left).
   Configuration own(const Configuration& q) const;

@@ -103,11 +103,12 @@ size_t segmentAt(const std::vector<FacingSegment>& segments, double t) {
 
 // Output-frame bookkeeping of the searches.
 struct SearchTally {
-  long searches = 0, found = 0, checks = 0, depthSum = 0;
+  long searches = 0, found = 0, checks = 0, proven = 0, depthSum = 0;
   int maxDepth = 0;
   void add(const LegSearchResult& r) {
     ++searches;
     checks += r.checks;
+    proven += r.proven;
     if (!r.found) return;
     ++found;
     depthSum += r.depth;
@@ -132,6 +133,7 @@ class LegSimulation {
     surface_ = surfaces_.front().get();
     for (const Leg& leg : legs_) soles_.push_back(soleOfShin(puppet.joint(leg.shin)));
     feet_.assign(legs_.size(), FootState{});
+    memory_.resize(legs_.size());
     const double h = settings_.internalStep;
     steps_ = static_cast<long>(std::ceil((sampler_.endTime() - sampler_.startTime()) / h - 1e-9));
     steps_ = std::max(steps_, 0L);
@@ -533,7 +535,7 @@ class LegSimulation {
       const LegCollisionChecker& checker = *checkers_[segment_][l];
       if (!checker.isFree(q)) {
         LegSearchResult r =
-            searchFreeLegPose(checker, q, previousTick_[l].first, previousTick_[l].second, settings_.search);
+            searchFreeLegPose(checker, q, previousTick_[l].first, previousTick_[l].second, settings_.search, &memory_[l]);
         tally_.add(r);
         correctedAt_[static_cast<size_t>(k)] = 1;
         if (r.found) {
@@ -564,6 +566,7 @@ class LegSimulation {
   std::vector<char> correctedAt_, unresolvedAt_;  // per step
   std::vector<int> plantedAt_;                    // per step: bit l set while leg l's foot is planted
   std::vector<std::pair<double, double>> previousTick_;
+  std::vector<LegSearchMemory> memory_;  // per leg: what its last search at a tick proved
   SearchTally tally_;
   std::vector<KeyFrame> keys_;
   std::vector<Sole> soles_;
@@ -723,6 +726,7 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
   stats.liftoffs = sim.liftoffs();
   long lastStep = -1;  // ticks up to here belong to earlier frames
   std::vector<std::pair<double, double>> previous;
+  std::vector<LegSearchMemory> memory(legs->size());  // per leg: what its last search at a frame proved
   for (size_t i = 0; i < trajectory.size(); ++i) {
     if (settings.stop && settings.stop()) return Status::interrupted("legs: interrupted");
     const TimedConfiguration& in = trajectory[i];
@@ -740,7 +744,7 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
       if (previous.size() <= l) previous.push_back({q[ti], q[si]});
       if (!sim.checker(l, in.t).isFree(q)) {  // between two ticks the interpolated pose may touch
         LegSearchResult r =
-            searchFreeLegPose(sim.checker(l, in.t), q, previous[l].first, previous[l].second, settings.search);
+            searchFreeLegPose(sim.checker(l, in.t), q, previous[l].first, previous[l].second, settings.search, &memory[l]);
         sim.tally().add(r);
         corrected = true;
         if (r.found) {
@@ -768,6 +772,7 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
   stats.searches = tally.searches;
   stats.searchesFound = tally.found;
   stats.collisionChecks = tally.checks;
+  stats.posesProven = tally.proven;
   stats.maxBfsDepth = tally.maxDepth;
   stats.meanBfsDepth = tally.found > 0 ? static_cast<double>(tally.depthSum) / static_cast<double>(tally.found) : 0.0;
   return motion;
@@ -781,6 +786,7 @@ nlohmann::json legMotionStatsJson(const LegMotionStats& s) {
           {"mean_bfs_depth", s.meanBfsDepth},
           {"max_bfs_depth", s.maxBfsDepth},
           {"collision_checks", s.collisionChecks},
+          {"poses_proven", s.posesProven},
           {"frames_without_free_pose", s.framesWithoutFreePose},
           {"frames_with_leg_contact", s.framesWithLegContact},
           {"frames_smoothed", s.framesSmoothed},

@@ -43,6 +43,7 @@ struct LegMotionStats {
   double meanBfsDepth = 0;      // over the searches that found one, grid steps
   int maxBfsDepth = 0;
   long collisionChecks = 0;     // leg poses tested by the searches
+  long posesProven = 0;         // leg poses the searches knew to collide from the leg's last search (untested)
   std::vector<long> framesWithoutFreePose;  // output frames where a search gave up (planner legs kept)
   long framesWithLegContact = 0;  // output frames whose final legs still touch an obstacle (should be 0)
   long framesSmoothed = 0;        // leg-frames the swing smoothing changed (collision-free)

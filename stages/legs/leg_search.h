@@ -40,10 +40,16 @@ class LegCollisionChecker {
   bool isFree(const Configuration& q) const { return !world_.touches(q); }
   const Leg& leg() const { return leg_; }
   const Puppet& puppet() const { return world_.kinematics().puppet(); }
+  // The world the leg is checked in (only the leg's two parts have outlines there).
+  const CollisionWorld& world() const { return world_; }
+  // The thigh's and the shin's part indices in `world` (joint order).
+  size_t thighPart() const { return thighPart_; }
+  size_t shinPart() const { return shinPart_; }
 
  private:
   Leg leg_;
   CollisionWorld world_;
+  size_t thighPart_ = 0, shinPart_ = 0;
 };
 
 // The search grid and its bound.
@@ -58,13 +64,38 @@ struct LegSearchResult {
   double thigh = 0, shin = 0;  // relative joint angles of the free pose, rad
   int depth = 0;               // BFS depth (grid steps) of the free pose
   long checks = 0;             // collision checks made
+  long proven = 0;             // grid poses known to collide from the memory, not checked again
+};
+
+// What one leg's last search proved: the grid poses it found in an obstacle, each with a lower
+// bound on how deep in it is, under the body pose the search ran at. A rigid motion that moves
+// every point of a convex piece less than its penetration depth into another cannot pull them
+// apart, so while the hip, the body's turn and the grid's offset move the leg by less than that,
+// the pose is still in the obstacle and the next search does not check it again: a leg held in
+// an obstacle over a stretch (no free pose anywhere) is not searched exhaustively at every tick.
+struct LegSearchMemory {
+  const LegCollisionChecker* checker = nullptr;  // what it was proved against (none: it knows nothing)
+  double startThigh = 0, startShin = 0;          // the grid's origin (relative angles), rad
+  int bound = 0;                                 // the grid's half width, steps
+  double gridStep = 0;
+  Eigen::Vector2d hip{0, 0};  // the thigh's pivot, world
+  double hipAngle = 0;        // the world angle of the thigh's parent, rad
+  // Per grid pose (row-major, thigh index first): a lower bound on its penetration depth, m,
+  // negative where it is not known to collide; and whether the shin (not the thigh) is in.
+  std::vector<double> depth;
+  std::vector<char> byShin;
+  std::vector<double> spareDepth;  // the buffers the next search writes into (kept: no allocation per search)
+  std::vector<char> spareByShin;
 };
 
 // Searches breadth-first (8-neighbour grid, inside the joint limits) outward from the leg
 // angles in q; at the first depth holding any free pose, returns the one closest to
-// (preferThigh, preferShin), the previous frame's leg angles.
+// (preferThigh, preferShin), the previous frame's leg angles. With a memory (that of this leg's
+// previous search, or an empty one), poses it proves still colliding are not checked again and
+// it is replaced by what this search proved; the result is the same as without it.
 LegSearchResult searchFreeLegPose(const LegCollisionChecker& checker, const Configuration& q, double preferThigh,
-                                  double preferShin, const LegSearchSettings& settings);
+                                  double preferShin, const LegSearchSettings& settings,
+                                  LegSearchMemory* memory = nullptr);
 
 // Clamps an angle into a joint's limits.
 double clampToLimits(const Joint& joint, double angle);

@@ -50,7 +50,7 @@ std::string statsNote(const std::string& actor, const LegMotionStats& s) {
   std::ostringstream note;
   note << actor << " legs: " << s.frames << " frames, " << s.framesCorrected << " corrected, mean BFS depth "
        << s.meanBfsDepth << " (max " << s.maxBfsDepth << ", " << s.searches << " searches, " << s.collisionChecks
-       << " checks), no free pose in " << s.framesWithoutFreePose.size() << " frame(s)";
+       << " checks, " << s.posesProven << " poses proven colliding), no free pose in " << s.framesWithoutFreePose.size() << " frame(s)";
   if (!s.framesWithoutFreePose.empty()) {
     note << ":";
     for (size_t i = 0; i < s.framesWithoutFreePose.size() && i < 10; ++i) note << " " << s.framesWithoutFreePose[i];

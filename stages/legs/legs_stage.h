@@ -9,7 +9,7 @@
 
 namespace sp {
 
-inline constexpr const char* kLegsCodeVersion = "legs-8";  // 4: dangling parts, props in the parts; 5: every actor, avoid; 6: planted feet recorded, lifted legs smoothed; 7: anchors held, knee branch kept, soft landings, stance at the friction lean; 8: stance over the lowest point and at the hold reach, minimum-jerk steps, a step lands before its support leaves reach
+inline constexpr const char* kLegsCodeVersion = "legs-9";  // 4: dangling parts, props in the parts; 5: every actor, avoid; 6: planted feet recorded, lifted legs smoothed; 7: anchors held, knee branch kept, soft landings, stance at the friction lean; 8: stance over the lowest point and at the hold reach, minimum-jerk steps, a step lands before its support leaves reach; 9: the searches count only the poses they test, not those the leg's last search proved still colliding (poses_proven)
 
 std::unique_ptr<Stage> makeLegsStage();
 

@@ -152,6 +152,34 @@ TEST(LegMotion, SameInputGivesTheSameBytes) {
   EXPECT_EQ(back->actors[0].actor, "scholar");
 }
 
+// Issue 13: a leg held in an obstacle (no free pose anywhere: the hip 7 cm over a floor) is not
+// searched exhaustively again at every 10 ms tick and frame: a stretch twice as long costs less
+// than one exhaustive search more (at every tick it cost one per leg).
+TEST(LegMotion, AHeldStretchTwiceAsLongCostsLessThanOneSearchMore) {
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const NamedPolygons floor{{"floor", Polygon{{0, 0}, {3.2, 0}, {3.2, 0.3}, {0, 0.3}}}};
+  LegMotionSettings settings;
+  settings.footContact = false;  // the pelvis stays where the trajectory holds it
+  settings.search.gridStep = 2 * M_PI / 180;  // coarse: the joint range is a grid of some 3,800 poses
+  settings.search.maxDepth = 70;
+  auto heldPose = [&](double t) { return restConfiguration(puppet, 1.2 + 0.01 * t, 0.37); };
+  auto held = [&](double seconds) {
+    auto motion = computeLegMotion(puppet, floor, sampleTrajectory(25, seconds, heldPose), settings);
+    EXPECT_TRUE(motion.isOk()) << motion.status().message();
+    return motion.isOk() ? motion->stats : LegMotionStats{};
+  };
+  const LegMotionStats one = held(0.6), two = held(1.2);
+  const long exhaustive = searchFreeLegPose(LegCollisionChecker(floor, puppet, Leg{7, 8}), heldPose(0), 0, 0,
+                                            settings.search).checks;
+  EXPECT_GT(exhaustive, 3000);
+  EXPECT_EQ(two.searchesFound, 0);
+  EXPECT_EQ(two.framesWithoutFreePose.size(), 31u);
+  EXPECT_GE(two.searches - one.searches, 2 * (60 + 15));  // both legs at every tick and frame
+  EXPECT_LT(two.collisionChecks - one.collisionChecks, exhaustive)
+      << one.collisionChecks << " checks over 0.6 s, " << two.collisionChecks << " over 1.2 s";
+  EXPECT_GT(two.posesProven, two.collisionChecks);
+}
+
 TEST(LegMotion, RejectsFramesOutOfOrder) {
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   std::vector<TimedConfiguration> frames{{0.0, restConfiguration(puppet, 1, 1)}, {0.0, restConfiguration(puppet, 1, 1)}};

@@ -145,5 +145,60 @@ TEST(LegSearch, GivesUpWithinItsBoundWhenTheHipIsBuried) {
   EXPECT_LE(r.checks, 21L * 21L);
 }
 
+// A hip held too low over a floor for the leg to fold out of it (the terrain's step under a body
+// held up: no free pose for a while), then rising until the leg comes free. The memory of the
+// previous search changes no result, finds the first free pose at the same pose the exhaustive
+// search does, and over the held stretch checks a small part of what the exhaustive search does.
+TEST(LegSearch, TheLastSearchsMemoryChangesNoResultAndSparesTheHeldStretch) {
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  LegCollisionChecker checker(floorAt(kFloorTop), puppet, Leg{7, 8});
+  LegSearchSettings settings;
+  settings.gridStep = 2 * M_PI / 180;  // coarse: the whole joint range is a grid of some 3,800 poses
+  settings.maxDepth = 70;
+  LegSearchMemory memory;
+  long heldChecks = 0, heldChecksWithMemory = 0, heldSearches = 0;
+  bool freed = false;
+  for (int step = 0; step < 40 && !freed; ++step) {
+    // 1 cm/s sideways while held, 5 mm a step up after 25 steps; the body rocks a little and
+    // the leg's own start moves by a fraction of a grid step.
+    const double rise = step < 25 ? 0.0 : 0.005 * (step - 24);
+    Configuration q = restConfiguration(puppet, 1.2 + 0.0001 * step, kFloorTop + 0.07 + rise);
+    q[2] = 0.01 * std::sin(0.3 * step);
+    q[configIndexOfJoint(7)] = 0.2 + 0.003 * step;
+    q[configIndexOfJoint(8)] = -0.5 - 0.002 * step;
+    const LegSearchResult plain = searchFreeLegPose(checker, q, 0.1, -0.4, settings);
+    const LegSearchResult remembered = searchFreeLegPose(checker, q, 0.1, -0.4, settings, &memory);
+    ASSERT_EQ(remembered.found, plain.found) << step;
+    EXPECT_EQ(remembered.thigh, plain.thigh) << step;
+    EXPECT_EQ(remembered.shin, plain.shin) << step;
+    EXPECT_EQ(remembered.depth, plain.depth) << step;
+    EXPECT_EQ(remembered.checks + remembered.proven, plain.checks) << step;  // the same poses visited
+    if (step < 25) {
+      ASSERT_FALSE(plain.found) << "the leg fits under the hip at step " << step;
+      if (step > 0) heldChecks += plain.checks, heldChecksWithMemory += remembered.checks, ++heldSearches;
+    }
+    freed = plain.found;
+  }
+  EXPECT_TRUE(freed);  // it rose far enough for the leg to fit
+  ASSERT_GT(heldSearches, 0);
+  EXPECT_GT(heldChecks, heldSearches * 3000L);  // each exhaustive
+  EXPECT_LT(heldChecksWithMemory * 20, heldChecks) << heldChecksWithMemory << " of " << heldChecks;
+}
+
+// A memory made against other obstacles (another facing's) is not used.
+TEST(LegSearch, AMemoryOfOtherObstaclesIsNotUsed) {
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  LegCollisionChecker low(floorAt(kFloorTop), puppet, Leg{7, 8}), high(floorAt(kFloorTop + 0.2), puppet, Leg{7, 8});
+  LegSearchSettings settings;
+  settings.gridStep = 2 * M_PI / 180;
+  settings.maxDepth = 70;
+  const Configuration q = restConfiguration(puppet, 1.2, kFloorTop + 0.25);
+  LegSearchMemory memory;
+  EXPECT_FALSE(searchFreeLegPose(high, q, 0, 0, settings, &memory).found);  // buried to the knee
+  const LegSearchResult r = searchFreeLegPose(low, q, 0, 0, settings, &memory);
+  EXPECT_TRUE(r.found);
+  EXPECT_EQ(r.proven, 0);
+}
+
 }  // namespace
 }  // namespace sp

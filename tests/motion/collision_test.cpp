@@ -73,6 +73,38 @@ TEST(ScholarKinematics, RestPoseAndRaisedArmMatchHandComputation) {
   EXPECT_NEAR(k.pivotWorld(q, 3).y(), 1.0 + 0.005, 1e-12);
 }
 
+// A part dipped into a floor: the penetration partPenetration gives is that of a touching pair of
+// triangles, at most the dip; lifted by a little less than it the part still touches, lifted by
+// the dip it is free.
+TEST(PartPenetration, ABootDippedIntoAFloorStaysInWhileLiftedByLessThanItsDepth) {
+  RealFileSystem fs;
+  ParseDeps deps;
+  auto parsed = parsePuppetFile(fs, "tests/assets/explicit-scholar/puppet.yaml", deps);
+  ASSERT_TRUE(parsed.isOk()) << parsed.status().message();
+  const Puppet& puppet = *parsed;
+  const size_t boot = 7;  // joint 8, the near shin
+  ASSERT_EQ(puppet.joints[boot].id, 8);
+  const Configuration rest = restConfiguration(puppet, 1.0, 1.0);
+  double lowest = 1e9;
+  const std::vector<Polygon> outlines = Kinematics(puppet).worldOutlines(rest);
+  for (auto& p : outlines[boot]) lowest = std::min(lowest, p.y());
+  const double dip = 0.01;
+  CollisionWorld world({{"floor", Polygon{{0, 0}, {3, 0}, {3, lowest + dip}, {0, lowest + dip}}}}, puppet);
+  const double depth = world.partPenetration(boot, world.partFrames(rest)[boot]);
+  EXPECT_GT(depth, 0.001);
+  EXPECT_LE(depth, dip + 1e-12);
+  Configuration lifted = rest;
+  lifted[1] += 0.99 * depth;
+  EXPECT_GE(world.partPenetration(boot, world.partFrames(lifted)[boot]), 0);
+  lifted[1] = rest[1] + dip + 1e-6;
+  EXPECT_LT(world.partPenetration(boot, world.partFrames(lifted)[boot]), 0);
+  EXPECT_LT(world.partPenetration(0, world.partFrames(rest)[0]), 0);  // the pelvis is far above it
+  // Its reach: the farthest outline point from the knee.
+  double reach = 0;
+  for (auto& p : puppet.joints[boot].part.outline) reach = std::max(reach, p.norm());
+  EXPECT_DOUBLE_EQ(world.partReach(boot), reach);
+}
+
 TEST(LayerFiltering, OnlyTheActorsLayerCollides) {
   Scene scene = shippedScene("bridge");
   const Actor& actor = scene.actors[0];

@@ -151,65 +151,74 @@ TEST_F(AvMuxTest, FailsWhenTheVideoIsNotAnMp4) {
   EXPECT_FALSE(result.isOk());
 }
 
-// A Ctrl-C that lands in the second of two muxes (the film done, the preview not): both
-// video-only files and every temp file are gone, and the stop is reported as an interruption.
-TEST_F(AvMuxTest, AnInterruptedMuxLeavesNoVideoOnlyOrTempFile) {
+namespace {
+
+// A fresh folder `name` in the suite's folder, holding the encoded video under each of `names`
+// (the video-only files that muxInto takes).
+std::string folderWithVideo(const std::string& dir, const std::string& name, const std::vector<std::string>& names) {
   RealFileSystem fs;
-  const std::string sub = dir + "/interrupted";
-  ASSERT_TRUE(fs.makeDirs(sub).isOk());
+  const std::string sub = dir + "/" + name;
+  EXPECT_TRUE(fs.makeDirs(sub).isOk());
   auto video = fs.readFile(dir + "/video.mp4");
-  ASSERT_TRUE(video.isOk());
-  for (const char* name : {"/film.mp4.tmp.video.mp4", "/preview.mp4.tmp.video.mp4"})
-    ASSERT_TRUE(fs.writeFileAtomic(sub + name, *video).isOk());
+  EXPECT_TRUE(video.isOk());
+  for (const std::string& n : names) EXPECT_TRUE(fs.writeFileAtomic(sub + "/" + n, video.isOk() ? *video : "").isOk());
+  return sub;
+}
+
+// A caption track and no sound, for the 2 s video.
+MuxInput captionsOnly() {
   MuxInput input;
   input.seconds = 2.0;
   input.captions = {{0.5, 1.5, "x"}};
+  return input;
+}
+
+// The names in a folder.
+std::vector<std::string> namesIn(const std::string& folder) {
+  std::vector<std::string> names;
+  for (auto& entry : std::filesystem::directory_iterator(folder)) names.push_back(entry.path().filename().string());
+  return names;
+}
+
+}  // namespace
+
+// A Ctrl-C while the film and the preview are being muxed (side by side): both muxes stop,
+// neither target lands, every video-only and temp file is gone, and the stop is reported as an
+// interruption.
+TEST_F(AvMuxTest, AnInterruptedMuxLeavesNoVideoOnlyOrTempFile) {
+  const std::string sub = folderWithVideo(dir, "interrupted", {"film.mp4.tmp.video.mp4", "preview.mp4.tmp.video.mp4"});
   std::atomic<int> asked{0};
   auto stopWhileMuxing = [&] { return ++asked > 0; };
-  auto result = muxInto(input, {{sub + "/film.mp4.tmp.video.mp4", sub + "/film.mp4"},
-                                {sub + "/preview.mp4.tmp.video.mp4", sub + "/preview.mp4"}},
+  auto result = muxInto(captionsOnly(),
+                        {{sub + "/film.mp4.tmp.video.mp4", sub + "/film.mp4"},
+                         {sub + "/preview.mp4.tmp.video.mp4", sub + "/preview.mp4"}},
                         50, stopWhileMuxing);
   ASSERT_FALSE(result.isOk());
   EXPECT_EQ(result.status().code(), StatusCode::kInterrupted) << result.status().message();
   EXPECT_GE(asked.load(), 2);  // both muxes were asked
-  std::vector<std::string> left;
-  for (auto& entry : std::filesystem::directory_iterator(sub)) left.push_back(entry.path().filename().string());
-  EXPECT_EQ(left, std::vector<std::string>{});
+  EXPECT_EQ(namesIn(sub), std::vector<std::string>{});
 }
 
 TEST_F(AvMuxTest, WhenOneTargetFailsNoTargetLands) {
+  const std::string sub = folderWithVideo(dir, "one-fails", {"film.mp4.tmp.video.mp4"});
   RealFileSystem fs;
-  const std::string sub = dir + "/one-fails";
-  ASSERT_TRUE(fs.makeDirs(sub).isOk());
-  auto video = fs.readFile(dir + "/video.mp4");
-  ASSERT_TRUE(video.isOk());
-  ASSERT_TRUE(fs.writeFileAtomic(sub + "/film.mp4.tmp.video.mp4", *video).isOk());
   ASSERT_TRUE(fs.writeFileAtomic(sub + "/preview.mp4.tmp.video.mp4", "not an mp4").isOk());
-  MuxInput input;
-  input.seconds = 2.0;
-  input.captions = {{0.5, 1.5, "x"}};
-  auto result = muxInto(input, {{sub + "/film.mp4.tmp.video.mp4", sub + "/film.mp4"},
-                                {sub + "/preview.mp4.tmp.video.mp4", sub + "/preview.mp4"}},
+  auto result = muxInto(captionsOnly(),
+                        {{sub + "/film.mp4.tmp.video.mp4", sub + "/film.mp4"},
+                         {sub + "/preview.mp4.tmp.video.mp4", sub + "/preview.mp4"}},
                         50);
   ASSERT_FALSE(result.isOk());
-  std::vector<std::string> left;
-  for (auto& entry : std::filesystem::directory_iterator(sub)) left.push_back(entry.path().filename().string());
-  EXPECT_EQ(left, std::vector<std::string>{}) << "the film must not land without its preview";
+  EXPECT_EQ(namesIn(sub), std::vector<std::string>{}) << "the film must not land without its preview";
 }
 
 TEST_F(AvMuxTest, MuxingTwoTargetsAtOnceGivesTheBytesOfMuxingEachAlone) {
+  const std::string sub =
+      folderWithVideo(dir, "side-by-side", {"a.mp4.tmp.video.mp4", "b.mp4.tmp.video.mp4", "alone.mp4.tmp.video.mp4"});
+  ASSERT_TRUE(muxInto(captionsOnly(),
+                      {{sub + "/a.mp4.tmp.video.mp4", sub + "/a.mp4"}, {sub + "/b.mp4.tmp.video.mp4", sub + "/b.mp4"}}, 50)
+                  .isOk());
+  ASSERT_TRUE(muxInto(captionsOnly(), {{sub + "/alone.mp4.tmp.video.mp4", sub + "/alone.mp4"}}, 50).isOk());
   RealFileSystem fs;
-  const std::string sub = dir + "/side-by-side";
-  ASSERT_TRUE(fs.makeDirs(sub).isOk());
-  auto video = fs.readFile(dir + "/video.mp4");
-  ASSERT_TRUE(video.isOk());
-  MuxInput input;
-  input.seconds = 2.0;
-  input.captions = {{0.5, 1.5, "x"}};
-  for (const char* name : {"/a.mp4.tmp.video.mp4", "/b.mp4.tmp.video.mp4", "/alone.mp4.tmp.video.mp4"})
-    ASSERT_TRUE(fs.writeFileAtomic(sub + name, *video).isOk());
-  ASSERT_TRUE(muxInto(input, {{sub + "/a.mp4.tmp.video.mp4", sub + "/a.mp4"}, {sub + "/b.mp4.tmp.video.mp4", sub + "/b.mp4"}}, 50).isOk());
-  ASSERT_TRUE(muxInto(input, {{sub + "/alone.mp4.tmp.video.mp4", sub + "/alone.mp4"}}, 50).isOk());
   auto a = fs.readFile(sub + "/a.mp4"), b = fs.readFile(sub + "/b.mp4"), alone = fs.readFile(sub + "/alone.mp4");
   ASSERT_TRUE(a.isOk() && b.isOk() && alone.isOk());
   EXPECT_EQ(*a, *alone);

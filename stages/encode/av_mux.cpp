@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <optional>
 #include <thread>
 #include <vector>
 
@@ -176,7 +175,7 @@ StatusOr<MuxResult> muxInto(const MuxInput& input, const std::vector<MuxTarget>&
 
   // The targets are muxed side by side, each on a thread of its own: each pipeline encodes the
   // sound and reads its own video, so this takes the time of the longest one.
-  std::vector<std::optional<StatusOr<MuxResult>>> outcomes(targets.size());
+  std::vector<StatusOr<MuxResult>> outcomes(targets.size(), Status::internal("not muxed"));
   {
     std::vector<std::thread> threads;
     for (size_t i = 0; i < targets.size(); ++i)
@@ -195,12 +194,12 @@ StatusOr<MuxResult> muxInto(const MuxInput& input, const std::vector<MuxTarget>&
     for (auto& t : threads) t.join();
   }
   for (auto& outcome : outcomes)
-    if (!outcome->isOk()) return outcome->status();
+    if (!outcome.isOk()) return outcome.status();
   for (size_t i = 0; i < targets.size(); ++i)
     if (std::rename(temps[i].c_str(), targets[i].film.c_str()) != 0)
       return Status::ioError("cannot rename the video into " + targets[i].film);
   if (outcomes.empty()) return MuxResult{};
-  return **outcomes.front();
+  return *outcomes.front();
 }
 
 }  // namespace sp

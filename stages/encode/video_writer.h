@@ -82,7 +82,8 @@ int crfForQuality(int quality);
 // Shrinks `frame` to width x height (no larger in either dimension) for a smaller target: halved by
 // averaging 2x2 pixels while it stays at least twice the target's width, then bilinear for the
 // last step of under 2x, which stays close to an area average. At 1280x720 -> 480x270 this
-// takes a tenth of cv::INTER_AREA's time, which is slow at ratios that are not whole numbers.
+// takes about a sixth of cv::INTER_AREA's time, which is slow at ratios that are not whole
+// numbers (encode_bench prints both).
 void shrinkFrame(const cv::Mat& frame, int width, int height, cv::Mat& out);
 
 // Whether `name` is one of x264's speed presets (ultrafast ... placebo).

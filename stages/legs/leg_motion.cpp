@@ -308,6 +308,7 @@ class LegSimulation {
   bool legOnto(size_t l, long k, double x, double y, const LegState& previous, LegState& out, bool rest = false) const {
     const Eigen::Vector2d hip = hipAt(k, l);
     const double surfaceY = y - kFootGap;
+    const double level = rest ? surfaceY - kSettleDepth : surfaceY;  // the plane no foot point comes nearer than the gap
     double lift = 0;
     LegReach r;
     for (int i = 0; i < 6; ++i) {
@@ -317,7 +318,7 @@ class LegSimulation {
       double low = std::numeric_limits<double>::infinity();
       for (const Eigen::Vector2d& p : footPoints_[l]) {  // over the plane at the target and over the surface itself
         const Eigen::Vector2d w = shinPointWorld(l, k, probe, p);
-        low = std::min(low, rest ? std::min(heightAbove(w), w.y() - (surfaceY - kSettleDepth)) : std::min(w.y() - surfaceY, heightAbove(w)));
+        low = std::min({low, heightAbove(w), w.y() - level});
       }
       const double deficit = kFootGap - low;
       if (rest ? std::fabs(deficit) <= 1e-5 || !std::isfinite(deficit) : deficit <= 1e-5) break;

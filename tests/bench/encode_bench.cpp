@@ -2,7 +2,7 @@
 // and the 480-wide preview, in one pass over the PNG frames) beside FFmpeg's command line
 // encoding the same frames to the same two files at the same presets (kFilmPreset and
 // kPreviewPreset) and crfs, in one
-// run. Prints seconds and the ratio, and the CPU seconds each took (on a busy machine the
+// run, after timing the preview's shrink (shrinkFrame) beside cv::INTER_AREA on one frame. Prints seconds and the ratio, and the CPU seconds each took (on a busy machine the
 // wall ratio also measures how many threads each side has to claim cores with); with --runs
 // above 1 the runs alternate and the best of each is summarised. Asserts nothing.
 //
@@ -21,6 +21,9 @@
 #include <thread>
 #include <sys/resource.h>
 #include <unistd.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "pipeline/file_system.h"
 #include "pipeline/hash.h"
@@ -107,6 +110,23 @@ int main(int argc, char** argv) {
               "%u cores, load average %s\n",
               frames.size(), dir.c_str(), filmCrf, sp::kFilmPreset, previewCrf, sp::kPreviewPreset, std::thread::hardware_concurrency(),
               loadAverage().c_str());
+
+  // The preview's shrink beside OpenCV's area resize, on the middle frame.
+  {
+    const cv::Mat frame = cv::imread(frames[frames.size() / 2], cv::IMREAD_COLOR);
+    const int width = 480, height = (frame.rows * width / frame.cols) & ~1;
+    cv::Mat out;
+    auto msPerFrame = [&](auto shrink) {
+      shrink();
+      auto t0 = Clock::now();
+      for (int i = 0; i < 100; ++i) shrink();
+      return 1e3 * since(t0) / 100;
+    };
+    const double ours = msPerFrame([&] { sp::shrinkFrame(frame, width, height, out); });
+    const double area = msPerFrame([&] { cv::resize(frame, out, cv::Size(width, height), 0, 0, cv::INTER_AREA); });
+    std::printf("  preview shrink %dx%d -> %dx%d: shrinkFrame %.2f ms, cv::INTER_AREA %.2f ms a frame (%.1fx)\n",
+                frame.cols, frame.rows, width, height, ours, area, area / ours);
+  }
 
   double bestFfmpeg = 1e30;
   std::vector<double> best(threadCounts.size(), 1e30);

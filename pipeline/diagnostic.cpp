@@ -1,6 +1,7 @@
 #include "pipeline/diagnostic.h"
 
 #include <algorithm>
+#include <limits>
 #include <cctype>
 
 namespace sp {
@@ -49,34 +50,57 @@ std::string formatDiagnostic(const SourceLocation& where, const std::string& mes
   return out;
 }
 
-size_t editDistance(std::string_view a, std::string_view b) {
+size_t editDistanceUpTo(std::string_view a, std::string_view b, size_t cap) {
   // Optimal string alignment distance: insertions, deletions, substitutions and swaps of two
-  // neighbouring letters ("fsp" -> "fps") each cost 1.
+  // neighbouring letters ("fsp" -> "fps") each cost 1. Every step changes the length by at most
+  // one, so strings whose lengths differ by more than the cap are over it without a table.
+  const size_t over = cap == std::numeric_limits<size_t>::max() ? cap : cap + 1;
+  if ((a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) > cap) return over;
   auto same = [](char x, char y) {
     return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
   };
-  // Three rows of the table (the one being filled and the two before it, for the swaps), not
-  // all of them: a long mistyped key costs three allocations, not one per letter.
-  std::vector<size_t> before(b.size() + 1), last(b.size() + 1), row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) last[j] = j;
+  // Three rows of the table (the one being filled and the two before it, for the swaps) in one
+  // allocation, not the whole table.
+  const size_t width = b.size() + 1;
+  std::vector<size_t> rows(3 * width);
+  size_t* before = rows.data();
+  size_t* last = before + width;
+  size_t* row = last + width;
+  for (size_t j = 0; j < width; ++j) last[j] = j;
   for (size_t i = 1; i <= a.size(); ++i) {
     row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
+    size_t rowLow = row[0];
+    for (size_t j = 1; j < width; ++j) {
       row[j] = std::min({last[j] + 1, row[j - 1] + 1, last[j - 1] + (same(a[i - 1], b[j - 1]) ? 0 : 1)});
       if (i > 1 && j > 1 && same(a[i - 1], b[j - 2]) && same(a[i - 2], b[j - 1]))
         row[j] = std::min(row[j], before[j - 2] + 1);
+      rowLow = std::min(rowLow, row[j]);
     }
+    // A cell is at least its upper neighbour, or the one two rows up plus one (a swap), so once
+    // two rows in a row are over the cap, so is every later row.
+    size_t lastLow = *std::min_element(last, last + width);
+    if (rowLow > cap && lastLow > cap) return over;
     std::swap(before, last);
     std::swap(last, row);
   }
-  return last[b.size()];
+  return std::min(last[b.size()], over);
+}
+
+size_t editDistance(std::string_view a, std::string_view b) {
+  return editDistanceUpTo(a, b, std::numeric_limits<size_t>::max());
 }
 
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
+  // A match is accepted within a third of the longer of the word and the match, so no
+  // candidate further than a third of the longest pair can be accepted: distances past that
+  // cap need not be known exactly (a long mistyped key is dismissed by its length alone).
+  size_t longest = word.size();
+  for (auto& candidate : candidates) longest = std::max(longest, candidate.size());
+  const size_t cap = std::max<size_t>(1, longest / 3);
   std::string best;
-  size_t bestDistance = std::string::npos;
+  size_t bestDistance = cap + 1;
   for (auto& candidate : candidates) {
-    size_t d = editDistance(word, candidate);
+    size_t d = editDistanceUpTo(word, candidate, cap);
     if (d < bestDistance) {
       bestDistance = d;
       best = candidate;

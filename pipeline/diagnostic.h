@@ -24,8 +24,11 @@ SourceLocation parseLocation(const std::string& where);
 std::string formatDiagnostic(const SourceLocation& where, const std::string& message,
                              std::string_view sourceText);
 
-// Levenshtein distance between two strings.
+// Edit distance between two strings (letters compared case-blind; a swap of neighbours costs 1).
 size_t editDistance(std::string_view a, std::string_view b);
+
+// editDistance(a, b) when it is at most `cap`, else cap + 1 (found without the whole table).
+size_t editDistanceUpTo(std::string_view a, std::string_view b, size_t cap);
 
 // The candidate closest to `word` when it is close enough to be a likely typo, else "".
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);

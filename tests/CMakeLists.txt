@@ -2,6 +2,7 @@ include(GoogleTest)
 
 sp_add_gtest(unit_tests LIBS sp_stages sp_cli
   SOURCES unit/diagnostic_test.cpp
+  unit/yaml_reader_test.cpp
   unit/parallel_test.cpp
   unit/file_system_test.cpp
   unit/stage_engine_test.cpp
@@ -16,7 +17,8 @@ sp_add_gtest(unit_tests LIBS sp_stages sp_cli
   unit/exception_guard_test.cpp
   unit/image_header_test.cpp
   fuzz/caching_asset_decoder_test.cpp
-  fuzz/kept_yaml_loader_test.cpp)
+  fuzz/kept_yaml_loader_test.cpp
+  fuzz/kept_puppet_loader_test.cpp)
 
 # The shared libraries below the stages: the motion model and the stage file formats.
 sp_add_gtest(motion_tests LIBS sp_motion sp_stage_parse

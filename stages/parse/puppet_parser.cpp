@@ -56,6 +56,10 @@ AssetDecoder& ParseDeps::assets() {
 
 StatusOr<YAML::Node> ParseDeps::loadYaml(const YamlSource& source) { return yaml ? yaml->load(source) : source.load(); }
 
+StatusOr<Puppet> ParseDeps::loadPuppet(FileSystem& fs, const std::string& path) {
+  return puppets ? puppets->load(fs, path, *this) : parsePuppetFile(fs, path, *this);
+}
+
 StatusOr<TracedImage> readTracedImage(const YamlMap& map, const std::string& ownerFile, FileSystem& fs,
                                       ParseDeps& deps, std::string& path, std::string& hash) {
   std::string relative;

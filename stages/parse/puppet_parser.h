@@ -12,15 +12,29 @@
 
 namespace sp {
 
+class PuppetLoader;
+
 // Files the parser read, for the stage engine's dependency record, and who decodes them.
 struct ParseDeps {
   std::vector<std::string> files;
   AssetDecoder* decoder = nullptr;  // null: a DirectAssetDecoder (decoded afresh every parse)
   YamlLoader* yaml = nullptr;       // null: every file's text parsed afresh (YamlSource::load)
+  PuppetLoader* puppets = nullptr;  // null: every actor's puppet file parsed afresh (parsePuppetFile)
   // The decoder to use.
   AssetDecoder& assets();
   // The tree of a scene or puppet file, through `yaml` when there is one.
   StatusOr<YAML::Node> loadYaml(const YamlSource& source);
+  // An actor's puppet, through `puppets` when there is one.
+  StatusOr<Puppet> loadPuppet(FileSystem& fs, const std::string& path);
+};
+
+// Where the scene parser gets an actor's puppet from, when not from parsePuppetFile itself
+// (the fuzz harness keeps the shipped puppet it built once).
+class PuppetLoader {
+ public:
+  virtual ~PuppetLoader() = default;
+  // What parsePuppetFile(fs, path, deps) answers, with the same files added to deps.files.
+  virtual StatusOr<Puppet> load(FileSystem& fs, const std::string& path, ParseDeps& deps) = 0;
 };
 
 // Resolves `relative` against the folder of `fromFile`, lexically normalised.

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "formats/audio_file.h"
 #include "pipeline/hash.h"
@@ -381,19 +382,19 @@ Status parseActors(const YamlMap& top, Scene& scene, FileSystem& fs, ParseDeps& 
     std::string path = resolveRelative(src.file, relative);
     if (!fs.exists(path))
       return src.error(m.node("puppet"), "puppet file '" + relative + "' not found (looked for " + path + ")");
-    auto puppet = parsePuppetFile(fs, path, deps);
+    auto puppet = deps.loadPuppet(fs, path);
     // A file that cannot be read is this line's fault; an error inside the puppet file is located there.
     if (!puppet.isOk() && puppet.status().code() == StatusCode::kIoError)
       return src.error(m.node("puppet"), "puppet file '" + relative + "' cannot be read: " +
                                              readErrorReason(puppet.status(), path));
     if (!puppet.isOk()) return puppet.status();
-    a.puppet = *puppet;
+    a.puppet = std::move(*puppet);
     SP_RETURN_IF_ERROR(parseKeyframes(m, scene, a));
     if (m.has("pattern")) {
       a.pattern = MotionPattern{};
       SP_RETURN_IF_ERROR(parsePatternNode(m.node("pattern"), src, m.pathOf("pattern"), a.puppet, *a.pattern));
     }
-    scene.actors.push_back(a);
+    scene.actors.push_back(std::move(a));
   }
   for (size_t i = 0; i < list.size(); ++i)
     SP_RETURN_IF_ERROR(parseAvoid(YamlMap(list[i], src, "actors[" + std::to_string(i) + "]", kActorKeys), scene,

@@ -178,8 +178,11 @@ YamlMap::YamlMap(const YAML::Node& node, const YamlSource& source, std::string p
     status_ = source_.error(node_, name + " must be a mapping of keys to values; got " + scalarText(node_));
     return;
   }
+  bool allText = true;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     std::string key = it->first.Scalar();
+    allText = allText && it->first.IsScalar();
+    entries_.emplace_back(key, it->second);
     if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
     std::string where = path_.empty() ? "at the top level" : "in '" + path_ + "'";
     std::string hint = didYouMean(key, known_);
@@ -191,11 +194,25 @@ YamlMap::YamlMap(const YAML::Node& node, const YamlSource& source, std::string p
     status_ = source_.error(it->first, "unknown key '" + key + "' " + where + hint);
     return;
   }
+  indexed_ = allText;
 }
 
-bool YamlMap::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
+bool YamlMap::has(const std::string& key) const {
+  if (!indexed_) return node_.IsMap() && node_[key].IsDefined();
+  for (auto& entry : entries_)
+    if (entry.first == key) return entry.second.IsDefined();
+  return false;
+}
 
-YAML::Node YamlMap::node(const std::string& key) const { return node_[key]; }
+YAML::Node YamlMap::node(const std::string& key) const {
+  if (!indexed_) return node_[key];
+  // yaml-cpp's node[key] answers the first value under a key that equals it, or an undefined
+  // node that names the key; an empty map gives the same undefined node without a search.
+  for (auto& entry : entries_)
+    if (entry.first == key) return entry.second;
+  static thread_local const YAML::Node kEmptyMap(YAML::NodeType::Map);
+  return kEmptyMap[key];
+}
 
 std::string YamlMap::pathOf(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
@@ -213,7 +230,7 @@ Status YamlMap::number(const std::string& key, double& out, const Range& range,
     out = *fallback;
     return Status::ok();
   }
-  return readNumber(node_[key], source_, pathOf(key), range, out);
+  return readNumber(node(key), source_, pathOf(key), range, out);
 }
 
 Status YamlMap::integer(const std::string& key, long& out, const Range& range,
@@ -224,8 +241,8 @@ Status YamlMap::integer(const std::string& key, long& out, const Range& range,
     return Status::ok();
   }
   double v = 0;
-  SP_RETURN_IF_ERROR(readNumber(node_[key], source_, pathOf(key), range, v));
-  if (v != std::floor(v)) return source_.error(node_[key], pathOf(key) + " must be a whole number; got " + formatNumber(v));
+  SP_RETURN_IF_ERROR(readNumber(node(key), source_, pathOf(key), range, v));
+  if (v != std::floor(v)) return source_.error(node(key), pathOf(key) + " must be a whole number; got " + formatNumber(v));
   out = static_cast<long>(v);
   return Status::ok();
 }
@@ -237,7 +254,7 @@ Status YamlMap::string(const std::string& key, std::string& out,
     out = *fallback;
     return Status::ok();
   }
-  const YAML::Node& n = node_[key];
+  const YAML::Node& n = node(key);
   if (!n.IsScalar() || n.Scalar().empty())
     return source_.error(n, pathOf(key) + " must be a non-empty text; got " + scalarText(n));
   out = n.Scalar();
@@ -250,7 +267,7 @@ Status YamlMap::boolean(const std::string& key, bool& out, std::optional<bool> f
     out = *fallback;
     return Status::ok();
   }
-  const YAML::Node& n = node_[key];
+  const YAML::Node& n = node(key);
   try {
     if (!n.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "");
     out = n.as<bool>();
@@ -267,7 +284,7 @@ Status YamlMap::vec2(const std::string& key, Eigen::Vector2d& out, const Range& 
     out = *fallback;
     return Status::ok();
   }
-  return readVec2(node_[key], source_, pathOf(key), range, out);
+  return readVec2(node(key), source_, pathOf(key), range, out);
 }
 
 Status YamlMap::choice(const std::string& key, std::string& out, const std::vector<std::string>& allowed,
@@ -277,7 +294,7 @@ Status YamlMap::choice(const std::string& key, std::string& out, const std::vect
   std::string all;
   for (auto& a : allowed) all += (all.empty() ? "" : ", ") + a;
   std::string hint = didYouMean(out, allowed);
-  return source_.error(node_[key], pathOf(key) + " must be one of " + all + "; got '" + out + "'" + hint);
+  return source_.error(node(key), pathOf(key) + " must be one of " + all + "; got '" + out + "'" + hint);
 }
 
 }  // namespace sp

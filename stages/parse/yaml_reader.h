@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pipeline/diagnostic.h"
@@ -85,6 +86,10 @@ class YamlMap {
   std::string path_;
   std::vector<std::string> known_;
   Status status_;
+  // The map's keys and values in file order, when every key is a text (else lookups go through
+  // yaml-cpp, whose node[key] turns each key of the map into a string again on every lookup).
+  std::vector<std::pair<std::string, YAML::Node>> entries_;
+  bool indexed_ = false;
 };
 
 // Reads a scalar node as a finite number; `what` names it in messages.

@@ -5,7 +5,8 @@
 // What the parse decodes (meshes, textures, traced images, audio) is kept by path and content
 // (caching_asset_decoder.h), so the shipped assets are decoded once, not on every input, and
 // the YAML tree of the one of the two files that the input did not replace is parsed once
-// (kept_yaml_loader.h); the file the input replaced is parsed and checked in full every run.
+// (kept_yaml_loader.h), and so is the shipped puppet built once (kept_puppet_loader.h); the
+// file the input replaced is parsed and checked in full every run.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -13,6 +14,7 @@
 
 #include "stages/parse/scene_parser.h"
 #include "tests/fuzz/caching_asset_decoder.h"
+#include "tests/fuzz/kept_puppet_loader.h"
 #include "tests/fuzz/kept_yaml_loader.h"
 
 namespace {
@@ -50,6 +52,15 @@ sp::YamlLoader& yamlTrees() {
   return *kept;
 }
 
+sp::PuppetLoader& puppets() {
+  static sp::fuzz::KeptPuppetLoader* kept = [] {
+    auto* k = new sp::fuzz::KeptPuppetLoader;
+    k->keep("puppets/scholar/puppet.yaml", baseFiles().files.at("puppets/scholar/puppet.yaml"));
+    return k;
+  }();
+  return *kept;
+}
+
 }  // namespace
 
 // AddressSanitizer's settings for this target (ASAN_OPTIONS, when set, goes on top of them): a
@@ -69,6 +80,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   sp::ParseDeps deps;
   deps.decoder = &assets();
   deps.yaml = &yamlTrees();
+  deps.puppets = &puppets();
   auto scene = sp::parseSceneFile(fs, "scenes/terrain.yaml", deps);
   fs.files[file] = std::move(original);
   if (!scene.isOk() && scene.status().code() != sp::StatusCode::kBadInput) __builtin_trap();

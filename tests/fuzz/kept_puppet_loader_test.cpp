@@ -1,0 +1,89 @@
+// The fuzz harness's puppet cache: the shipped puppet built once and handed out again (with the
+// files its build read) while its file holds the shipped text; an input in place of the puppet
+// file built afresh every time, and every answer the same as a fresh parse's.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "../test_support.h"
+#include "tests/fuzz/caching_asset_decoder.h"
+#include "tests/fuzz/kept_puppet_loader.h"
+
+namespace sp {
+namespace {
+
+class KeptPuppetLoaderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    RealFileSystem real;
+    const std::string root = sp::testing::sourceDir();
+    for (auto* sub : {"puppets/scholar", "scenes"})
+      for (auto& entry : std::filesystem::recursive_directory_iterator(root + "/" + sub))
+        if (entry.is_regular_file())
+          fs.files[std::filesystem::relative(entry.path(), root).string()] = *real.readFile(entry.path().string());
+    kept.keep(kPuppet, fs.files[kPuppet]);
+  }
+
+  // The parse of the terrain scene with `file` holding `text`: scene.json (or the error) and the
+  // files the parse recorded; through the kept puppet when `useKept`.
+  std::string parse(const std::string& file, const std::string& text, bool useKept) {
+    std::string original = fs.files[file];
+    fs.files[file] = text;
+    ParseDeps deps;
+    deps.decoder = &cache;
+    if (useKept) deps.puppets = &kept;
+    auto scene = parseSceneFile(fs, kScene, deps);
+    fs.files[file] = original;
+    std::string files;
+    for (auto& f : deps.files) files += f + "\n";
+    return (scene.isOk() ? sceneToJson(*scene) : "error: " + scene.status().message()) + "\nfiles:\n" + files;
+  }
+
+  static std::string edited(std::string text, const std::string& from, const std::string& to) {
+    auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  }
+
+  static constexpr const char* kScene = "scenes/terrain.yaml";
+  static constexpr const char* kPuppet = "puppets/scholar/puppet.yaml";
+  FakeFileSystem fs;
+  DirectAssetDecoder direct;
+  fuzz::CachingAssetDecoder cache{direct};
+  fuzz::KeptPuppetLoader kept;
+};
+
+TEST_F(KeptPuppetLoaderTest, TheShippedPuppetIsBuiltOnceAndAnswersAsAFreshBuild) {
+  const std::string scene = fs.files[kScene];
+  const std::string shipped = parse(kScene, scene, false);
+  ASSERT_EQ(shipped.rfind("error", 0), std::string::npos) << shipped;
+  ASSERT_NE(shipped.find(".png\n"), std::string::npos);  // the puppet's images are among the files
+  EXPECT_EQ(parse(kScene, scene, true), shipped);
+  EXPECT_EQ(kept.built(), 1);
+  // Inputs in place of the scene: the kept puppet, answering as a fresh build.
+  const std::string moved = edited(scene, "x: 2.7", "x: 2.6");
+  EXPECT_EQ(parse(kScene, moved, true), parse(kScene, moved, false));
+  EXPECT_EQ(parse(kScene, scene, true), shipped);
+  EXPECT_EQ(kept.built(), 1);
+}
+
+TEST_F(KeptPuppetLoaderTest, AnInputInPlaceOfThePuppetFileIsBuiltEveryTime) {
+  const std::string puppet = fs.files[kPuppet];
+  const std::string bent = edited(puppet, "limits: [-25, 25]", "limits: [-25, 24]");
+  const std::string broken = edited(puppet, "parent: 1", "parent: 2");
+  const std::string fresh = parse(kPuppet, bent, false), freshBroken = parse(kPuppet, broken, false);
+  EXPECT_EQ(freshBroken.rfind("error: ", 0), 0u) << freshBroken;
+  EXPECT_EQ(parse(kPuppet, bent, true), fresh);
+  EXPECT_EQ(kept.built(), 1);
+  EXPECT_EQ(parse(kPuppet, broken, true), freshBroken);
+  EXPECT_EQ(kept.built(), 2);
+  EXPECT_EQ(parse(kPuppet, bent, true), fresh);
+  EXPECT_EQ(kept.built(), 3);
+  // The shipped text again: built once, then kept.
+  EXPECT_EQ(parse(kPuppet, puppet, true), parse(kPuppet, puppet, false));
+  EXPECT_EQ(parse(kPuppet, puppet, true), parse(kPuppet, puppet, false));
+  EXPECT_EQ(kept.built(), 4);
+}
+
+}  // namespace
+}  // namespace sp

@@ -14,6 +14,7 @@ namespace sp {
 namespace {
 
 constexpr double kFootGap = 0.002;  // m: a grounded foot rests this far above the surface (touching is a collision)
+constexpr double kTiltCounted = 0.5 * M_PI / 180;  // rad: a pelvis turned by this much or more counts as tilted
 
 double smoothStep01(double u) {
   u = std::clamp(u, 0.0, 1.0);
@@ -65,6 +66,22 @@ std::vector<double> erode(const std::vector<double>& values, int r) {
     out[static_cast<size_t>(i)] = m;
   }
   return out;
+}
+
+// The slope (dy/dx) of the least-squares line through the surface under x - halfWidth ..
+// x + halfWidth (samples; those with nothing under them left out); 0 without two samples.
+double surfaceSlope(const GroundSurface& surface, double x, double halfWidth, double below) {
+  const int samples = 9;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int count = 0;
+  for (int i = 0; i < samples; ++i) {
+    const double dx = -halfWidth + 2 * halfWidth * i / (samples - 1);
+    auto h = surface.heightBelow(x + dx, below);
+    if (!h) continue;
+    sx += dx, sy += *h, sxx += dx * dx, sxy += dx * *h, ++count;
+  }
+  const double d = count * sxx - sx * sx;
+  return count >= 2 && d > 1e-12 ? (count * sxy - sx * sy) / d : 0.0;
 }
 
 }  // namespace
@@ -200,28 +217,65 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
                                     (static_cast<size_t>(k) + 1 == keyStands.size() || keyStands[static_cast<size_t>(k) + 1].second);
     if (stands) weight[i] = 1;
   }
-  // The body above the legs must stay free: take less of the grounding where it would touch.
+  // On a slope the pelvis, and the legs hanging from it, turns with the surface under the
+  // stride by a share of its angle (uphill its top back, downhill forward), so the hips' line
+  // follows the deck and the thighs swing about it rather than both leaning with the slope; the
+  // torso turns back by as much, so the upper body keeps its angle, except around a key frame
+  // that names the torso's angle (that angle is the pelvis's to the torso), and a key frame
+  // that names the pelvis angle keeps it. It fades with the grounding (a climb stays upright).
+  const Joint &pelvis = puppet.joint(1), &torso = puppet.joint(2);
+  const int torsoIndex = configIndexOfJoint(2);
+  std::vector<double> tilt(n, 0.0), counter(n, 1.0);  // the pelvis's turn; the share of it the torso turns back
+  for (size_t i = 0; i < n; ++i)
+    if (weight[i] > 0)
+      tilt[i] = settings.slopeTilt * weight[i] *
+                std::atan(surfaceSlope(surface, frames[i].q[0], settings.footSpan, frames[i].q[1] - 0.05));
+  tilt = boxAverage(boxAverage(tilt, radius), radius);
+  for (size_t i = 0; i < n; ++i) {
+    for (const KeyFrame& key : keys) {
+      const double fade = smoothStep01(std::fabs(frames[i].t - key.time) / settings.keyBlend);
+      if (key.q[2]) tilt[i] *= fade;
+      if (key.q[static_cast<size_t>(torsoIndex)]) counter[i] *= fade;
+    }
+    const Configuration& q = frames[i].q;  // within the pelvis's limits, and the torso's
+    double low = pelvis.minAngle - q[2], high = pelvis.maxAngle - q[2];
+    if (counter[i] > 1e-9) {
+      low = std::max(low, (q[torsoIndex] - torso.maxAngle) / counter[i]);
+      high = std::min(high, (q[torsoIndex] - torso.minAngle) / counter[i]);
+    }
+    tilt[i] = low > high ? 0.0 : std::clamp(tilt[i], low, high);
+  }
+  // The body above the legs must stay free: where it would touch at the grounded height (a long
+  // skirt's hem on a ramp: the hide is rigid) it takes less of the grounding, the most that
+  // keeps it free (bisected).
   const CollisionWorld body(obstacles, bodyOnlyPuppet(puppet));
   auto yAt = [&](size_t i, double w) { return frames[i].q[1] + w * (groundY[i] - frames[i].q[1]); };
-  auto bodyFreeAt = [&](size_t i, double w) {
+  auto posed = [&](size_t i, double w) {
     Configuration q = frames[i].q;
     q[1] = yAt(i, w);
-    return !body.touches(q);
+    q[2] += tilt[i];
+    q[torsoIndex] -= counter[i] * tilt[i];
+    return q;
   };
+  auto bodyFreeAt = [&](size_t i, double w) { return !body.touches(posed(i, w)); };
   for (size_t i = 0; i < n; ++i) {
-    if (weight[i] <= 0) continue;
-    double w = weight[i];
-    while (w > 0 && !bodyFreeAt(i, w)) w = std::max(0.0, w - 0.125);
-    if (w < weight[i] && stats) ++stats->framesHeldByBody;
-    weight[i] = w;
+    if (weight[i] <= 0 || bodyFreeAt(i, weight[i])) continue;
+    double free = 0, touching = weight[i];
+    for (int k = 0; k < 12; ++k) {
+      const double w = 0.5 * (free + touching);
+      (bodyFreeAt(i, w) ? free : touching) = w;
+    }
+    weight[i] = free;
+    if (stats) ++stats->framesHeldByBody;
   }
   // Smooth the weight without raising it anywhere: a running minimum, then an average.
   weight = boxAverage(erode(weight, radius), radius);
   for (size_t i = 0; i < n; ++i) {
     if (weight[i] <= 0) continue;
-    if (!bodyFreeAt(i, weight[i])) continue;  // keep the planner's height (never seen on the shipped scenes)
-    out[i].q[1] = yAt(i, weight[i]);
+    if (!bodyFreeAt(i, weight[i])) continue;  // keep the planner's pose (never seen on the shipped scenes)
+    out[i].q = posed(i, weight[i]);
     if (stats) ++stats->framesGrounded;
+    if (stats && std::fabs(tilt[i]) >= kTiltCounted) ++stats->framesTilted;
   }
   return out;
 }

@@ -19,11 +19,13 @@ struct GroundStanceSettings {
   double lowSlack = 0.005;    // m: ... but taken no higher than this over the lowest point there
   double keyBlend = 0.6;      // s: a key frame's own leg pose sets the height this long around it
   double smoothTime = 0.16;   // s: the radius of the smoothing of the grounding
+  double slopeTilt = 0.5;     // the share of the slope's angle (under the stride) the pelvis turns by
 };
 
 struct GroundStanceStats {
   long framesGrounded = 0;     // frames lowered or raised onto the surface (fully or partly)
   long framesHeldByBody = 0;   // frames where the body above the legs kept the pelvis off the surface
+  long framesTilted = 0;       // frames whose pelvis turned with the slope (by 0.5 deg or more)
 };
 
 // The height of the pelvis above the surface at which a leg leaning by `lean` (rad; 0: straight

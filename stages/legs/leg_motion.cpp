@@ -873,6 +873,7 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
       part = groundTrajectory(puppet, segments[s].obstacles, part, keys, settings.stance, &partStats);
       stats.stance.framesGrounded += partStats.framesGrounded;
       stats.stance.framesHeldByBody += partStats.framesHeldByBody;
+      stats.stance.framesTilted += partStats.framesTilted;
     }
     trajectory.insert(trajectory.end(), part.begin(), part.end());
   }
@@ -952,7 +953,8 @@ nlohmann::json legMotionStatsJson(const LegMotionStats& s) {
           {"footfalls", s.footfalls},
           {"liftoffs", s.liftoffs},
           {"frames_grounded", s.stance.framesGrounded},
-          {"frames_held_by_body", s.stance.framesHeldByBody}};
+          {"frames_held_by_body", s.stance.framesHeldByBody},
+          {"frames_tilted", s.stance.framesTilted}};
 }
 
 nlohmann::json walkMetricsJson(const WalkMetrics& m) {

@@ -42,7 +42,7 @@ std::string settingsText(const LegMotionSettings& s) {
               {"key_blend", s.keyBlend},
               {"swing_smoothing", {s.swingSmoothing, s.swingSmoothingTap}},
               {"stance", {s.stance.reachMargin, s.stance.reachBand, s.stance.footSpan, s.stance.keyBlend,
-                          s.stance.smoothTime, s.stance.lowSlack}}}
+                          s.stance.smoothTime, s.stance.lowSlack, s.stance.slopeTilt}}}
       .dump();
 }
 
@@ -59,6 +59,7 @@ std::string statsNote(const std::string& actor, const LegMotionStats& s) {
   if (s.framesWithLegContact > 0) note << "; legs still touch an obstacle in " << s.framesWithLegContact << " frame(s)";
   note << "; " << s.footfalls << " footfalls, " << s.stance.framesGrounded << " frames grounded";
   if (s.stance.framesHeldByBody > 0) note << " (" << s.stance.framesHeldByBody << " held up by the body)";
+  if (s.stance.framesTilted > 0) note << ", " << s.stance.framesTilted << " with the pelvis turned with the slope";
   return note.str();
 }
 

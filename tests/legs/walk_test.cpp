@@ -510,3 +510,80 @@ TEST(Walking, AStepLandsBeforeTheFootItLeftBehindMustLetGo) {
 
 }  // namespace
 }  // namespace sp
+
+namespace sp {
+namespace {
+
+// Issue 13, fourth round (legs-10): the pelvis on a slope, a body held up by its skirt.
+
+TEST(GroundStance, OnASlopeThePelvisTurnsByHalfItsAngleAndTheUpperBodyKeepsItsOwn) {
+  // The hips follow the deck (the thighs swing about their line instead of both leaning with
+  // the slope); the torso turns back by as much. A key frame naming the torso's angle keeps it
+  // (relative to the pelvis, as written), one naming the pelvis angle keeps that.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  // Up a ramp of 1 in 5 from x = 0.8 to 1.8, a landing, down from 2.2 to 3.2.
+  const NamedPolygons ramp{{"ramp", {{0.0, 0.0}, {4.0, 0.0}, {4.0, 0.25}, {3.2, 0.25}, {2.2, 0.45}, {1.8, 0.45}, {0.8, 0.25}, {0.0, 0.25}}}};
+  auto frames = sampleTrajectory(25, 12.0, [&](double t) {
+    const double x = 0.3 + 0.8 * t / 3;
+    const double rise = std::clamp(std::min(x - 0.8, 3.2 - x) * 0.2, 0.0, 0.2);
+    Configuration q = restConfiguration(puppet, x, 0.6 + rise);
+    q[configIndexOfJoint(2)] = 0.1;  // the planner's torso, leaning a little
+    return q;
+  });
+  std::vector<KeyFrame> keys(2);
+  keys[0].time = 4.48;  // x = 1.49, on the way up
+  keys[0].q[configIndexOfJoint(2)] = 0.1;
+  keys[1].time = 9.48;  // x = 2.83, on the way down
+  keys[1].q[2] = 0.0;
+  const auto out = groundTrajectory(puppet, ramp, frames, keys, {}, nullptr);
+  const double half = 0.5 * std::atan(0.2);
+  auto at = [&](double t) { return out[static_cast<size_t>(std::lround(t * 25))].q; };
+  EXPECT_NEAR(at(1.0)[2], 0.0, 1e-9);    // x = 0.57: flat
+  EXPECT_NEAR(at(3.0)[2], half, 1e-6);   // x = 1.1: up the ramp, its top turned back
+  EXPECT_NEAR(at(8.2)[2], -half, 1e-6);  // x = 2.49: down, turned forwards
+  EXPECT_NEAR(at(8.2)[configIndexOfJoint(2)], 0.1 + half, 1e-6);  // the torso turned back by as much
+  for (const TimedConfiguration& f : out)
+    if (std::fabs(f.t - 4.48) > 0.6) {
+      EXPECT_NEAR(f.q[2] + f.q[configIndexOfJoint(2)], 0.1, 1e-9) << f.t;  // the upper body's angle kept
+    }
+  EXPECT_NEAR(at(4.48)[configIndexOfJoint(2)], 0.1, 1e-12);  // the key's torso angle, to the pelvis
+  EXPECT_NEAR(at(4.48)[2], half, 1e-6);                      // while the pelvis still turns
+  EXPECT_NEAR(at(9.48)[2], 0.0, 1e-12);                      // the key's pelvis angle
+  EXPECT_LT(at(9.0)[2], -0.2 * half);                       // fading in and out around it
+}
+
+TEST(Walking, TheLadyWalksUpTheBridgesRampInOppositionWithAFootDown) {
+  // The lady's skirt hangs to 2.2 cm over her soles' reach: on the meeting's 36 % ramp its hem
+  // would enter the deck, so the body holds her up. Held up by whole eighths of the grounding
+  // (legs-9) she hung out of her legs' reach: here 30 frames with both feet in the air and a
+  // correlation of +0.22 (+0.18 on the meeting). Held up by the least that frees her, her hips
+  // turned with the ramp, she steps up it with a foot down: 4 frames airborne, -0.74.
+  const Scene scene = shippedScene("meeting");
+  const Puppet& puppet = scene.actors[0].puppet;
+  ASSERT_EQ(puppet.name, "lady");
+  const NamedPolygons obstacles = sameLayerObstacles(scene, "stage");
+  // Her planner line: from the right bank to the top of the bridge, facing left.
+  auto frames = sampleTrajectory(25, 4.5, [&](double t) {
+    const double u = t / 4.5;
+    return restConfiguration(puppet, 2.9 - 1.02 * smoothStep(u), 0.6 + 0.2 * u);
+  });
+  const std::vector<int> facings(frames.size(), -1);
+  std::vector<KeyFrame> keys(2);  // both ends stand on the surface: a walk
+  keys[0].q[1] = frames.front().q[1];
+  keys[1].time = 4.5;
+  keys[1].q[1] = frames.back().q[1];
+  auto motion = computeLegMotion(puppet, obstacles, frames, {}, keys, facings);
+  ASSERT_TRUE(motion.isOk()) << motion.status().message();
+  const WalkMetrics m = measureWalk(puppet, obstacles, motion->frames, facings, motion->stats.plantedFeet);
+  long airborne = 0;
+  for (int p : motion->stats.plantedFeet) airborne += p == 0;
+  SCOPED_TRACE(walkMetricsLine(m) + " airborne " + std::to_string(airborne));
+  EXPECT_GT(motion->stats.stance.framesHeldByBody, 0);  // the hem does reach the deck
+  EXPECT_LE(m.thighCorrelation, -0.3);
+  EXPECT_LE(airborne, 10);
+  EXPECT_GE(m.lowerFootOnSurface, 0.9);
+  EXPECT_EQ(motion->stats.framesWithLegContact, 0);
+}
+
+}  // namespace
+}  // namespace sp

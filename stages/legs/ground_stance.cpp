@@ -73,12 +73,15 @@ std::vector<double> erode(const std::vector<double>& values, int r) {
 double surfaceSlope(const GroundSurface& surface, double x, double halfWidth, double below) {
   const int samples = 9;
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  std::optional<double> first;  // heights are taken from the first sample's: level ground is exactly level
   int count = 0;
   for (int i = 0; i < samples; ++i) {
     const double dx = -halfWidth + 2 * halfWidth * i / (samples - 1);
     auto h = surface.heightBelow(x + dx, below);
     if (!h) continue;
-    sx += dx, sy += *h, sxx += dx * dx, sxy += dx * *h, ++count;
+    if (!first) first = *h;
+    const double dy = *h - *first;
+    sx += dx, sy += dy, sxx += dx * dx, sxy += dx * dy, ++count;
   }
   const double d = count * sxx - sx * sx;
   return count >= 2 && d > 1e-12 ? (count * sxy - sx * sy) / d : 0.0;

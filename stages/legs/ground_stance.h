@@ -1,7 +1,8 @@
 // Ground stance (issue 13): the pelvis height of an actor whose feet can reach a same-layer
-// surface follows that surface, so that the supporting foot rests on it. Only y changes; key
-// frames keep their t, x and joints. A pose held clearly higher than its feet reach (a climb,
-// a leap) stays as the planner wrote it, and the body above the legs stays collision-free.
+// surface follows that surface, so that the supporting foot rests on it; on a slope the pelvis
+// turns with it by a share of its angle, the torso back by as much. Key frames keep their t, x
+// and the joints they name. A pose held clearly higher than its feet reach (a climb, a leap)
+// stays as the planner wrote it, and the body above the legs stays collision-free.
 #pragma once
 
 #include <vector>
@@ -40,7 +41,8 @@ double walkingPelvisHeight(const Puppet& puppet, double lean = 0);
 // foot hold (a straight leg at that lean would leave the planted leg no reach to spare).
 double stancePelvisHeight(const Puppet& puppet);
 
-// The trajectory with the pelvis height grounded. `keys` are the actor's key frames (their leg
+// The trajectory with the pelvis height grounded and, on a slope, the pelvis turned with it
+// (θ and j2 change, not where a key frame names them). `keys` are the actor's key frames (their leg
 // angles set the stance height at their times; from one whose `stance` is "free" to the next
 // the pelvis keeps the planner's height, eased in and out over the smoothing radius outside).
 std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const NamedPolygons& obstacles,

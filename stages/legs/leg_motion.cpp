@@ -19,6 +19,50 @@ struct LegState {
   PendulumState thigh, shin;
 };
 
+// A swing through a leg's relative joint angles (thigh to pelvis, shin to thigh): a quintic in
+// the phase u from the lift-off angles and angular velocities to the landing pose's and the
+// velocities the stance then has (so the leg neither stops at lift-off nor jolts at landing: it
+// swings on as the stance moved it and comes down moving as the stance will), plus a lift of
+// the thigh and a fold of the knee that peak at mid-swing and carry the foot over the surface.
+struct JointSwing {
+  double thigh0 = 0, shin0 = 0, thighRate0 = 0, shinRate0 = 0;  // at lift-off: rad, rad/s
+  double thigh1 = 0, shin1 = 0, thighRate1 = 0, shinRate1 = 0;  // at landing
+  double duration = 0;  // s
+  double thighLift = 0, kneeFold = 0;  // rad added at mid-swing: the thigh forwards, the knee bent further
+  // The quintic from (p0, v0, 0) to (p1, v1, 0) over the duration at phase u.
+  double ease(double p0, double v0, double p1, double v1, double u) const {
+    const double T = duration, h = p1 - p0 - v0 * T, dv = (v1 - v0) * T;
+    return p0 + v0 * T * u + (10 * h - 4 * dv) * u * u * u + (-15 * h + 7 * dv) * u * u * u * u +
+           (6 * h - 3 * dv) * u * u * u * u * u;
+  }
+  // The shape of the lift and the fold: 16 (u (1 - u))^2, 1 at mid-swing, no speed at the ends
+  // (it starts at once, so that the foot clears the surface early in the swing, where a leg
+  // swinging forwards from behind the hip would otherwise dig its toe in; 64 (u (1 - u))^3
+  // starts too late for that and needed folds whose accelerations were larger).
+  static double bump(double u) {
+    const double a = u * (1 - u);
+    return 16 * a * a;
+  }
+  // The largest angular acceleration of the thigh or the knee over the swing, rad/s^2 (sampled).
+  double peakAcceleration() const {
+    constexpr int kSamples = 40;
+    const double du = 1.0 / kSamples, dt = du * duration;
+    double peak = 0;
+    for (int i = 1; i < kSamples; ++i) {
+      const auto a = at((i - 1) * du), b = at(i * du), c = at((i + 1) * du);
+      peak = std::max({peak, std::fabs(a.first - 2 * b.first + c.first) / (dt * dt),
+                       std::fabs(a.second - 2 * b.second + c.second) / (dt * dt)});
+    }
+    return peak;
+  }
+  // The relative (thigh, shin) angles at phase u.
+  std::pair<double, double> at(double u) const {
+    const double b = bump(u);
+    return {ease(thigh0, thighRate0, thigh1, thighRate1, u) + thighLift * b,
+            ease(shin0, shinRate0, shin1, shinRate1, u) - kneeFold * b};
+  }
+};
+
 // Whether a foot holds the surface, and where; a lifted foot's step towards its next hold.
 struct FootState {
   bool planted = false;
@@ -27,6 +71,8 @@ struct FootState {
   Eigen::Vector2d from{0, 0}, to{0, 0};  // stepping: the sole's middle at lift-off and where it lands
   double liftTime = 0, swingTime = 0;    // stepping: when it lifted and how long the swing takes, s
   double clearance = 0;             // stepping: how high the sole's middle rises over the straight line, m
+  bool jointSwing = false;          // stepping: the leg swings through its angles (below), not its foot along a path
+  JointSwing swing;                 // jointSwing: the swing's angles, relative, from lift-off to landing
   bool settling = false;            // a free leg come down on the surface, settling onto `anchor`
   double settleStart = 0;           // settling: when it touched, s
   std::pair<double, double> settleOffset{0, 0};  // settling: its thigh and shin angles less the planted pose's then, rad
@@ -41,6 +87,9 @@ constexpr double kFootDepth = 0.04;     // m: the shin outline's points this far
 constexpr double kSettleDepth = 0.008;   // m: the farthest a held foot comes down below its anchor's level to rest on a falling surface
 constexpr double kEdgeTolerance = 0.01;  // m: a surface this far off straight under a sole has an edge there
 constexpr double kFoldMargin = 10 * M_PI / 180;  // rad: a planted knee lets go this far short of its stop
+constexpr long kRateSpan = 10;        // internal steps over which a swing's end rates are taken (10 ms)
+constexpr double kSwingClearance = 0.005;     // m: how far a joint-space swing keeps the foot over the surface at mid-swing
+constexpr int kSwingSamples = 10;             // poses of a planned joint-space swing checked for clearance
 constexpr long kStopEvery = 50;       // internal steps between looks at settings.stop (50 ms of simulated time)
 
 // Wraps an angle near `reference` (within pi).
@@ -121,6 +170,21 @@ struct SearchTally {
     maxDepth = std::max(maxDepth, r.depth);
   }
 };
+
+// The (thigh lift, knee fold) pairs a joint-space swing may take, 2° apart, the thigh from -20°
+// to 50°, the knee from -10° to 50°, the smallest first (the tie-break among equally smooth ones).
+const std::vector<std::pair<double, double>>& swingFolds() {
+  static const std::vector<std::pair<double, double>> folds = [] {
+    std::vector<std::pair<double, double>> f;
+    for (int a = -10; a <= 25; ++a)
+      for (int b = -5; b <= 25; ++b) f.push_back({2 * a * M_PI / 180, 2 * b * M_PI / 180});
+    std::stable_sort(f.begin(), f.end(), [](const auto& x, const auto& y) {
+      return std::hypot(x.first, x.second) < std::hypot(y.first, y.second);
+    });
+    return f;
+  }();
+  return folds;
+}
 
 // The fixed-step simulation of all legs along the sampled trajectory.
 class LegSimulation {
@@ -521,7 +585,118 @@ class LegSimulation {
       highest = std::max(highest, surface_->heightOr(xi, hipThen.y() - 0.05, highest - kFootGap) + kFootGap);
     }
     foot.clearance = kStepClearance + highest - std::max(foot.from.y(), foot.to.y());
+    foot.jointSwing = planJointSwing(l, k, swing);
     ++liftoffs_;
+  }
+
+  // Where a foot stepping along its path has its sole's middle at phase u: minimum jerk along
+  // the way and a lift of the same smoothness, so that the foot leaves and meets the surface with
+  // no speed and no acceleration (a cosine's is largest just there, where the leg is near its
+  // full reach and its angles follow the foot fastest).
+  Eigen::Vector2d footPathPoint(const FootState& foot, double u) const {
+    const double along = u * u * u * (10 - 15 * u + 6 * u * u);
+    const double x = foot.from.x() + along * (foot.to.x() - foot.from.x());
+    const double base = foot.from.y() + along * (foot.to.y() - foot.from.y());
+    const double ground = surface_->heightOr(x, std::max(base, foot.to.y()) + 0.2, base) + kFootGap;
+    const double arch = u * (1 - u);
+    const double rise = 64 * arch * arch * arch;  // 1 at mid-swing
+    return {x, std::max(base + foot.clearance * rise, ground)};
+  }
+
+  // The largest angular acceleration of leg l's thigh or knee (relative angles, rad/s^2) over
+  // a swing along the foot's path from step k over `swing` steps (sampled as JointSwing's).
+  double footPathPeak(size_t l, long k, long swing) const {
+    constexpr int kSamples = 40;
+    const FootState& foot = feet_[l];
+    std::vector<std::pair<double, double>> angles;
+    LegState pose = history_[l][static_cast<size_t>(k)];
+    for (int i = 0; i <= kSamples; ++i) {
+      const long kk = k + swing * i / kSamples;
+      const Eigen::Vector2d at = footPathPoint(foot, static_cast<double>(kk - k) / static_cast<double>(swing));
+      LegState next = pose;
+      legOnto(l, kk, at.x(), at.y(), pose, next);
+      pose = next;
+      angles.push_back(relativeAngles(pose, baseAt(kk)[2]));
+    }
+    const double dt = static_cast<double>(swing) * settings_.internalStep / kSamples;
+    double peak = 0;
+    for (size_t i = 1; i + 1 < angles.size(); ++i)
+      peak = std::max({peak, std::fabs(angles[i - 1].first - 2 * angles[i].first + angles[i + 1].first) / (dt * dt),
+                       std::fabs(angles[i - 1].second - 2 * angles[i].second + angles[i + 1].second) / (dt * dt)});
+    return peak;
+  }
+
+  // A leg's relative (thigh, shin) angles in state a at step ka, and their rates from there to state b at step kb, rad/s.
+  std::pair<std::pair<double, double>, std::pair<double, double>> anglesAndRates(const LegState& a, long ka,
+                                                                                const LegState& b, long kb) const {
+    const auto ra = relativeAngles(a, baseAt(ka)[2]), rb = relativeAngles(b, baseAt(kb)[2]);
+    const double dt = static_cast<double>(kb - ka) * settings_.internalStep;
+    return {ra, {(rb.first - ra.first) / dt, (rb.second - ra.second) / dt}};
+  }
+
+  // Plans leg l's swing lifting at step k and landing `swing` steps later at foot.to through the
+  // leg's joint angles (JointSwing): from the lift-off angles moving as the stance moved them to
+  // the landing pose moving as the stance will, with the lift and fold (swingFolds) of the
+  // least peak angular acceleration that keeps every foot point over the surface (by 5 mm at
+  // mid-swing, 1 mm near the ends) and the leg clear of the obstacles and inside its joint
+  // limits at every tenth of the swing. False when none of them swings more smoothly than the
+  // foot's own path would, or the swing crosses a turn or the film's ends: the foot then
+  // follows its path (footPathPoint).
+  bool planJointSwing(size_t l, long k, long swing) {
+    FootState& foot = feet_[l];
+    const long land = k + swing;
+    if (k - kRateSpan < 0 || land + kRateSpan > steps_ || segmentAt(segments_, timeOfStep(land + kRateSpan)) != segment_)
+      return false;
+    JointSwing js;
+    js.duration = static_cast<double>(swing) * settings_.internalStep;
+    const auto liftRates = anglesAndRates(history_[l][static_cast<size_t>(k - kRateSpan)], k - kRateSpan,
+                                          history_[l][static_cast<size_t>(k)], k).second;
+    const LegState& lifting = history_[l][static_cast<size_t>(k)];
+    LegState landing = lifting, after = lifting;
+    if (!legOnto(l, land, foot.to.x(), foot.to.y(), lifting, landing, true) ||
+        !legOnto(l, land + kRateSpan, foot.to.x(), foot.to.y(), landing, after, true))
+      return false;
+    const auto [landAngles, landRates] = anglesAndRates(landing, land, after, land + kRateSpan);
+    const auto liftNow = relativeAngles(lifting, baseAt(k)[2]);
+    js.thigh0 = liftNow.first, js.shin0 = liftNow.second;
+    js.thighRate0 = liftRates.first, js.shinRate0 = liftRates.second;
+    js.thigh1 = landAngles.first, js.shin1 = landAngles.second;
+    js.thighRate1 = landRates.first, js.shinRate1 = landRates.second;
+    const Joint &thigh = thighOf(l), &shin = shinOf(l);
+    const LegCollisionChecker& checker = *checkers_[segment_][l];
+    // The folds by the swing's peak angular acceleration with each, least first.
+    std::vector<std::pair<double, std::pair<double, double>>> byPeak;
+    for (const auto& fold : swingFolds()) {
+      js.thighLift = fold.first, js.kneeFold = fold.second;
+      byPeak.push_back({js.peakAcceleration(), fold});
+    }
+    std::stable_sort(byPeak.begin(), byPeak.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    const double pathPeak = footPathPeak(l, k, swing);
+    for (const auto& [peak, fold] : byPeak) {
+      if (peak >= pathPeak) break;  // the foot's path swings more smoothly
+      js.thighLift = fold.first, js.kneeFold = fold.second;
+      bool clear = true;
+      for (int i = 1; i < kSwingSamples && clear; ++i) {
+        const long kk = k + swing * i / kSwingSamples;
+        const double u = static_cast<double>(kk - k) / static_cast<double>(swing);
+        const auto [t, sh] = js.at(u);
+        if (t < thigh.minAngle || t > thigh.maxAngle || sh < shin.minAngle || sh > shin.maxAngle) {
+          clear = false;
+          break;
+        }
+        const LegState pose = legAt(baseAt(kk)[2], 0, t, sh);
+        double low = std::numeric_limits<double>::infinity();
+        for (const Eigen::Vector2d& p : footPoints_[l]) low = std::min(low, heightAbove(shinPointWorld(l, kk, pose, p)));
+        Configuration q = baseAt(kk);
+        writeLeg(q, legs_[l], t, sh);
+        const double lift = JointSwing::bump(u);
+        clear = low >= 0.5 * kFootGap + kSwingClearance * lift * lift && checker.isFree(q);
+      }
+      if (!clear) continue;
+      foot.swing = js;
+      return true;
+    }
+    return false;
   }
 
   // One internal step of one leg with its foot. A planted foot holds its anchor (static
@@ -570,16 +745,22 @@ class LegSimulation {
     LegState next = now;
     if (foot.stepping) {
       const double u = std::clamp((t - foot.liftTime) / foot.swingTime, 0.0, 1.0);
-      // Minimum jerk along the way and a lift of the same smoothness: the foot leaves and meets
-      // the surface with no speed and no acceleration (a cosine's is largest just there, where
-      // the leg is near its full reach and its angles follow the foot fastest).
-      const double along = u * u * u * (10 - 15 * u + 6 * u * u);
-      const double x = foot.from.x() + along * (foot.to.x() - foot.from.x());
-      const double base = foot.from.y() + along * (foot.to.y() - foot.from.y());
-      const double ground = surface_->heightOr(x, std::max(base, foot.to.y()) + 0.2, base) + kFootGap;
-      const double arch = u * (1 - u);
-      const double rise = 64 * arch * arch * arch;  // 1 at mid-swing
-      const double y = std::max(base + foot.clearance * rise, ground);
+      if (foot.jointSwing) {
+        const auto [thigh, shin] = foot.swing.at(u);
+        const double theta = baseAt(k + 1)[2];
+        next.thigh.angle = near(theta + thigh, now.thigh.angle);
+        next.shin.angle = near(theta + thigh + shin, now.shin.angle);
+        if (u >= 1) {
+          foot.stepping = false;
+          foot.jointSwing = false;
+          foot.planted = true;
+          foot.anchor = foot.to;
+          ++footfalls_;
+        }
+        return withVelocity(l, k, now, next);
+      }
+      const Eigen::Vector2d at = footPathPoint(foot, u);
+      const double x = at.x(), y = at.y();
       legOnto(l, k + 1, x, y, now, next);
       if (u >= 1) {
         foot.stepping = false;

@@ -90,6 +90,7 @@ constexpr double kFoldMargin = 10 * M_PI / 180;  // rad: a planted knee lets go 
 constexpr long kRateSpan = 10;        // internal steps over which a swing's end rates are taken (10 ms)
 constexpr double kSwingClearance = 0.005;     // m: how far a joint-space swing keeps the foot over the surface at mid-swing
 constexpr int kSwingSamples = 10;             // poses of a planned joint-space swing checked for clearance
+constexpr double kShortestJointSwing = 0.5;   // of the leg's half period: a shorter swing follows its foot's path
 constexpr long kStopEvery = 50;       // internal steps between looks at settings.stop (50 ms of simulated time)
 
 // Wraps an angle near `reference` (within pi).
@@ -649,6 +650,7 @@ class LegSimulation {
       return false;
     JointSwing js;
     js.duration = static_cast<double>(swing) * settings_.internalStep;
+    if (js.duration < kShortestJointSwing * swingDuration(l)) return false;
     const auto liftRates = anglesAndRates(history_[l][static_cast<size_t>(k - kRateSpan)], k - kRateSpan,
                                           history_[l][static_cast<size_t>(k)], k).second;
     const LegState& lifting = history_[l][static_cast<size_t>(k)];

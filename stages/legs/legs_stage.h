@@ -9,7 +9,7 @@
 
 namespace sp {
 
-inline constexpr const char* kLegsCodeVersion = "legs-9";  // 4: dangling parts, props in the parts; 5: every actor, avoid; 6: planted feet recorded, lifted legs smoothed; 7: anchors held, knee branch kept, soft landings, stance at the friction lean; 8: stance over the lowest point and at the hold reach, minimum-jerk steps, a step lands before its support leaves reach; 9: a toe-down sole rolls about the corner it rests on, feet re-seated at a turn, a folded knee lets go, steps to a key frame's feet; the searches count only the poses they test, not those the leg's last search proved still colliding (poses_proven)
+inline constexpr const char* kLegsCodeVersion = "legs-10";  // 4: dangling parts, props in the parts; 5: every actor, avoid; 6: planted feet recorded, lifted legs smoothed; 7: anchors held, knee branch kept, soft landings, stance at the friction lean; 8: stance over the lowest point and at the hold reach, minimum-jerk steps, a step lands before its support leaves reach; 9: a toe-down sole rolls about the corner it rests on, feet re-seated at a turn, a folded knee lets go, steps to a key frame's feet; the searches count only the poses they test, not those the leg's last search proved still colliding (poses_proven); 10: a swing of at least half the leg's half period may go through the joint angles (JointSwing) where that is smoother than its foot's path
 
 std::unique_ptr<Stage> makeLegsStage();
 

@@ -395,16 +395,55 @@ TEST(Walking, AFirstKeyFrameWithRestLegsStandsAndStepsOff) {
 TEST(Walking, TheLegsOfAFlatWalkHaveNoJumps) {
   // No knee flips, no snapped landings, no leg stretched to full reach as a foot lands or lets
   // go: each gave a jump of 0.3 rad/frame^2 or more. Minimum-jerk steps (legs-8) take the
-  // largest accelerations off the ends of a swing: 0.128 before, 0.089 now (issue 13's target,
-  // 0.08, is not quite met: a short swing's own accelerations).
+  // largest accelerations off the ends of a swing: 0.128 before, 0.089 then; 0.062 (legs-9) and
+  // 0.060 (legs-10, swings through the joint angles) with the swing smoothing.
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet));
   ASSERT_TRUE(motion.isOk()) << motion.status().message();
   const WalkMetrics m = measureWalk(puppet, kFlatGround, motion->frames, {}, motion->stats.plantedFeet);
   SCOPED_TRACE(walkMetricsLine(m));
-  EXPECT_LE(m.legSecondDifferenceP99, 0.1);
+  EXPECT_LE(m.legSecondDifferenceP99, 0.08);
   EXPECT_LE(m.plantedSlipP95, 0.004);
   EXPECT_GE(m.lowerFootOnSurface, 0.9);
+}
+
+TEST(Walking, ALongSwingGoesThroughTheJointAnglesAndNeedsNoSmoothing) {
+  // A swing the stance leaves time for (at least half the leg's half period) swings through its
+  // joint angles from the lift-off angles moving as the stance moved them to the landing pose
+  // moving as the stance will (legs-10): the model's own legs, before the swing smoothing, are
+  // within issue 13's 0.08 rad/frame^2. A foot carried along its path, the leg following it by
+  // the two-link reach, turned fastest where the foot passed under the hip: 0.122 (legs-9), 0.066 now.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  LegMotionSettings unsmoothed;
+  unsmoothed.swingSmoothing = 0;
+  auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet), unsmoothed);
+  ASSERT_TRUE(motion.isOk()) << motion.status().message();
+  const WalkMetrics m = measureWalk(puppet, kFlatGround, motion->frames, {}, motion->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m));
+  EXPECT_LE(m.legSecondDifferenceP99, 0.08);
+  EXPECT_LE(m.thighCorrelation, -0.3);
+  EXPECT_LE(m.plantedSlipP95, 0.004);
+  EXPECT_GE(m.lowerFootOnSurface, 0.9);
+  EXPECT_EQ(motion->stats.framesWithLegContact, 0);
+  EXPECT_TRUE(motion->stats.framesWithoutFreePose.empty());
+}
+
+TEST(Walking, TheLadysStepsSwingThroughTheirJointAnglesToo) {
+  // The lady's legs over the same walk: 0.125 rad/frame^2 with the smoothing and 0.212 without
+  // it (legs-9); 0.097 and 0.099 now (her short swings still follow their feet's paths).
+  const Puppet puppet = shippedScene("meeting").actors[0].puppet;
+  LegMotionSettings unsmoothed;
+  unsmoothed.swingSmoothing = 0;
+  for (const LegMotionSettings& settings : {LegMotionSettings{}, unsmoothed}) {
+    auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet), settings);
+    ASSERT_TRUE(motion.isOk()) << motion.status().message();
+    const WalkMetrics m = measureWalk(puppet, kFlatGround, motion->frames, {}, motion->stats.plantedFeet);
+    SCOPED_TRACE(walkMetricsLine(m) + (settings.swingSmoothing == 0 ? " (unsmoothed)" : ""));
+    EXPECT_LE(m.legSecondDifferenceP99, 0.11);
+    EXPECT_LE(m.thighCorrelation, -0.3);
+    EXPECT_LE(m.plantedSlipP95, 0.004);
+    EXPECT_EQ(motion->stats.framesWithLegContact, 0);
+  }
 }
 
 TEST(GroundStance, AWalkBetweenGroundedKeyFramesFollowsADip) {

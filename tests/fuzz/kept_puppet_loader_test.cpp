@@ -3,11 +3,10 @@
 // file built afresh every time, and every answer the same as a fresh parse's.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
 #include "../test_support.h"
 #include "tests/fuzz/caching_asset_decoder.h"
 #include "tests/fuzz/kept_puppet_loader.h"
+#include "tests/fuzz/shipped_files.h"
 
 namespace sp {
 namespace {
@@ -15,12 +14,7 @@ namespace {
 class KeptPuppetLoaderTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    RealFileSystem real;
-    const std::string root = sp::testing::sourceDir();
-    for (auto* sub : {"puppets/scholar", "scenes"})
-      for (auto& entry : std::filesystem::recursive_directory_iterator(root + "/" + sub))
-        if (entry.is_regular_file())
-          fs.files[std::filesystem::relative(entry.path(), root).string()] = *real.readFile(entry.path().string());
+    fuzz::addShippedFiles(sp::testing::sourceDir(), fs);
     kept.keep(kPuppet, fs.files[kPuppet]);
   }
 

@@ -9,28 +9,22 @@
 // file the input replaced is parsed and checked in full every run.
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
+#include <cstdlib>
 #include <string>
 
 #include "stages/parse/scene_parser.h"
 #include "tests/fuzz/caching_asset_decoder.h"
 #include "tests/fuzz/kept_puppet_loader.h"
 #include "tests/fuzz/kept_yaml_loader.h"
+#include "tests/fuzz/shipped_files.h"
 
 namespace {
 
 sp::FakeFileSystem& baseFiles() {
   static sp::FakeFileSystem* fs = [] {
     auto* f = new sp::FakeFileSystem;
-    sp::RealFileSystem real;
     const char* root = std::getenv("SHADOWPLAY_SOURCE_DIR");
-    std::string dir = root ? root : ".";
-    for (auto* sub : {"puppets/scholar", "scenes"})
-      for (auto& entry : std::filesystem::recursive_directory_iterator(dir + "/" + sub))
-        if (entry.is_regular_file()) {
-          std::string relative = std::filesystem::relative(entry.path(), dir).string();
-          f->files[relative] = *real.readFile(entry.path().string());
-        }
+    sp::fuzz::addShippedFiles(root ? root : ".", *f);
     return f;
   }();
   return *fs;

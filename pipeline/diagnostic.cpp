@@ -1,8 +1,8 @@
 #include "pipeline/diagnostic.h"
 
 #include <algorithm>
-#include <limits>
 #include <cctype>
+#include <limits>
 
 namespace sp {
 

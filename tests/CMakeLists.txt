@@ -18,7 +18,8 @@ sp_add_gtest(unit_tests LIBS sp_stages sp_cli
   unit/image_header_test.cpp
   fuzz/caching_asset_decoder_test.cpp
   fuzz/kept_yaml_loader_test.cpp
-  fuzz/kept_puppet_loader_test.cpp)
+  fuzz/kept_puppet_loader_test.cpp
+  fuzz/puppet_stage_test.cpp)
 
 # The shared libraries below the stages: the motion model and the stage file formats.
 sp_add_gtest(motion_tests LIBS sp_motion sp_stage_parse

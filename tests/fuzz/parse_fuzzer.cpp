@@ -1,6 +1,8 @@
 // libFuzzer target for the scene and puppet parsers. The first byte picks which file the rest
-// of the input becomes: even -> the scene file, odd -> the puppet file (the other one is the
-// shipped original). The shipped puppet's and scenes' files are loaded once into a fake file
+// of the input becomes: even -> the terrain scene, parsed with the shipped puppet; odd -> the
+// puppet file, parsed through the least scene that checks a puppet (tests/fuzz/puppet-stage.yaml,
+// so that these inputs do not re-check the terrain's scenery every run). The shipped
+// puppet's and scenes' files are loaded once into a fake file
 // system, so every run parses from memory; the input replaces its file there for the one run.
 // What the parse decodes (meshes, textures, traced images, audio) is kept by path and content
 // (caching_asset_decoder.h), so the shipped assets are decoded once, not on every input, and
@@ -20,11 +22,17 @@
 
 namespace {
 
+// Where the puppet inputs' scene lies in the fake file system (its puppet: ../puppets/...).
+constexpr const char* kPuppetStage = "fuzz/puppet-stage.yaml";
+
 sp::FakeFileSystem& baseFiles() {
   static sp::FakeFileSystem* fs = [] {
     auto* f = new sp::FakeFileSystem;
     const char* root = std::getenv("SHADOWPLAY_SOURCE_DIR");
-    sp::fuzz::addShippedFiles(root ? root : ".", *f);
+    const std::string dir = root ? root : ".";
+    sp::fuzz::addShippedFiles(dir, *f);
+    sp::RealFileSystem real;
+    f->files[kPuppetStage] = *real.readFile(dir + "/tests/fuzz/puppet-stage.yaml");
     return f;
   }();
   return *fs;
@@ -67,7 +75,8 @@ extern "C" const char* __asan_default_options() { return "quarantine_size_mb=16"
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;
   sp::FakeFileSystem& fs = baseFiles();
-  const std::string file = data[0] % 2 == 0 ? "scenes/terrain.yaml" : "puppets/scholar/puppet.yaml";
+  const bool sceneInput = data[0] % 2 == 0;
+  const std::string file = sceneInput ? "scenes/terrain.yaml" : "puppets/scholar/puppet.yaml";
   std::string& slot = fs.files[file];
   std::string original = std::move(slot);
   slot.assign(reinterpret_cast<const char*>(data + 1), size - 1);
@@ -75,7 +84,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   deps.decoder = &assets();
   deps.yaml = &yamlTrees();
   deps.puppets = &puppets();
-  auto scene = sp::parseSceneFile(fs, "scenes/terrain.yaml", deps);
+  auto scene = sp::parseSceneFile(fs, sceneInput ? "scenes/terrain.yaml" : kPuppetStage, deps);
   fs.files[file] = std::move(original);
   if (!scene.isOk() && scene.status().code() != sp::StatusCode::kBadInput) __builtin_trap();
   return 0;

@@ -1,49 +1,20 @@
 // The fuzz harness's puppet cache: the shipped puppet built once and handed out again (with the
 // files its build read) while its file holds the shipped text; an input in place of the puppet
 // file built afresh every time, and every answer the same as a fresh parse's.
-#include <gtest/gtest.h>
-
-#include "../test_support.h"
-#include "tests/fuzz/caching_asset_decoder.h"
 #include "tests/fuzz/kept_puppet_loader.h"
-#include "tests/fuzz/shipped_files.h"
+#include "tests/fuzz/shipped_files_test.h"
 
 namespace sp {
 namespace {
 
-class KeptPuppetLoaderTest : public ::testing::Test {
+class KeptPuppetLoaderTest : public fuzz::ShippedFilesTest {
  protected:
   void SetUp() override {
-    fuzz::addShippedFiles(sp::testing::sourceDir(), fs);
+    ShippedFilesTest::SetUp();
     kept.keep(kPuppet, fs.files[kPuppet]);
   }
+  void useCache(ParseDeps& deps) override { deps.puppets = &kept; }
 
-  // The parse of the terrain scene with `file` holding `text`: scene.json (or the error) and the
-  // files the parse recorded; through the kept puppet when `useKept`.
-  std::string parse(const std::string& file, const std::string& text, bool useKept) {
-    std::string original = fs.files[file];
-    fs.files[file] = text;
-    ParseDeps deps;
-    deps.decoder = &cache;
-    if (useKept) deps.puppets = &kept;
-    auto scene = parseSceneFile(fs, kScene, deps);
-    fs.files[file] = original;
-    std::string files;
-    for (auto& f : deps.files) files += f + "\n";
-    return (scene.isOk() ? sceneToJson(*scene) : "error: " + scene.status().message()) + "\nfiles:\n" + files;
-  }
-
-  static std::string edited(std::string text, const std::string& from, const std::string& to) {
-    auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    return text.replace(at, from.size(), to);
-  }
-
-  static constexpr const char* kScene = "scenes/terrain.yaml";
-  static constexpr const char* kPuppet = "puppets/scholar/puppet.yaml";
-  FakeFileSystem fs;
-  DirectAssetDecoder direct;
-  fuzz::CachingAssetDecoder cache{direct};
   fuzz::KeptPuppetLoader kept;
 };
 

@@ -1,41 +1,20 @@
 // The fuzz harness's YAML cache: the shipped files' trees parsed once and handed out again, an
 // input's text parsed afresh, and a parse over kept trees the same as a fresh one, also after
 // inputs that stopped the parse half-way through those trees.
-#include <gtest/gtest.h>
-
-#include "../test_support.h"
-#include "tests/fuzz/caching_asset_decoder.h"
 #include "tests/fuzz/kept_yaml_loader.h"
-#include "tests/fuzz/shipped_files.h"
+#include "tests/fuzz/shipped_files_test.h"
 
 namespace sp {
 namespace {
 
-class KeptYamlLoaderTest : public ::testing::Test {
+class KeptYamlLoaderTest : public fuzz::ShippedFilesTest {
  protected:
   void SetUp() override {
-    fuzz::addShippedFiles(sp::testing::sourceDir(), fs);
+    ShippedFilesTest::SetUp();
     for (auto* file : {kScene, kPuppet}) kept.keep(file, fs.files[file]);
   }
+  void useCache(ParseDeps& deps) override { deps.yaml = &kept; }
 
-  // The parse of the terrain scene with `file` holding `text` (the shipped files otherwise):
-  // scene.json, or the error; through the kept trees when `useKept`.
-  std::string parse(const std::string& file, const std::string& text, bool useKept) {
-    std::string original = fs.files[file];
-    fs.files[file] = text;
-    ParseDeps deps;
-    deps.decoder = &cache;
-    if (useKept) deps.yaml = &kept;
-    auto scene = parseSceneFile(fs, kScene, deps);
-    fs.files[file] = original;
-    return scene.isOk() ? sceneToJson(*scene) : "error: " + scene.status().message();
-  }
-
-  static constexpr const char* kScene = "scenes/terrain.yaml";
-  static constexpr const char* kPuppet = "puppets/scholar/puppet.yaml";
-  FakeFileSystem fs;
-  DirectAssetDecoder direct;
-  fuzz::CachingAssetDecoder cache{direct};
   fuzz::KeptYamlLoader kept;
 };
 
@@ -60,11 +39,6 @@ TEST_F(KeptYamlLoaderTest, KeptFilesAreParsedOnceAndInputsEveryTime) {
 
 TEST_F(KeptYamlLoaderTest, KeptTreesAnswerAsFreshOnesAfterInputsThatFailedPartWay) {
   const std::string scene = fs.files[kScene], puppet = fs.files[kPuppet];
-  auto edited = [](std::string text, const std::string& from, const std::string& to) {
-    auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    return text.replace(at, from.size(), to);
-  };
   // Inputs that stop the parse at different places: in the puppet's joints, at a missing key
   // looked up in the scene's tree, in the key frames after the puppet, at malformed YAML.
   const std::vector<std::pair<std::string, std::string>> inputs = {

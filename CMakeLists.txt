@@ -21,7 +21,10 @@ option(SHADOWPLAY_TOOLS "Build the benchmarks and the asset generators" ON)
 
 option(SHADOWPLAY_FUZZ "Build the libFuzzer target parse_fuzzer (needs clang)" OFF)
 if(SHADOWPLAY_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  # Coverage guides the fuzzer through our code only (tests/fuzz/coverage-ignorelist.txt says
+  # why); a change to that list needs a clean rebuild of build-fuzz.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fsanitize-coverage-ignorelist=${CMAKE_SOURCE_DIR}/tests/fuzz/coverage-ignorelist.txt)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

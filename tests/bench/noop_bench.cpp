@@ -1,7 +1,9 @@
 // noop_bench: how long a rebuild that has nothing to do takes, with the stat cache (outputs
 // answered from their size, mtime and inode) and without it (the cache removed before each
 // run, so every output and discovered input is read and hashed, as before the cache), side by
-// side; then that a truncated frame is still caught. Prints figures; asserts nothing.
+// side; then the same no-op as a user runs it (the shadowplay command beside this binary, process
+// start included) and that process's start alone (`shadowplay --version`); then that a truncated
+// frame is still caught. Prints figures; asserts nothing.
 //
 //   noop_bench [--scene scenes/bridge.yaml] [--out DIR] [--runs N]
 // With --out pointing at an earlier build of the scene, the first (full) build is skipped.
@@ -12,6 +14,9 @@
 #include <filesystem>
 #include <string>
 #include <vector>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "pipeline/file_system.h"
@@ -41,6 +46,26 @@ sp::StatusOr<double> timedBuild(sp::StageEngine& engine, const std::string& scen
   ran = 0;
   for (auto& o : outcomes) ran += o.ran ? 1 : 0;
   return ms;
+}
+
+// Wall time in ms of running `args` (output to /dev/null) to its exit; negative if it failed.
+double timedCommand(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  auto t0 = Clock::now();
+  pid_t pid = 0;
+  int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return -1;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? ms : -1;
 }
 
 double median(std::vector<double> v) {
@@ -91,6 +116,22 @@ int main(int argc, char** argv) {
   std::printf("output folder: %.1f MB\n", bytes / 1e6);
   std::printf("no-op rebuild, median of %d: without the stat cache %.1f ms, with it %.1f ms (%.1fx faster)\n", runs,
               median(cold), median(warm), median(cold) / median(warm));
+
+  // The same no-op through the command a user types, and that command's process start alone.
+  const std::string cli = sp::joinPath(std::filesystem::read_symlink("/proc/self/exe").parent_path().string(), "shadowplay");
+  if (std::filesystem::exists(cli)) {
+    std::vector<double> command, start;
+    for (int r = 0; r < runs; ++r) {
+      command.push_back(timedCommand({cli, "build", scene, "--out", out}));
+      start.push_back(timedCommand({cli, "--version"}));
+    }
+    if (*std::min_element(command.begin(), command.end()) < 0 || *std::min_element(start.begin(), start.end()) < 0) {
+      std::printf("warning: %s failed\n", cli.c_str());
+    } else {
+      std::printf("the command, median of %d: `shadowplay build` %.1f ms, of which process start and exit "
+                  "(`shadowplay --version`) %.1f ms\n", runs, median(command), median(start));
+    }
+  }
 
   // A truncated frame must still rerun the render stage.
   const std::string frame = sp::joinPath(dir, "frames/00001.png");

@@ -34,7 +34,7 @@ find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(Boost REQUIRED)
@@ -55,6 +55,7 @@ add_library(sp_pipeline STATIC
   pipeline/image_header.cpp
   pipeline/interrupt.cpp
   pipeline/kinematics.cpp
+  pipeline/opencv_io.cpp
   pipeline/parallel.cpp
   pipeline/progress.cpp
   pipeline/quiet_stderr.cpp
@@ -63,7 +64,20 @@ add_library(sp_pipeline STATIC
   pipeline/unit_cache.cpp
   pipeline/written_hashes.cpp)
 target_include_directories(sp_pipeline PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads PNG::PNG JPEG::JPEG)
+target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads PNG::PNG JPEG::JPEG
+                      opencv_core ${CMAKE_DL_LIBS})
+target_include_directories(sp_pipeline PUBLIC ${OpenCV_INCLUDE_DIRS})
+# OpenCV's image and video file codecs, as a module that pipeline/opencv_io.cpp loads on first
+# use (beside the executable, else here): linked, they would load some 240 libraries (FFmpeg,
+# GDAL, GDCM) at every process start. Nothing else links opencv_imgcodecs or opencv_videoio
+# but tests and tools that call them directly.
+add_library(sp_opencv_io MODULE pipeline/opencv_io_module.cpp)
+target_include_directories(sp_opencv_io PRIVATE ${CMAKE_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(sp_opencv_io PRIVATE opencv_core opencv_imgcodecs opencv_videoio)
+set_target_properties(sp_opencv_io PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(sp_pipeline sp_opencv_io)
+set_source_files_properties(pipeline/opencv_io.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SP_OPENCV_IO_MODULE=\"$<TARGET_FILE:sp_opencv_io>\"")
 
 # Below the stages, shared by several of them (docs/architecture.md): the motion model and the
 # files that pass between stages.
@@ -78,7 +92,8 @@ include(GoogleTest)
 function(sp_add_gtest name)
   cmake_parse_arguments(T "" "" "LIBS;SOURCES;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  # Tests may call OpenCV's codecs directly (reading back frames and films they check).
+  target_link_libraries(${name} PRIVATE ${T_LIBS} opencv_imgcodecs opencv_videoio GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SHADOWPLAY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   if(T_PROPERTIES)
     gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES ${T_PROPERTIES})
@@ -107,7 +122,7 @@ endforeach()
 # Command-line helpers (image comparison for `compare` and the golden tests).
 find_package(OpenCV REQUIRED COMPONENTS quality)
 add_library(sp_cli STATIC cli/image_compare.cpp cli/exception_guard.cpp)
-target_link_libraries(sp_cli PUBLIC sp_pipeline opencv_core opencv_imgproc opencv_imgcodecs opencv_quality)
+target_link_libraries(sp_cli PUBLIC sp_pipeline opencv_core opencv_imgproc opencv_quality)
 target_include_directories(sp_cli PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 include(serve/serve.cmake)
@@ -119,7 +134,7 @@ target_compile_definitions(shadowplay PRIVATE SHADOWPLAY_VERSION="${PROJECT_VERS
 # Asset generator for the shipped puppet's meshes and textures (tools/).
 if(SHADOWPLAY_TOOLS)
   add_executable(make_puppet_assets tools/make_puppet_assets.cpp)
-  target_link_libraries(make_puppet_assets PRIVATE sp_stages)
+  target_link_libraries(make_puppet_assets PRIVATE sp_stages opencv_imgcodecs)
 endif()
 # Draws the shipped puppets as carved RGBA part images and writes their puppet.yaml (tools/).
 if(SHADOWPLAY_TOOLS)

@@ -11,6 +11,7 @@
 #include "pipeline/file_system.h"
 #include "pipeline/image_header.h"
 #include "pipeline/input_limits.h"
+#include "pipeline/opencv_io.h"
 
 namespace sp {
 
@@ -62,7 +63,7 @@ StatusOr<cv::Mat> readImage(const std::string& path) {
   if (!pixels.isOk()) return Status::badInput(path + ": error: " + pixels.message());
   cv::Mat image;
   try {
-    image = cv::imdecode(std::vector<unsigned char>(bytes->begin(), bytes->end()), cv::IMREAD_COLOR);
+    image = opencv_io::imdecode(std::vector<unsigned char>(bytes->begin(), bytes->end()), cv::IMREAD_COLOR);
   } catch (const std::exception&) {  // cv::Exception, or std::bad_alloc for a huge image
     image.release();
   }
@@ -123,7 +124,7 @@ StatusOr<ImageDiff> comparePaths(const std::string& a, const std::string& b, con
       worst.ssim = std::min(worst.ssim, d->ssim);
     }
   }
-  if (!diffPath.empty() && !cv::imwrite(diffPath, worstDiff))
+  if (!diffPath.empty() && !opencv_io::imwrite(diffPath, worstDiff))
     return Status::ioError("cannot write the diff image " + diffPath);
   return worst;
 }

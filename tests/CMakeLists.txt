@@ -16,6 +16,7 @@ sp_add_gtest(unit_tests LIBS sp_stages sp_cli
   unit/hash_cache_test.cpp
   unit/exception_guard_test.cpp
   unit/image_header_test.cpp
+  unit/opencv_io_test.cpp
   fuzz/caching_asset_decoder_test.cpp
   fuzz/kept_yaml_loader_test.cpp
   fuzz/kept_puppet_loader_test.cpp
@@ -35,3 +36,9 @@ add_subdirectory(bad-input)
 add_subdirectory(golden)
 add_subdirectory(crash)
 add_subdirectory(determinism)
+
+# The shadowplay command starts without OpenCV's file codecs and OSMesa, linked directly or
+# through another library (pipeline/opencv_io.h and stages/render/osmesa_context.cpp load them
+# when first used): they would bring some 240 shared libraries into every process start.
+add_test(NAME startup_links_no_codecs
+         COMMAND bash -c "! ldd \"$1\" | grep -E 'lib(opencv_imgcodecs|opencv_videoio|OSMesa)'" _ $<TARGET_FILE:shadowplay>)

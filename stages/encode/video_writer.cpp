@@ -17,6 +17,7 @@
 
 #include "formats/frame_png.h"
 #include "pipeline/file_system.h"
+#include "pipeline/opencv_io.h"
 #include "pipeline/quiet_stderr.h"
 #include "stages/encode/mp4_times.h"
 
@@ -54,7 +55,7 @@ cv::Mat readFrame(const std::string& path, FramePngReader& reader) {
     if (reader.decodeBgr(*bytes, frame.data, static_cast<std::ptrdiff_t>(frame.step)).isOk()) return frame;
   }
   try {
-    return cv::imdecode(cv::Mat(1, static_cast<int>(bytes->size()), CV_8U, bytes->data()), cv::IMREAD_COLOR);
+    return opencv_io::imdecode(cv::Mat(1, static_cast<int>(bytes->size()), CV_8U, bytes->data()), cv::IMREAD_COLOR);
   } catch (const std::exception&) {
     return cv::Mat();  // reported as unreadable by the caller
   }
@@ -113,13 +114,14 @@ class FrameReadAhead {
 };
 
 // Opens `writer` on the first backend that works; fills codec, encoder, crf and warning.
-bool openFirst(cv::VideoWriter& writer, const std::string& temp, const cv::Size& size, const EncodeSettings& settings,
+bool openFirst(std::unique_ptr<opencv_io::VideoWriter>& writer, const std::string& temp, const cv::Size& size, const EncodeSettings& settings,
                int quality, const std::string& preset, EncodeResult& result) {
   QuietStderr quiet;  // GStreamer, FFmpeg and OpenCV print notes about elements, tags and codecs
   // OpenCV's FFmpeg writer with one fourcc; it takes no encoder settings.
   auto openFfmpeg = [&](const char* f, const char* codec, const char* encoder, const char* warning) {
-    if (!writer.open(temp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]), settings.fps, size, true))
-      return false;
+    writer = opencv_io::openVideoWriter(temp, cv::CAP_FFMPEG, opencv_io::fourcc(f[0], f[1], f[2], f[3]), settings.fps,
+                                        size, true);
+    if (writer == nullptr) return false;
     result.codec = codec;
     result.encoder = encoder;
     result.warning = warning;
@@ -129,8 +131,9 @@ bool openFirst(cv::VideoWriter& writer, const std::string& temp, const cv::Size&
     switch (backend) {
       case VideoBackend::kGstreamerX264: {
         int crf = crfForQuality(quality);
-        if (writer.open(x264Pipeline(temp, crf, preset, settings.encoderThreads, settings.slicedThreads),
-                        cv::CAP_GSTREAMER, 0, settings.fps, size, true)) {
+        writer = opencv_io::openVideoWriter(x264Pipeline(temp, crf, preset, settings.encoderThreads, settings.slicedThreads),
+                                            cv::CAP_GSTREAMER, 0, settings.fps, size, true);
+        if (writer != nullptr) {
           result.codec = "h264";
           result.encoder = "x264enc (GStreamer)";
           result.crf = crf;
@@ -162,7 +165,7 @@ struct OpenVideo {
   EncodeResult result;
   std::string temp;
   cv::Size size;
-  cv::VideoWriter writer;
+  std::unique_ptr<opencv_io::VideoWriter> writer;  // null until opened
   cv::Mat shrunk;  // the frame at this size, when it is smaller than the frames
 };
 
@@ -178,12 +181,7 @@ int countFrames(const std::string& path) {
     if (samples.isOk()) return static_cast<int>(*samples);
   }
   // Not an MP4 sample table we can read: count by decoding.
-  cv::VideoCapture capture(path, cv::CAP_FFMPEG);
-  if (!capture.isOpened()) return 0;
-  int n = 0;
-  cv::Mat frame;
-  while (capture.read(frame)) ++n;
-  return n;
+  return opencv_io::countFramesByDecoding(path, cv::CAP_FFMPEG);
 }
 
 // Clears the muxer's wall-clock times in the file, so equal frames give equal bytes.
@@ -253,7 +251,7 @@ StatusOr<std::vector<EncodeResult>> encodeVideos(const std::vector<std::string>&
   std::vector<std::unique_ptr<OpenVideo>> videos;
   auto abandon = [&videos](Status status) -> Status {
     for (auto& v : videos) {
-      v->writer.release();
+      if (v->writer) v->writer->release();
       std::remove(v->temp.c_str());
     }
     return status;
@@ -286,10 +284,10 @@ StatusOr<std::vector<EncodeResult>> encodeVideos(const std::vector<std::string>&
     if (settings.overlay) settings.overlay(done, frame);
     for (auto& v : videos) {
       if (frame.size() == v->size) {
-        v->writer.write(frame);
+        v->writer->write(frame);
       } else {
         shrinkFrame(frame, v->size.width, v->size.height, v->shrunk);
-        v->writer.write(v->shrunk);
+        v->writer->write(v->shrunk);
       }
     }
     ++done;
@@ -297,7 +295,7 @@ StatusOr<std::vector<EncodeResult>> encodeVideos(const std::vector<std::string>&
   }
   {
     QuietStderr quiet;  // GStreamer reports the end of the stream
-    for (auto& v : videos) v->writer.release();
+    for (auto& v : videos) v->writer->release();
   }
 
   std::vector<EncodeResult> results;

@@ -9,6 +9,7 @@
 
 #include "pipeline/image_header.h"
 #include "pipeline/input_limits.h"
+#include "pipeline/opencv_io.h"
 #include "pipeline/quiet_stderr.h"
 
 namespace sp {
@@ -87,7 +88,7 @@ Status checkTexture(const std::string& bytes, const std::string& path, bool need
   if (!buffer.empty()) {
     QuietStderr quiet;  // libpng prints its own warnings about a damaged file
     try {
-      image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
+      image = opencv_io::imdecode(buffer, cv::IMREAD_UNCHANGED);
     } catch (const std::exception&) {  // cv::Exception, or std::bad_alloc for a huge image
       image.release();
     }

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "pipeline/image_header.h"
+#include "pipeline/opencv_io.h"
 #include "pipeline/quiet_stderr.h"
 
 namespace sp {
@@ -54,7 +55,7 @@ StatusOr<TracedImage> traceImage(const std::string& bytes, const std::string& wh
     QuietStderr quiet;  // libpng prints its own warnings about a damaged file
     try {
       std::vector<unsigned char> buffer(bytes.begin(), bytes.end());
-      image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
+      image = opencv_io::imdecode(buffer, cv::IMREAD_UNCHANGED);
     } catch (const std::exception&) {
       image.release();
     }

@@ -9,5 +9,5 @@ add_library(sp_stage_parse STATIC
   ${CMAKE_SOURCE_DIR}/stages/parse/puppet_parser.cpp
   ${CMAKE_SOURCE_DIR}/stages/parse/scene_parser.cpp
   ${CMAKE_SOURCE_DIR}/stages/parse/yaml_reader.cpp)
-target_link_libraries(sp_stage_parse PUBLIC sp_pipeline sp_formats yaml-cpp assimp::assimp ${OpenCV_LIBS} Boost::headers)
+target_link_libraries(sp_stage_parse PUBLIC sp_pipeline sp_formats yaml-cpp assimp::assimp opencv_core opencv_imgproc Boost::headers)
 target_include_directories(sp_stage_parse PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "pipeline/opencv_io.h"
 #include "stages/primary/keyframe_poses.h"
 #include "stages/primary/periodicity.h"
 #include "stages/primary/phase_planner.h"
@@ -161,7 +162,7 @@ void drawPlot(const std::string& path, const std::vector<std::string>& names,
       cv::polylines(image, pts, false, c, r == 0 ? 2 : 1, cv::LINE_AA);
     }
   }
-  cv::imwrite(path, image);
+  opencv_io::imwrite(path, image);
 }
 
 }  // namespace

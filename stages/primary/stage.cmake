@@ -8,7 +8,7 @@ add_library(sp_stage_primary STATIC
   ${CMAKE_SOURCE_DIR}/stages/primary/phase_planner.cpp
   ${CMAKE_SOURCE_DIR}/stages/primary/primary_stage.cpp
   ${CMAKE_SOURCE_DIR}/stages/primary/puppet_validity.cpp)
-target_link_libraries(sp_stage_primary PUBLIC sp_pipeline sp_motion sp_formats opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(sp_stage_primary PUBLIC sp_pipeline sp_motion sp_formats opencv_core opencv_imgproc)
 target_include_directories(sp_stage_primary PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 # Unit tests of the stage (GoogleTest, run by ctest).

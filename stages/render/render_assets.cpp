@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 
+#include "pipeline/opencv_io.h"
+
 namespace sp {
 
 namespace {
@@ -68,7 +70,7 @@ StatusOr<std::map<std::string, std::string>> loadShaderSources(FileSystem& fs, c
 
 StatusOr<TextureImage> decodeTexture(const std::string& bytes, const std::string& path) {
   cv::Mat encoded(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
-  cv::Mat image = cv::imdecode(encoded, cv::IMREAD_UNCHANGED);
+  cv::Mat image = opencv_io::imdecode(encoded, cv::IMREAD_UNCHANGED);
   if (image.empty() || image.depth() != CV_8U) return Status::badInput(path + ": error: not an 8-bit image");
   const auto& linear = srgbToLinearTable();
   TextureImage out;

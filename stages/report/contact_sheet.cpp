@@ -4,6 +4,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "pipeline/opencv_io.h"
+
 namespace sp {
 
 std::vector<size_t> evenlySpaced(size_t total, size_t count) {
@@ -31,7 +33,7 @@ StatusOr<std::string> contactSheetPng(FileSystem& fs, const std::string& outDir,
     const std::string& name = frames[picks[n]];
     auto bytes = fs.readFile(joinPath(outDir, name));
     if (!bytes.isOk()) return bytes.status();
-    cv::Mat frame = cv::imdecode(cv::Mat(1, static_cast<int>(bytes->size()), CV_8U, bytes->data()), cv::IMREAD_COLOR);
+    cv::Mat frame = opencv_io::imdecode(cv::Mat(1, static_cast<int>(bytes->size()), CV_8U, bytes->data()), cv::IMREAD_COLOR);
     if (frame.empty()) return Status::failed("report: cannot decode frame " + name);
     if (sheet.empty()) {
       tileH = std::max(1, tileW * frame.rows / frame.cols);
@@ -48,7 +50,7 @@ StatusOr<std::string> contactSheetPng(FileSystem& fs, const std::string& outDir,
                 cv::Scalar(230, 230, 230), 1, cv::LINE_AA);
   }
   std::vector<unsigned char> png;
-  if (!cv::imencode(".png", sheet, png)) return Status::failed("report: PNG encoding of the contact sheet failed");
+  if (!opencv_io::imencode(".png", sheet, png)) return Status::failed("report: PNG encoding of the contact sheet failed");
   return std::string(png.begin(), png.end());
 }
 

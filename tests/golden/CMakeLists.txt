@@ -15,7 +15,7 @@ endforeach()
 # checked against expected/<scene>/. SHADOWPLAY_UPDATE_GOLDENS=1 ctest -R golden rewrites them.
 # A frame failure leaves <build>/golden/failures/<scene>/index.html (expected, actual, diff).
 add_executable(golden_check golden_check.cpp golden_data.cpp golden_frames.cpp)
-target_link_libraries(golden_check PRIVATE sp_stages sp_cli)
+target_link_libraries(golden_check PRIVATE sp_stages sp_cli opencv_imgcodecs)
 set(golden_work ${CMAKE_BINARY_DIR}/golden)
 set(golden_expected ${CMAKE_SOURCE_DIR}/tests/golden/expected)
 foreach(scene bridge boiler terrain stairs there-and-back meeting pocket)

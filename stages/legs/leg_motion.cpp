@@ -76,6 +76,8 @@ struct FootState {
   bool settling = false;            // a free leg come down on the surface, settling onto `anchor`
   double settleStart = 0;           // settling: when it touched, s
   std::pair<double, double> settleOffset{0, 0};  // settling: its thigh and shin angles less the planted pose's then, rad
+  double restStart = -1;            // planted by a step whose path ended above where the foot rests: when it landed, s
+  std::pair<double, double> restOffset{0, 0};  // then: its thigh and shin angles less the resting pose's, rad
   int pivot = -1;                   // planted on a tilted sole: the foot point it rests on (index in footPoints_); -1 flat
   Eigen::Vector2d pivotAt{0, 0};    // that point's world position, held by friction while the foot rolls about it
 };
@@ -547,6 +549,7 @@ class LegSimulation {
     foot.planted = false;
     foot.stepping = true;
     foot.pivot = -1;
+    foot.restStart = -1;
     foot.liftTime = timeOfStep(k);
     foot.swingTime = static_cast<double>(swing) * h;
     foot.from = foot.anchor;
@@ -769,10 +772,25 @@ class LegSimulation {
         foot.planted = true;
         foot.anchor = {x, y};
         ++footfalls_;
+        // Held, the foot rests on the surface itself (holdFoot): a toe-down sole over a falling
+        // slope comes down below the level its path ended at (up to kSettleDepth). The leg settles
+        // onto that rest over the puppet's landing time instead of jumping onto it.
+        LegState resting = next;
+        plantedLeg(l, k + 1, foot, next, resting, true);
+        foot.restOffset = {next.thigh.angle - near(resting.thigh.angle, next.thigh.angle),
+                           next.shin.angle - near(resting.shin.angle, next.shin.angle)};
+        foot.restStart = t;
       }
       return withVelocity(l, k, now, next);
     }
     holdFoot(l, k + 1, foot, now, next);
+    if (foot.restStart >= 0) {  // a foot come down by its path over a falling slope: the offset to the rest fades out
+      const double u = std::clamp((t - foot.restStart) / std::max(h, puppet_.contact.landing), 0.0, 1.0);
+      const double fade = 1 - u * u * (3 - 2 * u);
+      next.thigh.angle += fade * foot.restOffset.first;
+      next.shin.angle += fade * foot.restOffset.second;
+      if (u >= 1) foot.restStart = -1;
+    }
     const size_t other = 1 - l;
     if (keyStep(l, k)) return withVelocity(l, k, now, next);
     const bool otherHolds = legs_.size() == 2 && feet_[other].planted;

@@ -91,6 +91,38 @@ TEST(LegsStage, TerrainKneesBendOnTheStep) {
   EXPECT_LT(deepestKneeOnStep, -10 * M_PI / 180) << "knees should bend on the step";
 }
 
+TEST(LegsStage, OnTheBridgesFallingDeckASteppingFootSettlesOntoItsRest) {
+  // Past the top of the deck a toe-down foot stepping along its path comes down over the
+  // falling side: held, it rests on the surface itself, up to 8 mm below the level its path
+  // ended at. On legs-11 the leg jumped onto that rest within a millisecond of landing (at
+  // 5.14 s: 3.6 deg of thigh, 5.8 deg of knee), the largest leg second differences of the walk
+  // there: 0.185 and 0.154 rad/frame^2 at the landings of 5.14 and 5.71 s, 5 over 0.12 in all.
+  // The leg now settles onto the rest over the puppet's landing time (legs-12).
+  const std::string dir = makeTempDir();
+  std::vector<StageOutcome> outcomes;
+  Status status = buildLegs("bridge", dir, outcomes);
+  ASSERT_TRUE(status.isOk()) << status.message();
+  const json frames = json::parse(readAll(dir + "/motion.json"))["actors"][0]["frames"];
+  auto secondDifference = [&](size_t i) {  // the largest of the four leg joints' at frame i
+    double most = 0;
+    for (int joint = 7; joint <= 10; ++joint) {
+      const size_t d = static_cast<size_t>(configIndexOfJoint(joint));
+      most = std::max(most, std::fabs(frames[i + 1]["q"][d].get<double>() - 2 * frames[i]["q"][d].get<double>() +
+                                      frames[i - 1]["q"][d].get<double>()));
+    }
+    return most;
+  };
+  long over = 0;
+  double atLandings = 0;  // frames 128-130 and 142-144, around the two landings on the falling deck
+  for (size_t i = 1; i + 1 < frames.size(); ++i) {
+    const double d = secondDifference(i);
+    if (d > 0.12) ++over;
+    if ((i >= 128 && i <= 130) || (i >= 142 && i <= 144)) atLandings = std::max(atLandings, d);
+  }
+  EXPECT_LE(atLandings, 0.1);
+  EXPECT_LE(over, 3);
+}
+
 TEST(LegsStage, IsCachedAndGivesTheSameBytesInAFreshFolder) {
   const std::string dir = makeTempDir();
   std::vector<StageOutcome> outcomes;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "pipeline/kinematics.h"
 #include "stages/legs/foot_contact.h"
@@ -63,6 +64,18 @@ struct JointSwing {
   }
 };
 
+// An offset of a leg's thigh and shin angles that fades out smoothly (smoothstep): how a leg
+// settles onto a pose over the puppet's landing time instead of jumping onto it.
+struct AngleFade {
+  double start = 0;                        // when it began, s
+  std::pair<double, double> offset{0, 0};  // the leg's thigh and shin angles less the pose's then, rad
+
+  // Begins at `t` with `leg`'s angles less `pose`'s.
+  static AngleFade between(double t, const LegState& leg, const LegState& pose);
+  // Adds what is left of the offset at `t` to `leg`; true once it has faded out over `duration`.
+  bool applyTo(LegState& leg, double t, double duration) const;
+};
+
 // Whether a foot holds the surface, and where; a lifted foot's step towards its next hold.
 struct FootState {
   bool planted = false;
@@ -74,10 +87,8 @@ struct FootState {
   bool jointSwing = false;          // stepping: the leg swings through its angles (below), not its foot along a path
   JointSwing swing;                 // jointSwing: the swing's angles, relative, from lift-off to landing
   bool settling = false;            // a free leg come down on the surface, settling onto `anchor`
-  double settleStart = 0;           // settling: when it touched, s
-  std::pair<double, double> settleOffset{0, 0};  // settling: its thigh and shin angles less the planted pose's then, rad
-  double restStart = -1;            // planted by a step whose path ended above where the foot rests: when it landed, s
-  std::pair<double, double> restOffset{0, 0};  // then: its thigh and shin angles less the resting pose's, rad
+  AngleFade settle;                 // settling: from where it touched onto the planted pose
+  std::optional<AngleFade> rest;    // planted by a step whose path ended above where the foot rests: onto that rest
   int pivot = -1;                   // planted on a tilted sole: the foot point it rests on (index in footPoints_); -1 flat
   Eigen::Vector2d pivotAt{0, 0};    // that point's world position, held by friction while the foot rolls about it
 };
@@ -97,6 +108,18 @@ constexpr long kStopEvery = 50;       // internal steps between looks at setting
 
 // Wraps an angle near `reference` (within pi).
 double near(double angle, double reference) { return reference + std::remainder(angle - reference, 2 * M_PI); }
+
+AngleFade AngleFade::between(double t, const LegState& leg, const LegState& pose) {
+  return {t, {leg.thigh.angle - near(pose.thigh.angle, leg.thigh.angle), leg.shin.angle - near(pose.shin.angle, leg.shin.angle)}};
+}
+
+bool AngleFade::applyTo(LegState& leg, double t, double duration) const {
+  const double u = std::clamp((t - start) / duration, 0.0, 1.0);
+  const double fade = 1 - u * u * (3 - 2 * u);
+  leg.thigh.angle += fade * offset.first;
+  leg.shin.angle += fade * offset.second;
+  return u >= 1;
+}
 
 // Relative joint angles (thigh to pelvis, shin to thigh) of a leg state under pelvis angle theta.
 std::pair<double, double> relativeAngles(const LegState& s, double theta) {
@@ -549,7 +572,7 @@ class LegSimulation {
     foot.planted = false;
     foot.stepping = true;
     foot.pivot = -1;
-    foot.restStart = -1;
+    foot.rest.reset();
     foot.liftTime = timeOfStep(k);
     foot.swingTime = static_cast<double>(swing) * h;
     foot.from = foot.anchor;
@@ -716,14 +739,11 @@ class LegSimulation {
     FootState& foot = feet_[l];
     const LegState& now = history_[l][static_cast<size_t>(k)];
     const double t = timeOfStep(k + 1);
+    const double landing = std::max(h, puppet_.contact.landing);
     if (foot.settling) {  // a free leg that came down: the offset to the planted pose fades out
-      const double u = std::clamp((t - foot.settleStart) / std::max(h, puppet_.contact.landing), 0.0, 1.0);
-      const double fade = 1 - u * u * (3 - 2 * u);
       LegState next = now;
       plantedLeg(l, k + 1, foot, now, next);
-      next.thigh.angle += fade * foot.settleOffset.first;
-      next.shin.angle += fade * foot.settleOffset.second;
-      if (u >= 1) {
+      if (foot.settle.applyTo(next, t, landing)) {
         foot.settling = false;
         foot.planted = true;
         ++footfalls_;
@@ -742,9 +762,7 @@ class LegSimulation {
       LegState planted = next;
       plantedLeg(l, k + 1, foot, next, planted);
       foot.settling = true;
-      foot.settleStart = t;
-      foot.settleOffset = {next.thigh.angle - near(planted.thigh.angle, next.thigh.angle),
-                           next.shin.angle - near(planted.shin.angle, next.shin.angle)};
+      foot.settle = AngleFade::between(t, next, planted);
       return next;
     }
     LegState next = now;
@@ -777,20 +795,13 @@ class LegSimulation {
         // onto that rest over the puppet's landing time instead of jumping onto it.
         LegState resting = next;
         plantedLeg(l, k + 1, foot, next, resting, true);
-        foot.restOffset = {next.thigh.angle - near(resting.thigh.angle, next.thigh.angle),
-                           next.shin.angle - near(resting.shin.angle, next.shin.angle)};
-        foot.restStart = t;
+        foot.rest = AngleFade::between(t, next, resting);
       }
       return withVelocity(l, k, now, next);
     }
     holdFoot(l, k + 1, foot, now, next);
-    if (foot.restStart >= 0) {  // a foot come down by its path over a falling slope: the offset to the rest fades out
-      const double u = std::clamp((t - foot.restStart) / std::max(h, puppet_.contact.landing), 0.0, 1.0);
-      const double fade = 1 - u * u * (3 - 2 * u);
-      next.thigh.angle += fade * foot.restOffset.first;
-      next.shin.angle += fade * foot.restOffset.second;
-      if (u >= 1) foot.restStart = -1;
-    }
+    // A foot come down by its path over a falling slope: the offset to its rest fades out.
+    if (foot.rest && foot.rest->applyTo(next, t, landing)) foot.rest.reset();
     const size_t other = 1 - l;
     if (keyStep(l, k)) return withVelocity(l, k, now, next);
     const bool otherHolds = legs_.size() == 2 && feet_[other].planted;

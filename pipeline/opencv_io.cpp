@@ -1,11 +1,10 @@
 #include "pipeline/opencv_io.h"
 
 #include <dlfcn.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
-#include <mutex>
+#include <filesystem>
 
 #include "pipeline/opencv_io_table.h"
 
@@ -14,23 +13,16 @@ namespace {
 
 constexpr const char* kModuleName = "libsp_opencv_io.so";
 
-// The folder of the running executable ("" if unknown).
-std::string executableDirectory() {
-  char path[4096];
-  ssize_t n = readlink("/proc/self/exe", path, sizeof(path) - 1);
-  if (n <= 0) return "";
-  std::string exe(path, static_cast<size_t>(n));
-  size_t slash = exe.rfind('/');
-  return slash == std::string::npos ? "" : exe.substr(0, slash);
-}
-
 // Loads the module once: beside the executable, else where this build put it. A module that
 // cannot be loaded ends the process with the dynamic loader's own exit code and message, as a
-// missing shared library would have at start.
+// missing shared library did at start: an exception would be caught by the callers that turn
+// OpenCV's exceptions into "not a readable image", blaming the user's file for the install.
 const Table& table() {
   static const Table* loaded = [] {
     std::string tried;
-    std::vector<std::string> candidates{executableDirectory() + "/" + kModuleName};
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    std::vector<std::string> candidates{(exe.parent_path() / kModuleName).string()};
 #ifdef SP_OPENCV_IO_MODULE
     candidates.push_back(SP_OPENCV_IO_MODULE);
 #endif

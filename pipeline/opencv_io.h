@@ -2,7 +2,8 @@
 // from the module libsp_opencv_io.so beside the executable. Linked directly, those two libraries
 // bring FFmpeg, GDAL, GDCM and some 240 other libraries into every process's start (0.28 s of
 // the 0.33 s that `shadowplay --version` took), whether or not the command reads an image.
-// The functions behave as the cv:: functions they are named after (OpenCV's exceptions included).
+// The functions behave as the cv:: functions they are named after (OpenCV's exceptions included);
+// a module that cannot be loaded ends the process (exit 127), as a missing library would.
 #pragma once
 
 #include <memory>

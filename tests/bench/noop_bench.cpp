@@ -2,8 +2,9 @@
 // answered from their size, mtime and inode) and without it (the cache removed before each
 // run, so every output and discovered input is read and hashed, as before the cache), side by
 // side; then the same no-op as a user runs it (the shadowplay command beside this binary, process
-// start included) and that process's start alone (`shadowplay --version`); then that a truncated
-// frame is still caught. Prints figures; asserts nothing.
+// start included), that process's start alone (`shadowplay --version`) and how many shared
+// objects it loads at start; then that a truncated frame is still caught. Prints figures;
+// asserts nothing.
 //
 //   noop_bench [--scene scenes/bridge.yaml] [--out DIR] [--runs N]
 // With --out pointing at an earlier build of the scene, the first (full) build is skipped.
@@ -68,6 +69,16 @@ double timedCommand(const std::vector<std::string>& args) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? ms : -1;
 }
 
+// How many shared objects the program at `path` loads at start: the lines `ldd` prints; -1 if
+// ldd could not be run.
+int sharedObjectsAtStart(const std::string& path) {
+  std::FILE* ldd = popen(("ldd '" + path + "'").c_str(), "r");
+  if (ldd == nullptr) return -1;
+  int lines = 0;
+  for (int c; (c = std::fgetc(ldd)) != EOF;) lines += c == '\n';
+  return pclose(ldd) == 0 ? lines : -1;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -129,7 +140,8 @@ int main(int argc, char** argv) {
       std::printf("warning: %s failed\n", cli.c_str());
     } else {
       std::printf("the command, median of %d: `shadowplay build` %.1f ms, of which process start and exit "
-                  "(`shadowplay --version`) %.1f ms\n", runs, median(command), median(start));
+                  "(`shadowplay --version`) %.1f ms; it loads %d shared objects at start (ldd)\n", runs,
+                  median(command), median(start), sharedObjectsAtStart(cli));
     }
   }
 

@@ -4,6 +4,11 @@ project(shadowplay VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The stage code is also linked into the modules the shadowplay command loads (stages/stage_runs.h,
+# cli/loaded_commands.h), so every library is position-independent; calls inside a library stay
+# direct (no interposition), as in an executable.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -45,8 +50,9 @@ pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 
 add_compile_options(-Wall -Wextra)
 
-# The stage engine and the shared model.
-add_library(sp_pipeline STATIC
+# The stage engine and the shared model: a shared library, so that the shadowplay command and
+# the modules it loads share one copy of its state (the interrupt flag).
+add_library(sp_pipeline SHARED
   pipeline/build_lock.cpp
   pipeline/diagnostic.cpp
   pipeline/file_system.cpp
@@ -55,6 +61,7 @@ add_library(sp_pipeline STATIC
   pipeline/image_header.cpp
   pipeline/interrupt.cpp
   pipeline/kinematics.cpp
+  pipeline/module_loader.cpp
   pipeline/opencv_io.cpp
   pipeline/parallel.cpp
   pipeline/progress.cpp
@@ -104,7 +111,7 @@ endfunction()
 
 # The stages, one folder and one library (sp_stage_<name>) each; a stage library links only the
 # shared libraries above. sp_stages is the registry, which links every stage that is built.
-add_library(sp_stages STATIC stages/registry.cpp)
+add_library(sp_stages STATIC stages/registry.cpp stages/stage_runs.cpp stages/stage_runs_loader.cpp)
 include(stages/parse/stage.cmake)
 target_link_libraries(sp_stages PUBLIC sp_stage_parse)
 set(SHADOWPLAY_STAGES "primary;secondary;legs;render;mix;encode;report" CACHE STRING
@@ -119,16 +126,35 @@ foreach(stage ${SHADOWPLAY_STAGES})
   target_link_libraries(sp_stages PUBLIC sp_stage_${stage})
 endforeach()
 
+# Every stage's run() as a module (stages/stage_runs.h), which the shadowplay command loads
+# (beside itself, else here) when a stage first runs.
+add_library(sp_stage_runs MODULE stages/stage_runs_module.cpp)
+target_link_libraries(sp_stage_runs PRIVATE sp_stages)
+set_target_properties(sp_stage_runs PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set_source_files_properties(stages/stage_runs_loader.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SP_STAGE_RUNS_MODULE=\"$<TARGET_FILE:sp_stage_runs>\"")
+
 # Command-line helpers (image comparison for `compare` and the golden tests).
 find_package(OpenCV REQUIRED COMPONENTS quality)
-add_library(sp_cli STATIC cli/image_compare.cpp cli/exception_guard.cpp)
+add_library(sp_cli STATIC cli/image_compare.cpp cli/exception_guard.cpp cli/loaded_commands.cpp)
 target_link_libraries(sp_cli PUBLIC sp_pipeline opencv_core opencv_imgproc opencv_quality)
 target_include_directories(sp_cli PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 include(serve/serve.cmake)
 
+# The work of `compare` and `experiment` as a module (cli/loaded_commands.h).
+add_library(sp_commands MODULE cli/commands_module.cpp)
+target_link_libraries(sp_commands PRIVATE sp_cli sp_stages)
+set_target_properties(sp_commands PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set_source_files_properties(cli/loaded_commands.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SP_COMMANDS_MODULE=\"$<TARGET_FILE:sp_commands>\"")
+
+# The command links the stages' keys and the engine; --as-needed keeps out of its start every
+# library that only the modules above call.
 add_executable(shadowplay cli/main.cpp)
 target_link_libraries(shadowplay PRIVATE sp_stages sp_cli sp_serve CLI11::CLI11)
+target_link_options(shadowplay PRIVATE -Wl,--as-needed)
+add_dependencies(shadowplay sp_stage_runs sp_commands)
 target_compile_definitions(shadowplay PRIVATE SHADOWPLAY_VERSION="${PROJECT_VERSION}")
 
 # Asset generator for the shipped puppet's meshes and textures (tools/).

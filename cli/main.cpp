@@ -9,13 +9,12 @@
 
 #include "cli/exception_guard.h"
 #include "cli/image_compare.h"
+#include "cli/loaded_commands.h"
 #include "serve/serve_server.h"
 #include "pipeline/build_lock.h"
 #include "pipeline/diagnostic.h"
 #include "pipeline/interrupt.h"
 #include "pipeline/stage_engine.h"
-#include "stages/parse/scene_parser.h"
-#include "stages/primary/experiments.h"
 #include "stages/registry.h"
 
 #ifndef SHADOWPLAY_VERSION
@@ -72,7 +71,7 @@ Status buildOne(const std::string& scene, const std::string& out, const BuildOpt
   RealFileSystem fs;
   auto progress = makeStderrProgress();
   StageEngine engine(fs, *progress);
-  SP_RETURN_IF_ERROR(registerStages(engine));
+  SP_RETURN_IF_ERROR(registerStages(engine, loadedStageRuns));
   std::vector<std::string> built = engine.stageNames();
   bool untilExists = true;
   SP_RETURN_IF_ERROR(checkUntil(until, untilExists, built));
@@ -85,7 +84,7 @@ Status buildOne(const std::string& scene, const std::string& out, const BuildOpt
 
   std::vector<StageOutcome> outcomes;
   Status status = engine.build(scene, outDir, options, untilExists ? until : "", outcomes);
-  (void)fs.writeFileAtomic(joinPath(outDir, "build.log"), formatLog(scene, outcomes, status));
+  (void)fs.writeFileAtomicUnsynced(joinPath(outDir, "build.log"), formatLog(scene, outcomes, status));
 
   std::string stem = fileStem(scene);
   int ran = 0;
@@ -126,7 +125,7 @@ Status statusOne(const std::string& scene, const std::string& out, const BuildOp
   RealFileSystem fs;
   SilentProgress progress;
   StageEngine engine(fs, progress);
-  SP_RETURN_IF_ERROR(registerStages(engine));
+  SP_RETURN_IF_ERROR(registerStages(engine, loadedStageRuns));
   if (!fs.exists(scene)) return Status::badInput(scene + ": error: scene file not found");
   auto states = engine.status(scene, sceneOutDir(out, scene), options);
   auto built = engine.stageNames();
@@ -239,22 +238,9 @@ int main(int argc, char** argv) {
   experiment->add_option("--seeds", experimentSeeds, "Seeds per experiment")->check(CLI::Range(1, 1000))->capture_default_str();
   experiment->add_option("--object", experimentObject, "yield: the obstacle the actor starts in")->capture_default_str();
   auto runExperiment = [&]() -> Status {
-    RealFileSystem fs;
-    ParseDeps deps;
-    auto scene = parseSceneFile(fs, experimentScene, deps);
-    if (!scene.isOk()) return scene.status();
+    ExperimentRequest request{experimentName, experimentScene, experimentOut, experimentSeeds, experimentObject};
     std::string report;
-    if (experimentName == "fig8") {
-      Fig8Options o;
-      o.outDir = experimentOut;
-      o.seeds = experimentSeeds;
-      SP_RETURN_IF_ERROR(runFig8Experiment(fs, *scene, o, report));
-    } else {
-      YieldOptions o;
-      o.seeds = experimentSeeds;
-      o.object = experimentObject;
-      SP_RETURN_IF_ERROR(runYieldExperiment(fs, *scene, o, report));
-    }
+    SP_RETURN_IF_ERROR(loadedCommands().experiment(request, report));
     std::fputs(report.c_str(), stdout);
     return Status::ok();
   };
@@ -301,7 +287,7 @@ int main(int argc, char** argv) {
       result = runExperiment();
     } else if (*compare) {
       std::string worst;
-      auto d = comparePaths(compareA, compareB, tolerance, diffOut, &worst);
+      auto d = loadedCommands().compare(compareA, compareB, tolerance, diffOut, &worst);
       if (!d.isOk()) {
         std::fprintf(stderr, "%s\n", d.status().message().c_str());
         return 2;

@@ -124,6 +124,14 @@ StatusOr<std::string> RealFileSystem::readFile(const std::string& path, std::uin
 }
 
 Status RealFileSystem::writeFileAtomic(const std::string& path, const std::string& bytes) {
+  return writeThroughTemp(path, bytes, true);
+}
+
+Status RealFileSystem::writeFileAtomicUnsynced(const std::string& path, const std::string& bytes) {
+  return writeThroughTemp(path, bytes, false);
+}
+
+Status RealFileSystem::writeThroughTemp(const std::string& path, const std::string& bytes, bool synced) {
   std::string temp = path + kTempMarker + std::to_string(::getpid());
   int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return Status::ioError("cannot write '" + path + "': " + std::strerror(errno));
@@ -139,7 +147,7 @@ Status RealFileSystem::writeFileAtomic(const std::string& path, const std::strin
     }
     done += static_cast<size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  if ((synced && ::fsync(fd) != 0) || ::close(fd) != 0) {
     std::string why = std::strerror(errno);
     ::unlink(temp.c_str());
     return Status::ioError("cannot write '" + path + "': " + why);

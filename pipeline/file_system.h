@@ -33,6 +33,9 @@ class FileSystem {
   // Writes to a temporary sibling and renames it into place: readers see the old file or the
   // new one, never a part.
   virtual Status writeFileAtomic(const std::string& path, const std::string& bytes) = 0;
+  // As writeFileAtomic, without waiting for the disk (no fsync): for the build log, which a
+  // power cut may lose but a crash never leaves cut short, and which a no-op build rewrites.
+  virtual Status writeFileAtomicUnsynced(const std::string& path, const std::string& bytes) = 0;
   // True when a regular file or folder exists at path.
   virtual bool exists(const std::string& path) = 0;
   // Creates path and its parents.
@@ -54,6 +57,7 @@ class RealFileSystem : public FileSystem {
  public:
   StatusOr<std::string> readFile(const std::string& path, std::uint64_t maxBytes = kMaxReadBytes) override;
   Status writeFileAtomic(const std::string& path, const std::string& bytes) override;
+  Status writeFileAtomicUnsynced(const std::string& path, const std::string& bytes) override;
   bool exists(const std::string& path) override;
   Status makeDirs(const std::string& path) override;
   Status removeFile(const std::string& path) override;
@@ -61,6 +65,10 @@ class RealFileSystem : public FileSystem {
   std::vector<std::string> listDir(const std::string& path) override;
   std::optional<FileStat> statFile(const std::string& path) override;
   StatusOr<std::uint64_t> freeSpace(const std::string& path) override;
+
+ private:
+  // Writes a temporary sibling (flushed to the disk when `synced`) and renames it into place.
+  static Status writeThroughTemp(const std::string& path, const std::string& bytes, bool synced);
 };
 
 // An in-memory file system for tests. It can simulate a crash in the middle of a write.
@@ -68,6 +76,10 @@ class FakeFileSystem : public FileSystem {
  public:
   StatusOr<std::string> readFile(const std::string& path, std::uint64_t maxBytes = kMaxReadBytes) override;
   Status writeFileAtomic(const std::string& path, const std::string& bytes) override;
+  // The same as writeFileAtomic here (no disk to wait for).
+  Status writeFileAtomicUnsynced(const std::string& path, const std::string& bytes) override {
+    return writeFileAtomic(path, bytes);
+  }
   bool exists(const std::string& path) override;
   Status makeDirs(const std::string& path) override;
   Status removeFile(const std::string& path) override;

@@ -1,45 +1,22 @@
 #include "pipeline/opencv_io.h"
 
-#include <dlfcn.h>
-
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-
+#include "pipeline/module_loader.h"
 #include "pipeline/opencv_io_table.h"
 
 namespace sp::opencv_io {
 namespace {
 
-constexpr const char* kModuleName = "libsp_opencv_io.so";
-
-// Loads the module once: beside the executable, else where this build put it. A module that
-// cannot be loaded ends the process with the dynamic loader's own exit code and message, as a
-// missing shared library did at start: an exception would be caught by the callers that turn
-// OpenCV's exceptions into "not a readable image", blaming the user's file for the install.
+// The module's table, loaded once (pipeline/module_loader.h). An exception here would be caught
+// by the callers that turn OpenCV's exceptions into "not a readable image", blaming the user's
+// file for the install; the loader ends the process instead.
 const Table& table() {
-  static const Table* loaded = [] {
-    std::string tried;
-    std::error_code ec;
-    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    std::vector<std::string> candidates{(exe.parent_path() / kModuleName).string()};
 #ifdef SP_OPENCV_IO_MODULE
-    candidates.push_back(SP_OPENCV_IO_MODULE);
+  const char* fallback = SP_OPENCV_IO_MODULE;
+#else
+  const char* fallback = "";
 #endif
-    for (const std::string& path : candidates) {
-      void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-      if (handle == nullptr) {
-        tried += std::string("\n  ") + dlerror();
-        continue;
-      }
-      auto entry = reinterpret_cast<const Table* (*)()>(dlsym(handle, "sp_opencv_io_table"));
-      if (entry != nullptr) return entry();
-      tried += "\n  " + path + ": no sp_opencv_io_table";
-    }
-    std::fprintf(stderr, "error while loading shared libraries: cannot load %s, which reads and writes image and "
-                 "video files:%s\n", kModuleName, tried.c_str());
-    std::_Exit(127);
-  }();
+  static const Table* loaded = static_cast<const Table*>(
+      loadModuleTable("libsp_opencv_io.so", "sp_opencv_io_table", fallback, "reads and writes image and video files"));
   return *loaded;
 }
 

@@ -17,17 +17,17 @@ const std::vector<std::string>& pipelineStageNames() {
   return names;
 }
 
-Status registerStages(StageEngine& engine) {
-  SP_RETURN_IF_ERROR(engine.add(makeParseStage()));
-  SP_RETURN_IF_ERROR(engine.add(makePrimaryStage()));
-  SP_RETURN_IF_ERROR(engine.add(makeSecondaryStage()));
-  SP_RETURN_IF_ERROR(engine.add(makeLegsStage()));
-  SP_RETURN_IF_ERROR(engine.add(makeRenderStage()));
-  SP_RETURN_IF_ERROR(engine.add(makeMixStage()));
-  SP_RETURN_IF_ERROR(engine.add(makeEncodeStage()));
+Status registerStages(StageEngine& engine, StageRunsSource runs) {
+  SP_RETURN_IF_ERROR(engine.add(makeParseStage(runs)));
+  SP_RETURN_IF_ERROR(engine.add(makePrimaryStage(runs)));
+  SP_RETURN_IF_ERROR(engine.add(makeSecondaryStage(runs)));
+  SP_RETURN_IF_ERROR(engine.add(makeLegsStage(runs)));
+  SP_RETURN_IF_ERROR(engine.add(makeRenderStage(RenderPoseSource::kMotionFile, runs)));
+  SP_RETURN_IF_ERROR(engine.add(makeMixStage(runs)));
+  SP_RETURN_IF_ERROR(engine.add(makeEncodeStage(runs)));
   std::vector<std::string> upstream = pipelineStageNames();
   upstream.pop_back();  // the report itself
-  SP_RETURN_IF_ERROR(engine.add(makeReportStage(std::move(upstream))));
+  SP_RETURN_IF_ERROR(engine.add(makeReportStage(std::move(upstream), runs)));
   return Status::ok();
 }
 

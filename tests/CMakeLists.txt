@@ -17,6 +17,7 @@ sp_add_gtest(unit_tests LIBS sp_stages sp_cli
   unit/exception_guard_test.cpp
   unit/image_header_test.cpp
   unit/opencv_io_test.cpp
+  unit/stage_runs_test.cpp
   fuzz/caching_asset_decoder_test.cpp
   fuzz/kept_yaml_loader_test.cpp
   fuzz/kept_puppet_loader_test.cpp
@@ -37,8 +38,10 @@ add_subdirectory(golden)
 add_subdirectory(crash)
 add_subdirectory(determinism)
 
-# The shadowplay command starts without OpenCV's file codecs and OSMesa, linked directly or
-# through another library (pipeline/opencv_io.h and stages/render/osmesa_context.cpp load them
-# when first used): they would bring some 240 shared libraries into every process start.
-add_test(NAME startup_links_no_codecs
-         COMMAND bash -c "! ldd \"$1\" | grep -E 'lib(opencv_imgcodecs|opencv_videoio|OSMesa)'" _ $<TARGET_FILE:shadowplay>)
+# The shadowplay command starts without the libraries its stages' run() and the compare and
+# experiment commands call (stages/stage_runs.h, cli/loaded_commands.h: modules loaded when
+# there is work), nor OpenCV's file codecs and OSMesa (pipeline/opencv_io.h,
+# stages/render/osmesa_context.cpp): they would bring some 90 shared libraries into every
+# process start, a no-op build included. The test names each library that must not be there.
+add_test(NAME startup_links_no_stage_libraries
+         COMMAND bash -c "! ldd \"$1\" | grep -E 'lib(opencv_[a-z]+|OSMesa|ompl|fcl|ccd|octomap|assimp|gst[a-z]*-1\\.0|pango[a-z]*-1\\.0|cairo|yaml-cpp|sndfile|samplerate|EGL|gmp|mpfr|boost_[a-z_]+|tbb)\\.so'" _ $<TARGET_FILE:shadowplay>)

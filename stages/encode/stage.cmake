@@ -8,7 +8,8 @@ add_library(sp_stage_encode STATIC ${CMAKE_SOURCE_DIR}/stages/encode/video_write
   ${CMAKE_SOURCE_DIR}/stages/encode/caption_burn.cpp
   ${CMAKE_SOURCE_DIR}/stages/encode/mp4_times.cpp
   ${CMAKE_SOURCE_DIR}/stages/encode/webvtt.cpp
-  ${CMAKE_SOURCE_DIR}/stages/encode/encode_stage.cpp)
+  ${CMAKE_SOURCE_DIR}/stages/encode/encode_stage.cpp
+  ${CMAKE_SOURCE_DIR}/stages/encode/encode_run.cpp)
 target_link_libraries(sp_stage_encode PUBLIC sp_pipeline sp_formats opencv_core opencv_imgproc
                       PkgConfig::SP_GST PkgConfig::SP_PANGO)
 target_include_directories(sp_stage_encode PUBLIC ${OpenCV_INCLUDE_DIRS})

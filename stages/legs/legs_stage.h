@@ -2,18 +2,31 @@
 // pendulum legs corrected against the actor's same-layer obstacles.
 #pragma once
 
+#include <cstddef>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
 
 #include "pipeline/stage.h"
+#include "stages/stage_runs.h"
 #include "stages/legs/leg_motion.h"
 
 namespace sp {
 
 inline constexpr const char* kLegsCodeVersion = "legs-12";  // 4: dangling parts, props in the parts; 5: every actor, avoid; 6: planted feet recorded, lifted legs smoothed; 7: anchors held, knee branch kept, soft landings, stance at the friction lean; 8: stance over the lowest point and at the hold reach, minimum-jerk steps, a step lands before its support leaves reach; 9: a toe-down sole rolls about the corner it rests on, feet re-seated at a turn, a folded knee lets go, steps to a key frame's feet; the searches count only the poses they test, not those the leg's last search proved still colliding (poses_proven); 10: the pelvis turns with a slope by half its angle (the torso back), a body that would touch is held up by the least that frees it (bisected); 11: legs-10 and a swing of at least half the leg's half period may go through the joint angles (JointSwing) where that is smoother than its foot's path; 12: a foot that steps along its path onto a falling slope settles onto its rest over the landing time instead of jumping onto it
 
-std::unique_ptr<Stage> makeLegsStage();
+std::unique_ptr<Stage> makeLegsStage(StageRunsSource runs = linkedStageRuns);
+
+// The stage's run() (legs_run.cpp): the legs of every actor whose inputs changed, in cast order.
+Status runLegsStage(StageContext& ctx);
 
 // The settings the stage runs with (part of its key).
 LegMotionSettings legsStageSettings();
+
+// One actor's unit file: its entry of motion.json.
+std::string legsUnitPath(const std::string& actor);
+
+// The parts of the key of actor `a`: its trajectory, what of the scene its legs read.
+StatusOr<KeyParts> legsActorKeyParts(StageContext& ctx, const nlohmann::json& scene, size_t a);
 
 }  // namespace sp

@@ -13,6 +13,7 @@ add_library(sp_stage_legs STATIC
   ${CMAKE_SOURCE_DIR}/stages/legs/moving_obstacles.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/retiming.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/legs_stage.cpp
+  ${CMAKE_SOURCE_DIR}/stages/legs/legs_run.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/walk_metrics.cpp)
 target_link_libraries(sp_stage_legs PUBLIC sp_pipeline sp_motion sp_formats)
 

@@ -5,7 +5,8 @@ pkg_check_modules(SP_SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
 add_library(sp_stage_mix STATIC
   ${CMAKE_SOURCE_DIR}/stages/mix/limiter.cpp
   ${CMAKE_SOURCE_DIR}/stages/mix/mixer.cpp
-  ${CMAKE_SOURCE_DIR}/stages/mix/mix_stage.cpp)
+  ${CMAKE_SOURCE_DIR}/stages/mix/mix_stage.cpp
+  ${CMAKE_SOURCE_DIR}/stages/mix/mix_run.cpp)
 target_link_libraries(sp_stage_mix PUBLIC sp_pipeline sp_formats PkgConfig::SP_SAMPLERATE)
 
 include(GoogleTest)

@@ -2,7 +2,6 @@
 
 #include "formats/scene_file.h"
 #include "pipeline/input_limits.h"
-#include "stages/parse/scene_parser.h"
 
 namespace sp {
 
@@ -10,6 +9,7 @@ namespace {
 
 class ParseStage : public Stage {
  public:
+  explicit ParseStage(StageRunsSource runs) : runs_(runs) {}
   std::string name() const override { return "parse"; }
   // 2: audio and captions in scene.json, files and outlines checked, puppets carry their foot contact
   // 3: facing and stance; 4: parts and objects from images (outlines traced, image_rect)
@@ -26,20 +26,14 @@ class ParseStage : public Stage {
 
   std::vector<std::string> outputs(StageContext&) override { return {kSceneJson, kSourceMapJson}; }
 
-  Status run(StageContext& ctx) override {
-    ParseDeps deps;
-    auto scene = parseSceneFile(ctx.fs, ctx.sceneFile, deps);
-    if (!scene.isOk()) return scene.status();
-    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kSceneJson), sceneToJson(*scene)));
-    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kSourceMapJson), sourceMapJson(*scene)));
-    ctx.discoveredInputs = deps.files;
-    ctx.notes.push_back("read " + std::to_string(deps.files.size()) + " puppet and asset files");
-    return Status::ok();
-  }
+  Status run(StageContext& ctx) override { return runs_().parse(ctx); }
+
+ private:
+  StageRunsSource runs_;
 };
 
 }  // namespace
 
-std::unique_ptr<Stage> makeParseStage() { return std::make_unique<ParseStage>(); }
+std::unique_ptr<Stage> makeParseStage(StageRunsSource runs) { return std::make_unique<ParseStage>(runs); }
 
 }  // namespace sp

@@ -5,9 +5,14 @@
 #include <memory>
 
 #include "pipeline/stage.h"
+#include "stages/stage_runs.h"
 
 namespace sp {
 
-std::unique_ptr<Stage> makeParseStage();
+std::unique_ptr<Stage> makeParseStage(StageRunsSource runs = linkedStageRuns);
+
+// The stage's run() (parse_run.cpp): parses the scene file and its puppets, writes scene.json
+// and sourcemap.json.
+Status runParseStage(StageContext& ctx);
 
 }  // namespace sp

@@ -6,6 +6,7 @@ add_library(sp_stage_parse STATIC
   ${CMAKE_SOURCE_DIR}/stages/parse/image_outline.cpp
   ${CMAKE_SOURCE_DIR}/stages/parse/outline_check.cpp
   ${CMAKE_SOURCE_DIR}/stages/parse/parse_stage.cpp
+  ${CMAKE_SOURCE_DIR}/stages/parse/parse_run.cpp
   ${CMAKE_SOURCE_DIR}/stages/parse/puppet_parser.cpp
   ${CMAKE_SOURCE_DIR}/stages/parse/scene_parser.cpp
   ${CMAKE_SOURCE_DIR}/stages/parse/yaml_reader.cpp)

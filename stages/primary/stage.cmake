@@ -7,6 +7,7 @@ add_library(sp_stage_primary STATIC
   ${CMAKE_SOURCE_DIR}/stages/primary/periodicity.cpp
   ${CMAKE_SOURCE_DIR}/stages/primary/phase_planner.cpp
   ${CMAKE_SOURCE_DIR}/stages/primary/primary_stage.cpp
+  ${CMAKE_SOURCE_DIR}/stages/primary/primary_run.cpp
   ${CMAKE_SOURCE_DIR}/stages/primary/puppet_validity.cpp)
 target_link_libraries(sp_stage_primary PUBLIC sp_pipeline sp_motion sp_formats opencv_core opencv_imgproc)
 target_include_directories(sp_stage_primary PUBLIC ${OpenCV_INCLUDE_DIRS})

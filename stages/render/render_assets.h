@@ -8,6 +8,7 @@
 
 #include "pipeline/file_system.h"
 #include "pipeline/scene_model.h"
+#include "stages/render/shader_sources.h"
 
 namespace sp {
 
@@ -35,12 +36,6 @@ inline constexpr float kMinTransmission = 1e-3f;
 // -ln(transmission), transmission clamped to kMinTransmission.
 float opticalDensity(float transmission);
 
-// The shader files the renderer loads, by name, from the shader folder.
-const std::vector<std::string>& shaderFileNames();
-// The folder holding the GLSL files: $SHADOWPLAY_SHADERS, else ./shaders, else the source tree's.
-std::string shaderDirectory(FileSystem& fs);
-// Reads every shader file (name -> text).
-StatusOr<std::map<std::string, std::string>> loadShaderSources(FileSystem& fs, const std::string& dir);
 // Decodes an RGBA PNG (row 0 = top) into a GPU-ready texture.
 StatusOr<TextureImage> decodeTexture(const std::string& bytes, const std::string& path);
 // Loads a mesh file through assimp into triangles with UVs.

@@ -10,6 +10,7 @@
 #include "pipeline/stage.h"
 #include "stages/render/pose_source.h"
 #include "stages/render/render_assets.h"
+#include "stages/stage_runs.h"
 
 namespace sp {
 
@@ -19,7 +20,15 @@ enum class RenderPoseSource {
   kKeyFrames,   // the key frames interpolated linearly (previews and renderer tests)
 };
 
-std::unique_ptr<Stage> makeRenderStage(RenderPoseSource source = RenderPoseSource::kMotionFile);
+// 3: frames deflated by libdeflate (same pixels); 4: puppets facing left; 5: parts and scenery
+// given as images (leather grain, cut edges, rivets at the pivots)
+inline constexpr const char* kRenderCodeVersion = "render-7";  // 7: frames deflated with igzip at level 1
+
+std::unique_ptr<Stage> makeRenderStage(RenderPoseSource source = RenderPoseSource::kMotionFile,
+                                       StageRunsSource runs = linkedStageRuns);
+
+// The stage's run() (render_run.cpp): renders the frames whose key changed, writes frames.json.
+Status runRenderStage(RenderPoseSource source, StageContext& ctx);
 
 // Hash of everything but the poses and frame number that changes how frames look.
 std::string renderLookKey(const Scene& scene, const RenderAssets& assets);

@@ -13,6 +13,8 @@ add_library(sp_stage_render STATIC
   ${CMAKE_SOURCE_DIR}/stages/render/pose_source.cpp
   ${CMAKE_SOURCE_DIR}/stages/render/render_assets.cpp
   ${CMAKE_SOURCE_DIR}/stages/render/render_stage.cpp
+  ${CMAKE_SOURCE_DIR}/stages/render/render_run.cpp
+  ${CMAKE_SOURCE_DIR}/stages/render/shader_sources.cpp
   ${CMAKE_SOURCE_DIR}/stages/render/shadow_optics.cpp
   ${CMAKE_SOURCE_DIR}/stages/render/shadow_renderer.cpp)
 # GL entry points are loaded through OSMesaGetProcAddress / eglGetProcAddress, so libGL is
@@ -23,7 +25,7 @@ target_link_libraries(sp_stage_render PUBLIC sp_pipeline sp_motion sp_formats Pk
                       assimp::assimp opencv_core opencv_imgproc ${CMAKE_DL_LIBS})
 target_include_directories(sp_stage_render PUBLIC ${SP_OSMESA_INCLUDE_DIRS})
 target_include_directories(sp_stage_render PUBLIC ${OpenCV_INCLUDE_DIRS})
-set_source_files_properties(${CMAKE_SOURCE_DIR}/stages/render/render_assets.cpp PROPERTIES
+set_source_files_properties(${CMAKE_SOURCE_DIR}/stages/render/shader_sources.cpp PROPERTIES
   COMPILE_DEFINITIONS "SP_RENDER_SHADER_DIR=\"${CMAKE_SOURCE_DIR}/shaders\"")
 
 include(GoogleTest)

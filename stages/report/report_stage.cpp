@@ -1,18 +1,11 @@
 #include "stages/report/report_stage.h"
 
-#include <nlohmann/json.hpp>
-
-#include "formats/scene_file.h"
 #include "pipeline/hash.h"
 #include "pipeline/stage_engine.h"
-#include "stages/report/contact_sheet.h"
 #include "stages/report/report_html.h"
 
 namespace sp {
 
-namespace {
-
-// The frame files the render stage recorded, in order.
 std::vector<std::string> renderedFrames(FileSystem& fs, const std::string& outDir) {
   std::vector<std::string> frames;
   auto stamp = StageEngine::readStamp(fs, outDir, "render");
@@ -22,29 +15,11 @@ std::vector<std::string> renderedFrames(FileSystem& fs, const std::string& outDi
   return frames;  // std::map order: zero-padded names sort in frame order
 }
 
-// The MP4 the encode stage recorded, if any.
-std::optional<std::string> encodedVideo(FileSystem& fs, const std::string& outDir, const std::string& sceneName) {
-  auto stamp = StageEngine::readStamp(fs, outDir, "encode");
-  std::string name = sceneName + ".mp4";
-  if (stamp && stamp->outputs.count(name) && fs.exists(joinPath(outDir, name))) return name;
-  return std::nullopt;
-}
-
-// stage -> stamp hash as the previous report saw them.
-std::map<std::string, std::string> previousStamps(FileSystem& fs, const std::string& outDir) {
-  std::map<std::string, std::string> seen;
-  auto text = fs.readFile(joinPath(outDir, kReportRecord));
-  if (!text.isOk()) return seen;
-  auto record = nlohmann::json::parse(*text, nullptr, false);
-  if (record.is_discarded() || !record.contains("stamps") || !record["stamps"].is_object()) return seen;
-  for (auto& [stage, hash] : record["stamps"].items())
-    if (hash.is_string()) seen[stage] = hash.get<std::string>();
-  return seen;
-}
+namespace {
 
 class ReportStage : public Stage {
  public:
-  explicit ReportStage(std::vector<std::string> upstream) : upstream_(std::move(upstream)) {}
+  ReportStage(std::vector<std::string> upstream, StageRunsSource runs) : upstream_(std::move(upstream)), runs_(runs) {}
   std::string name() const override { return "report"; }
   std::string codeVersion() const override { return "report-2"; }  // 2: the soundtrack, captions, walking figures
   // Only parse is required; the others are read when their records exist.
@@ -70,51 +45,17 @@ class ReportStage : public Stage {
     return out;
   }
 
-  Status run(StageContext& ctx) override {
-    auto scene = loadParsedScene(ctx);
-    if (!scene.isOk()) return scene.status();
-    ReportInputs in;
-    in.scene = *scene;
-    in.stages = readStageRecords(ctx.fs, ctx.outDir, upstream_, previousStamps(ctx.fs, ctx.outDir));
-    auto phases = readPhaseStats(ctx.fs, ctx.outDir);
-    if (!phases.isOk()) return phases.status();
-    in.phases = *phases;
-    auto motions = readActorMotions(ctx.fs, ctx.outDir, in.scene);
-    if (!motions.isOk()) return motions.status();
-    in.motions = std::move(*motions);
-    in.frames = renderedFrames(ctx.fs, ctx.outDir);
-    in.video = encodedVideo(ctx.fs, ctx.outDir, scene->name);
-    auto sound = readSoundSummary(ctx.fs, ctx.outDir);
-    if (!sound.isOk()) return sound.status();
-    in.sound = *sound;
-    if (ctx.fs.exists(ctx.outPath(scene->name + ".vtt"))) in.captionsFile = scene->name + ".vtt";
-
-    std::string sheet;
-    if (!in.frames.empty()) {
-      auto png = contactSheetPng(ctx.fs, ctx.outDir, in.frames, scene->screen.fps);
-      if (!png.isOk()) return png.status();
-      SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kContactSheetPng), *png));
-      sheet = kContactSheetPng;
-    } else {
-      SP_RETURN_IF_ERROR(ctx.fs.removeFile(ctx.outPath(kContactSheetPng)));
-    }
-    nlohmann::json record = {{"format", "shadowplay-report/1"}, {"stamps", nlohmann::json::object()}};
-    for (auto& s : in.stages)
-      if (s.recorded) record["stamps"][s.stage] = s.stampHash;
-    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kReportHtml), reportHtml(in, sheet)));
-    SP_RETURN_IF_ERROR(ctx.fs.writeFileAtomic(ctx.outPath(kReportRecord), record.dump(1) + "\n"));
-    ctx.notes.push_back("wrote " + ctx.outPath(kReportHtml));
-    return Status::ok();
-  }
+  Status run(StageContext& ctx) override { return runs_().report(upstream_, ctx); }
 
  private:
   std::vector<std::string> upstream_;  // the stages before the report, in pipeline order
+  StageRunsSource runs_;
 };
 
 }  // namespace
 
-std::unique_ptr<Stage> makeReportStage(std::vector<std::string> upstream) {
-  return std::make_unique<ReportStage>(std::move(upstream));
+std::unique_ptr<Stage> makeReportStage(std::vector<std::string> upstream, StageRunsSource runs) {
+  return std::make_unique<ReportStage>(std::move(upstream), runs);
 }
 
 }  // namespace sp

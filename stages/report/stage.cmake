@@ -4,6 +4,7 @@ add_library(sp_stage_report STATIC
   ${CMAKE_SOURCE_DIR}/stages/report/report_html.cpp
   ${CMAKE_SOURCE_DIR}/stages/report/report_inputs.cpp
   ${CMAKE_SOURCE_DIR}/stages/report/report_stage.cpp
+  ${CMAKE_SOURCE_DIR}/stages/report/report_run.cpp
   ${CMAKE_SOURCE_DIR}/stages/report/svg_charts.cpp)
 target_link_libraries(sp_stage_report PUBLIC sp_pipeline sp_formats opencv_core opencv_imgproc)
 target_include_directories(sp_stage_report PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -12,6 +12,7 @@ add_library(sp_stage_secondary STATIC
   ${CMAKE_SOURCE_DIR}/stages/secondary/pose_interpolation.cpp
   ${CMAKE_SOURCE_DIR}/stages/secondary/secondary_motion.cpp
   ${CMAKE_SOURCE_DIR}/stages/secondary/secondary_stage.cpp
+  ${CMAKE_SOURCE_DIR}/stages/secondary/secondary_run.cpp
   ${CMAKE_SOURCE_DIR}/stages/secondary/swing_along_path.cpp)
 target_link_libraries(sp_stage_secondary PUBLIC sp_pipeline sp_motion sp_formats)
 

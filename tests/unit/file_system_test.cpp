@@ -27,6 +27,20 @@ TEST_F(RealFileSystemTest, AtomicWriteReplacesAndLeavesNoTempFile) {
   EXPECT_EQ(fs_.listDir(dir_), std::vector<std::string>{"a.txt"});
 }
 
+TEST_F(RealFileSystemTest, UnsyncedAtomicWriteAlsoReplacesThroughATempFile) {
+  std::string path = dir_ + "/build.log";
+  ASSERT_TRUE(fs_.writeFileAtomic(path, "old log").isOk());
+  struct stat before {};
+  ASSERT_EQ(::stat(path.c_str(), &before), 0);
+  ASSERT_TRUE(fs_.writeFileAtomicUnsynced(path, "new log").isOk());
+  struct stat after {};
+  ASSERT_EQ(::stat(path.c_str(), &after), 0);
+  EXPECT_EQ(*fs_.readFile(path), "new log");
+  EXPECT_NE(after.st_ino, before.st_ino);  // renamed into place, not rewritten where a reader could see half
+  EXPECT_EQ(fs_.listDir(dir_), std::vector<std::string>{"build.log"});
+  EXPECT_EQ(fs_.writeFileAtomicUnsynced(dir_ + "/no/such/build.log", "x").code(), StatusCode::kIoError);
+}
+
 TEST_F(RealFileSystemTest, WriteIntoMissingFolderFailsWithMessage) {
   Status s = fs_.writeFileAtomic(dir_ + "/no/such/a.txt", "x");
   EXPECT_EQ(s.code(), StatusCode::kIoError);

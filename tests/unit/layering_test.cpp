@@ -49,6 +49,9 @@ std::vector<std::string> layeringViolations(const fs::path& root) {
             if (inc.rfind("cli/", 0) == 0) found.push_back(rel + ": includes " + inc);
             if (inc.rfind("stages/", 0) != 0) continue;
             const std::string rest = inc.substr(7);
+            // The table of every stage's run() (the registry's side of the injection, which
+            // includes no stage's header) is what a stage's class calls to run.
+            if (rest == "stage_runs.h") continue;
             const std::string other = rest.substr(0, rest.find('/'));
             if (rest.find('/') == std::string::npos || other != own) found.push_back(rel + ": includes " + inc);
           }
@@ -102,6 +105,7 @@ void writeFile(const fs::path& path, const std::string& text) {
 TEST(Layering, FindsEachKindOfBreak) {
   const fs::path root = sp::testing::makeTempDir();
   writeFile(root / "stages/legs/ok.cpp", "#include \"stages/legs/leg.h\"\n#include \"motion/x.h\"\n#include <vector>\n");
+  writeFile(root / "stages/legs/runs.cpp", "#include \"stages/stage_runs.h\"\n");
   writeFile(root / "stages/legs/bad.cpp", "#include \"stages/primary/collision_world.h\"\n");
   writeFile(root / "stages/report/bad.cpp", "  #  include \"stages/registry.h\"\n");
   writeFile(root / "stages/render/stage.cmake",

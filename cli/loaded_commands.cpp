@@ -5,13 +5,8 @@
 namespace sp {
 
 const LoadedCommands& loadedCommands() {
-#ifdef SP_COMMANDS_MODULE
-  const char* fallback = SP_COMMANDS_MODULE;
-#else
-  const char* fallback = "";
-#endif
   static const LoadedCommands* table = static_cast<const LoadedCommands*>(
-      loadModuleTable("libsp_commands.so", "sp_commands_table", fallback, "compares images and runs the experiments"));
+      loadModuleTable("libsp_commands.so", "sp_commands_table", SP_COMMANDS_MODULE, "compares images and runs the experiments"));
   return *table;
 }
 

@@ -101,13 +101,12 @@ StatusOr<std::string> RealFileSystem::readFile(const std::string& path, std::uin
   }
   std::string bytes(static_cast<size_t>(size), '\0');
   size_t done = 0;
-  // Reads to the end (a file that grows meanwhile still stops at maxBytes).
-  while (true) {
-    if (done == bytes.size()) {
-      if (bytes.size() >= maxBytes + 1) break;
-      bytes.resize(std::min<std::uint64_t>(maxBytes + 1, std::max<std::uint64_t>(2 * bytes.size(), 4096)));
-    }
-    ssize_t n = ::read(fd, &bytes[done], bytes.size() - done);
+  // Reads to the end: the size fstat gave straight into place, then in small pieces while the
+  // file goes on (one that grows meanwhile still stops past maxBytes).
+  while (done <= maxBytes) {
+    char more[4096];
+    const bool inPlace = done < bytes.size();
+    ssize_t n = inPlace ? ::read(fd, &bytes[done], bytes.size() - done) : ::read(fd, more, sizeof more);
     if (n < 0) {
       if (errno == EINTR) continue;
       std::string why = std::strerror(errno);
@@ -115,6 +114,7 @@ StatusOr<std::string> RealFileSystem::readFile(const std::string& path, std::uin
       return Status::ioError("cannot read '" + path + "': " + why);
     }
     if (n == 0) break;
+    if (!inPlace) bytes.append(more, static_cast<size_t>(n));
     done += static_cast<size_t>(n);
   }
   ::close(fd);

@@ -10,13 +10,9 @@ namespace {
 // by the callers that turn OpenCV's exceptions into "not a readable image", blaming the user's
 // file for the install; the loader ends the process instead.
 const Table& table() {
-#ifdef SP_OPENCV_IO_MODULE
-  const char* fallback = SP_OPENCV_IO_MODULE;
-#else
-  const char* fallback = "";
-#endif
   static const Table* loaded = static_cast<const Table*>(
-      loadModuleTable("libsp_opencv_io.so", "sp_opencv_io_table", fallback, "reads and writes image and video files"));
+      loadModuleTable("libsp_opencv_io.so", "sp_opencv_io_table", SP_OPENCV_IO_MODULE,
+                      "reads and writes image and video files"));
   return *loaded;
 }
 

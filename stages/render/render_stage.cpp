@@ -3,6 +3,8 @@
 #include "formats/frames_file.h"
 #include "formats/motion_file.h"
 #include "formats/scene_file.h"
+#include "pipeline/hash.h"
+#include "pipeline/stage_engine.h"
 #include "stages/render/shader_sources.h"
 
 namespace sp {
@@ -28,9 +30,17 @@ class RenderStage : public Stage {
     KeyParts parts{{"scene.json", sceneJsonWithout(*sceneText, {"video", "audio", "captions"})}};  // video and sound are encode's and mix's
     for (auto& [file, text] : *shaders) parts["shader " + file] = text;
     if (source_ == RenderPoseSource::kMotionFile) {
-      auto motion = ctx.fs.readFile(ctx.outPath(kMotionJson));
-      if (!motion.isOk()) return motion.status();
-      parts["motion.json"] = *motion;
+      // motion.json's hash as the legs stage's record holds it (the engine checks that record's
+      // outputs before this key): the file is megabytes, read and hashed again on every no-op
+      // otherwise. Without a record, the file's own hash, which is the same value.
+      auto legs = StageEngine::readStamp(ctx.fs, ctx.outDir, "legs");
+      if (legs && legs->outputs.count(kMotionJson)) {
+        parts["motion.json"] = legs->outputs.at(kMotionJson);
+      } else {
+        auto motion = ctx.fs.readFile(ctx.outPath(kMotionJson));
+        if (!motion.isOk()) return motion.status();
+        parts["motion.json"] = sha256Hex(*motion);
+      }
     }
     return parts;
   }

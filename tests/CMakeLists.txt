@@ -45,3 +45,7 @@ add_subdirectory(determinism)
 # process start, a no-op build included. The test names each library that must not be there.
 add_test(NAME startup_links_no_stage_libraries
          COMMAND bash -c "! ldd \"$1\" | grep -E 'lib(opencv_[a-z]+|OSMesa|ompl|fcl|ccd|octomap|assimp|gst[a-z]*-1\\.0|pango[a-z]*-1\\.0|cairo|yaml-cpp|sndfile|samplerate|EGL|gmp|mpfr|boost_[a-z_]+|tbb)\\.so'" _ $<TARGET_FILE:shadowplay>)
+# A property of the release build: at the sanitizer build's -O1 the inline OpenCV code that
+# pipeline/opencv_io.h's signatures bring is not optimised away, so libsp_pipeline.so needs
+# OpenCV's core there (`make test-sanitize` leaves release_only tests out).
+set_tests_properties(startup_links_no_stage_libraries PROPERTIES LABELS release_only)

@@ -6,15 +6,45 @@
 namespace sp {
 
 StatusOr<Easing> easingFromName(const std::string& name) {
+  if (name == "walk") return Easing::kWalk;
   if (name == "ease") return Easing::kEase;
   if (name == "linear") return Easing::kLinear;
-  return Status::badInput("timing.easing must be ease or linear, not '" + name + "'");
+  return Status::badInput("timing.easing must be walk, ease or linear, not '" + name + "'");
 }
 
-double easedProgress(double u, Easing easing) {
+double easedProgress(double u, Easing easing) { return phaseProgress(u, easing, 1.0); }
+
+double walkRampShare(double duration) {
+  if (!(duration > 0)) return kWalkRampMaxShare;
+  return std::min(kWalkRampSeconds / duration, kWalkRampMaxShare);
+}
+
+double walkingPaceProgress(double u, double rampShare) {
   u = std::clamp(u, 0.0, 1.0);
-  if (easing == Easing::kLinear) return u;
+  const double r = std::clamp(rampShare, 1e-9, 0.5);
+  const double pace = 1 / (1 - r);  // the steady speed, in path shares per phase
+  // Distance covered x of the way through a ramp, in units of pace * r: the integral of the
+  // smootherstep 10x^3 - 15x^4 + 6x^5, which is 1/2 at x = 1.
+  auto rampDistance = [](double x) { return x * x * x * x * (2.5 + x * (x - 3)); };
+  if (u >= 1) return 1;
+  if (u <= r) return pace * r * rampDistance(u / r);
+  if (u >= 1 - r) return 1 - pace * r * rampDistance((1 - u) / r);
+  return pace * (u - r / 2);
+}
+
+double phaseProgress(double u, Easing easing, double duration) {
+  u = std::clamp(u, 0.0, 1.0);
+  switch (easing) {
+    case Easing::kLinear: return u;
+    case Easing::kWalk: return walkingPaceProgress(u, walkRampShare(duration));
+    case Easing::kEase: break;
+  }
   return u * u * u * (u * (6 * u - 15) + 10);
+}
+
+Easing phaseEasing(Easing scene, bool grounded, double pelvisTravel) {
+  if (scene != Easing::kWalk) return scene;
+  return grounded && pelvisTravel >= kWalkMinTravel ? Easing::kWalk : Easing::kEase;
 }
 
 ArcLengthPath::ArcLengthPath(std::vector<Configuration> vertices, const PoseInterpolator& interpolator)
@@ -50,7 +80,7 @@ std::vector<double> phaseMeasures(const ArcLengthPath& path, double t0, double t
   for (double t : times) {
     if (t <= t0) measures.push_back(0);
     else if (t >= t1) measures.push_back(path.length());
-    else measures.push_back(easedProgress((t - t0) / (t1 - t0), easing) * path.length());
+    else measures.push_back(phaseProgress((t - t0) / (t1 - t0), easing, t1 - t0) * path.length());
   }
   return measures;
 }

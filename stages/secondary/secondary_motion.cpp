@@ -130,7 +130,10 @@ StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
     const bool last = k + 1 == request.phases.size();
     const std::vector<double> ts = phaseTimes(times, phase.t0, phase.t1, last);
     const std::vector<Configuration> raw = configurationsOf(phase.waypoints);
-    std::vector<Configuration> rawFrames = samplePhase(ArcLengthPath(raw, interpolator), phase.t0, phase.t1, ts, *easing);
+    const std::string& stance = actor.keyframes[k].stance.empty() ? actor.stance : actor.keyframes[k].stance;
+    const Easing pace = phaseEasing(*easing, stance == "ground",
+                                    std::hypot(raw.back()[0] - raw.front()[0], raw.back()[1] - raw.front()[1]));
+    std::vector<Configuration> rawFrames = samplePhase(ArcLengthPath(raw, interpolator), phase.t0, phase.t1, ts, pace);
     before.insert(before.end(), rawFrames.begin(), rawFrames.end());
 
     // The frame at the next key frame's time (if on the grid) takes part in the corner fixes.
@@ -174,7 +177,7 @@ StatusOr<Trajectory> planSecondaryMotion(const SecondaryRequest& request) {
           vertices = std::move(*dense);
         }
         ArcLengthPath timed(vertices, interpolator);
-        std::vector<double> measures = phaseMeasures(timed, phase.t0, phase.t1, extended, *easing);
+        std::vector<double> measures = phaseMeasures(timed, phase.t0, phase.t1, extended, pace);
         if (retime) {
           auto retimed = retimeFrames(timed, phaseValidator, interpolator, measures);
           if (!retimed) continue;

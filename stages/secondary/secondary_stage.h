@@ -8,7 +8,7 @@
 
 namespace sp {
 
-inline constexpr const char* kSecondaryCodeVersion = "secondary-4";  // 4: frames retimed locally where the motion between them cuts the path's corners; the swing checks the whole pose's motion
+inline constexpr const char* kSecondaryCodeVersion = "secondary-5";  // 4: frames retimed locally where the motion between them cuts the path's corners; the swing checks the whole pose's motion; 5: timing.easing walk (the default): a walking phase at a steady pace with short ramps
 
 std::unique_ptr<Stage> makeSecondaryStage();
 

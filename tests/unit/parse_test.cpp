@@ -239,7 +239,7 @@ TEST_F(ParseTest, PatternLimitsBeyondTheJointsOwn) {
 TEST_F(ParseTest, ChoiceSuggests) {
   std::string message = errorOf(base + "timing:\n  easing: eaze\n");
   EXPECT_EQ(message.substr(0, message.find('\n')),
-            "scenes/t.yaml:54:11: error: timing.easing must be one of ease, linear; got 'eaze'; did you mean 'ease'?");
+            "scenes/t.yaml:54:11: error: timing.easing must be one of walk, ease, linear; got 'eaze'; did you mean 'ease'?");
 }
 
 // ---- hostile input (issue 19) ----

@@ -163,9 +163,14 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
     }
     hasSurface[i] = 1;
     // The mean under the feet, but no higher over the lowest point there than a foot on it can
-    // still hold (a riser or a steep slope under the stride: the knee of the higher foot bends).
-    groundY[i] = std::min(surface.meanHeight(q[0], settings.footSpan, below, 0.0),
-                          surface.lowestHeight(q[0], settings.footSpan, below, 0.0) + settings.lowSlack);
+    // still hold (a riser or a kink under the stride: the knee of the higher foot bends). What
+    // a straight slope accounts for of the mean's height over the lowest point is no riser:
+    // there both feet stand off the mean alike, and holding the pelvis down to the lower foot
+    // would crouch the body on every slope (the knees near their stops going down the bridge).
+    const double mean = surface.meanHeight(q[0], settings.footSpan, below, 0.0);
+    const double lowest = surface.lowestHeight(q[0], settings.footSpan, below, 0.0);
+    const double slope = std::max(0.0, mean - lowest - 2 * surface.chordDeviation(q[0], settings.footSpan, below));
+    groundY[i] = std::min(mean, lowest + settings.lowSlack + slope);
   }
   groundY = boxAverage(boxAverage(groundY, radius), radius);
   // `stance: free` from a key frame to the next: no grounding there (the smoothing below then

@@ -52,4 +52,20 @@ double GroundSurface::lowestHeight(double x, double halfWidth, double below, dou
   return lowest.value_or(fallback);
 }
 
+double GroundSurface::chordDeviation(double x, double halfWidth, double below) const {
+  const int samples = 9;
+  std::vector<std::pair<double, double>> points;
+  for (int i = 0; i < samples; ++i) {
+    const double xi = x - halfWidth + 2 * halfWidth * i / (samples - 1);
+    if (auto h = heightBelow(xi, below)) points.push_back({xi, *h});
+  }
+  if (points.size() < 3) return 0;
+  const auto [x0, y0] = points.front();
+  const auto [x1, y1] = points.back();
+  double deviation = 0;
+  for (const auto& [xi, yi] : points)
+    deviation = std::max(deviation, std::abs(yi - (y0 + (y1 - y0) * (xi - x0) / (x1 - x0))));
+  return deviation;
+}
+
 }  // namespace sp

@@ -24,6 +24,10 @@ class GroundSurface {
   double meanHeight(double x, double halfWidth, double below, double fallback) const;
   // The lowest surface height over the same samples; `fallback` when none has a surface.
   double lowestHeight(double x, double halfWidth, double below, double fallback) const;
+  // How far the surface departs from a straight line over the same samples: the largest distance,
+  // in height, of a sample from the chord through the first and the last sample that have a
+  // surface (0 on a straight slope or level ground, about a riser's height across a step).
+  double chordDeviation(double x, double halfWidth, double below) const;
   bool empty() const { return edges_.empty(); }
 
  private:

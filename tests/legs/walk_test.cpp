@@ -34,6 +34,17 @@ TEST(GroundSurface, FindsTheTopOfTheFirstObstacleBelow) {
   EXPECT_NEAR(surface.meanHeight(1.0, 0.5, 1.0, -1), (4 * 0.2 + 5 * 0.5) / 9, 1e-12);
 }
 
+TEST(GroundSurface, ChordDeviationTellsAStraightSlopeFromARiser) {
+  const NamedPolygons slope{{"slope", {{0, 0}, {4, 0}, {4, 1.0}, {0, 0.2}}}};  // 1 in 5 all the way
+  const NamedPolygons step{{"step", {{0, 0}, {4, 0}, {4, 0.3}, {2, 0.3}, {2, 0.2}, {0, 0.2}}}};  // a 10 cm riser at 2
+  const GroundSurface onSlope(slope), onStep(step);
+  EXPECT_NEAR(onSlope.chordDeviation(2.0, 0.12, 2.0), 0.0, 1e-12);
+  EXPECT_NEAR(onSlope.meanHeight(2.0, 0.12, 2.0, 0) - onSlope.lowestHeight(2.0, 0.12, 2.0, 0), 0.024, 1e-12);
+  // Across the riser the samples sit off the chord by half the riser (the middle one, on top).
+  EXPECT_NEAR(onStep.chordDeviation(2.0, 0.12, 2.0), 0.05, 1e-12);
+  EXPECT_NEAR(onStep.chordDeviation(1.5, 0.12, 2.0), 0.0, 1e-12);  // level ground before it
+}
+
 TEST(FootContact, ReachPutsTheSoleOnTheTargetWithTheKneeForwards) {
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   const Joint& shin = puppet.joint(8);
@@ -589,6 +600,31 @@ TEST(GroundStance, OnASlopeThePelvisTurnsByHalfItsAngleAndTheUpperBodyKeepsItsOw
   EXPECT_NEAR(at(4.48)[2], half, 1e-6);                      // while the pelvis still turns
   EXPECT_NEAR(at(9.48)[2], 0.0, 1e-12);                      // the key's pelvis angle
   EXPECT_LT(at(9.0)[2], -0.2 * half);                       // fading in and out around it
+}
+
+TEST(GroundStance, OnAStraightSlopeThePelvisStandsAsHighOverTheSurfaceAsOnTheFlat) {
+  // Up a ramp of 1 in 5: the stance takes the mean surface under the stride, as on level ground;
+  // legs-12 held it down to the lowest point under the stride (2.4 cm lower less the 5 mm slack),
+  // crouching both legs. Over a riser the lowest point still holds it down.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const double stance = stancePelvisHeight(puppet);
+  const NamedPolygons ramp{{"ramp", {{0.0, 0.0}, {4.0, 0.0}, {4.0, 0.25}, {3.2, 0.25}, {2.2, 0.45}, {1.8, 0.45}, {0.8, 0.25}, {0.0, 0.25}}}};
+  const NamedPolygons step{{"step", {{0.0, 0.0}, {4.0, 0.0}, {4.0, 0.35}, {1.5, 0.35}, {1.5, 0.25}, {0.0, 0.25}}}};
+  auto walk = [&](const NamedPolygons& surface, const std::function<double(double)>& heightAt) {
+    auto frames = sampleTrajectory(25, 6.0, [&](double t) {
+      const double x = 0.3 + 0.2 * t;
+      return restConfiguration(puppet, x, heightAt(x) + stance + 0.03);  // the planner a little high
+    });
+    return groundTrajectory(puppet, surface, frames, {}, {}, nullptr);
+  };
+  const auto onRamp = walk(ramp, [](double x) { return 0.25 + std::clamp((x - 0.8) * 0.2, 0.0, 0.2); });
+  const auto onStep = walk(step, [](double x) { return x < 1.5 ? 0.25 : 0.35; });
+  auto at = [](const std::vector<TimedConfiguration>& out, double t) { return out[static_cast<size_t>(std::lround(t * 25))].q; };
+  EXPECT_NEAR(at(onRamp, 1.0)[1] - 0.25, stance, 1e-9);              // x = 0.5, level
+  EXPECT_NEAR(at(onRamp, 4.0)[1] - (0.25 + 0.2 * 0.3), stance, 1e-6);  // x = 1.1, on the ramp
+  // 5 cm before the riser the lowest point under the stride is the lower level: held 5 mm over
+  // it, not at the mean under the stride (3.3 cm over it: 3 of its 9 samples up).
+  EXPECT_NEAR(at(onStep, 5.75)[1] - 0.25, stance + 0.005, 1e-3);  // x = 1.45
 }
 
 TEST(Walking, TheLadyWalksUpTheBridgesRampInOppositionWithAFootDown) {

@@ -271,6 +271,38 @@ TEST(SecondaryTwoPhases, CachedUntilTheTimingChanges) {
   expectKeyFramesHit(linear);
 }
 
+TEST(SecondaryTwoPhases, WalkIsTheDefaultAndKeepsASteadyPaceBetweenRestsAtTheKeyFrames) {
+  std::string dir = makeTempDir();
+  Built walked = build(writeWalkScene(dir, "walk", kTwoPhases, ""), dir + "/walk");
+  Built eased = build(writeWalkScene(dir, "ease", kTwoPhases, "ease"), dir + "/ease");
+  EXPECT_EQ(walked.scene.timing.easing, "walk");
+  expectKeyFramesHit(walked);
+  expectValidEverywhere(walked, 7);
+  const auto& frames = walked.trajectory.frames;
+  ASSERT_EQ(frames.size(), 151u);
+  auto step = [](const Built& b, size_t i) {
+    const auto& f = b.trajectory.frames;
+    return std::hypot(f[i + 1].q[0] - f[i].q[0], f[i + 1].q[1] - f[i].q[1]);
+  };
+  EXPECT_LT(step(walked, 0), 1e-3);    // it starts from rest at the first key frame
+  EXPECT_LT(step(walked, 74), 1e-3);   // stops at the key frame at t = 3 (frame 75)
+  EXPECT_LT(step(walked, 75), 1e-3);   // and starts again from rest
+  EXPECT_LT(step(walked, 149), 1e-3);  // and stops at the last
+  // Between the ramps (0.5 s: 12.5 frames) the pace is steady, where eased it swells to 1.875
+  // times the mean at mid-phase.
+  double fastest = 0, slowest = 1e9, easedFastest = 0, easedSlowest = 1e9;
+  for (size_t i = 16; i + 16 < 75; ++i) {
+    fastest = std::max(fastest, step(walked, i));
+    slowest = std::min(slowest, step(walked, i));
+    easedFastest = std::max(easedFastest, step(eased, i));
+    easedSlowest = std::min(easedSlowest, step(eased, i));
+  }
+  EXPECT_LT(fastest / slowest, 1.15);
+  EXPECT_GT(easedFastest / easedSlowest, 2.0);
+  // The steady pace is little over the mean (1.1 m in 3 s, 4.4 cm a frame along the path).
+  EXPECT_LT(fastest, 1.25 * 1.1 / 75);
+}
+
 TEST(SecondaryTurn, ThereAndBackFacesEachWayAndIsValidMirrored) {
   // Right to x = 1.5 by t = 3, then back left: auto facing turns at the key frame at t = 3.
   std::string dir = makeTempDir();

@@ -20,7 +20,7 @@ namespace sp::testing {
 
 
 // A small open scene (ground only on the actor's layer, a tree on another layer) with the
-// given key frame lines and timing.easing.
+// given key frame lines and timing.easing (empty: no timing section, the default).
 inline std::string writeWalkScene(const std::string& dir, const std::string& name, const std::string& keyframes,
                                   const std::string& easing = "ease") {
   std::string path = dir + "/" + name + ".yaml";
@@ -38,7 +38,7 @@ inline std::string writeWalkScene(const std::string& dir, const std::string& nam
     << "    - {name: near_arm, joints: [3, 4], limits: [[-30, 30], [0, 25]], start: forward}\n"
     << "    - {name: far_arm, joints: [5, 6], limits: [[-30, 30], [0, 25]], start: back}\n"
     << "planner: {seed: 5, step: 0.05, iterations: 20000, restarts: 2}\n"
-    << "timing: {easing: " << easing << "}\n";
+    << (easing.empty() ? std::string() : "timing: {easing: " + easing + "}\n");
   return path;
 }
 

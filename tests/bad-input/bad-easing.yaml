@@ -1,5 +1,5 @@
 # expect-exit: 1
-# expect: tests/bad-input/bad-easing.yaml:50:18: error: timing.easing must be one of ease, linear; got 'eaze'; did you mean 'ease'?
+# expect: tests/bad-input/bad-easing.yaml:50:18: error: timing.easing must be one of walk, ease, linear; got 'eaze'; did you mean 'ease'?
 # Figure 9(c) of the paper: uneven ground, rocks and a step. The legs swing as pendulums
 # and must comply: knees bend on the step and over the rocks, feet never sink in.
 # Units: metres, degrees, seconds. See docs/scene-format.md.

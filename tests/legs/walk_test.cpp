@@ -632,7 +632,10 @@ TEST(Walking, TheLadyWalksUpTheBridgesRampInOppositionWithAFootDown) {
   // would enter the deck, so the body holds her up. Held up by whole eighths of the grounding
   // (legs-9) she hung out of her legs' reach: here 30 frames with both feet in the air and a
   // correlation of +0.22 (+0.18 on the meeting). Held up by the least that frees her, her hips
-  // turned with the ramp, she steps up it with a foot down: 4 frames airborne, -0.74.
+  // turned with the ramp, she steps up it with a foot down: 4 frames airborne, -0.74. Since
+  // legs-13 the stance on a straight ramp is the mean surface under the stride, not 5 mm over
+  // its lowest point: her hips stand higher on it and her hem clears the deck (2 frames
+  // airborne, -0.74).
   const Scene scene = shippedScene("meeting");
   const Puppet& puppet = scene.actors[0].puppet;
   ASSERT_EQ(puppet.name, "lady");
@@ -653,7 +656,7 @@ TEST(Walking, TheLadyWalksUpTheBridgesRampInOppositionWithAFootDown) {
   long airborne = 0;
   for (int p : motion->stats.plantedFeet) airborne += p == 0;
   SCOPED_TRACE(walkMetricsLine(m) + " airborne " + std::to_string(airborne));
-  EXPECT_GT(motion->stats.stance.framesHeldByBody, 0);  // the hem does reach the deck
+  EXPECT_EQ(motion->stats.stance.framesHeldByBody, 0);  // the hem clears the deck at the slope's stance
   EXPECT_LE(m.thighCorrelation, -0.3);
   EXPECT_LE(airborne, 10);
   EXPECT_GE(m.lowerFootOnSurface, 0.9);

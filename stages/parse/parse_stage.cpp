@@ -12,7 +12,7 @@ class ParseStage : public Stage {
  public:
   std::string name() const override { return "parse"; }
   // 2: audio and captions in scene.json, files and outlines checked, puppets carry their foot contact
-  // 3: facing and stance; 4: parts and objects from images (outlines traced, image_rect); 5: timing.easing walk, the default
+  // 3: facing and stance; 4: parts and objects from images (outlines traced, image_rect); 5: timing.easing walk
   std::string codeVersion() const override { return "parse-5"; }
   std::vector<std::string> dependsOn() const override { return {}; }
 

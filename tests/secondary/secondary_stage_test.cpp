@@ -271,11 +271,12 @@ TEST(SecondaryTwoPhases, CachedUntilTheTimingChanges) {
   expectKeyFramesHit(linear);
 }
 
-TEST(SecondaryTwoPhases, WalkIsTheDefaultAndKeepsASteadyPaceBetweenRestsAtTheKeyFrames) {
+TEST(SecondaryTwoPhases, WalkKeepsASteadyPaceBetweenRestsAtTheKeyFrames) {
   std::string dir = makeTempDir();
-  Built walked = build(writeWalkScene(dir, "walk", kTwoPhases, ""), dir + "/walk");
+  Built walked = build(writeWalkScene(dir, "walk", kTwoPhases, "walk"), dir + "/walk");
   Built eased = build(writeWalkScene(dir, "ease", kTwoPhases, "ease"), dir + "/ease");
   EXPECT_EQ(walked.scene.timing.easing, "walk");
+  EXPECT_EQ(build(writeWalkScene(dir, "default", kTwoPhases, ""), dir + "/default").scene.timing.easing, "ease");
   expectKeyFramesHit(walked);
   expectValidEverywhere(walked, 7);
   const auto& frames = walked.trajectory.frames;

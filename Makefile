@@ -23,7 +23,8 @@ test: compile
 
 # The suite under AddressSanitizer (leaks included) and UndefinedBehaviorSanitizer, at -O1
 # so that it builds and runs in reasonable time, less the tests labelled release_only (the full
-# films of all scenes but the meeting: tests/golden/CMakeLists.txt) and with 8 kills in the
+# films of all scenes but the meeting: tests/golden/CMakeLists.txt; the start-up link check,
+# tests/CMakeLists.txt) and with 8 kills in the
 # kill-and-resume test, not 24 (tests/crash/CMakeLists.txt), and without the benchmarks and asset
 # generators, which no test runs (SHADOWPLAY_TOOLS). tests/sanitize/lsan.supp names the leaks of
 # third-party libraries (Mesa, GStreamer, fontconfig) that are not ours to fix.

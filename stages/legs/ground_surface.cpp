@@ -31,34 +31,32 @@ double GroundSurface::heightOr(double x, double below, double fallback) const {
   return heightBelow(x, below).value_or(fallback);
 }
 
-double GroundSurface::meanHeight(double x, double halfWidth, double below, double fallback) const {
-  const int samples = 9;
-  double sum = 0;
-  int count = 0;
-  for (int i = 0; i < samples; ++i) {
-    const double xi = x - halfWidth + 2 * halfWidth * i / (samples - 1);
-    if (auto h = heightBelow(xi, below)) sum += *h, ++count;
-  }
-  return count > 0 ? sum / count : fallback;
-}
-
-double GroundSurface::lowestHeight(double x, double halfWidth, double below, double fallback) const {
-  const int samples = 9;
-  std::optional<double> lowest;
-  for (int i = 0; i < samples; ++i) {
-    const double xi = x - halfWidth + 2 * halfWidth * i / (samples - 1);
-    if (auto h = heightBelow(xi, below)) lowest = lowest ? std::min(*lowest, *h) : *h;
-  }
-  return lowest.value_or(fallback);
-}
-
-double GroundSurface::chordDeviation(double x, double halfWidth, double below) const {
+std::vector<std::pair<double, double>> GroundSurface::spanHeights(double x, double halfWidth, double below) const {
   const int samples = 9;
   std::vector<std::pair<double, double>> points;
   for (int i = 0; i < samples; ++i) {
     const double xi = x - halfWidth + 2 * halfWidth * i / (samples - 1);
     if (auto h = heightBelow(xi, below)) points.push_back({xi, *h});
   }
+  return points;
+}
+
+double GroundSurface::meanHeight(double x, double halfWidth, double below, double fallback) const {
+  const auto points = spanHeights(x, halfWidth, below);
+  double sum = 0;
+  for (const auto& point : points) sum += point.second;
+  return points.empty() ? fallback : sum / static_cast<double>(points.size());
+}
+
+double GroundSurface::lowestHeight(double x, double halfWidth, double below, double fallback) const {
+  const auto points = spanHeights(x, halfWidth, below);
+  std::optional<double> lowest;
+  for (const auto& point : points) lowest = lowest ? std::min(*lowest, point.second) : point.second;
+  return lowest.value_or(fallback);
+}
+
+double GroundSurface::chordDeviation(double x, double halfWidth, double below) const {
+  const auto points = spanHeights(x, halfWidth, below);
   if (points.size() < 3) return 0;
   const auto [x0, y0] = points.front();
   const auto [x1, y1] = points.back();

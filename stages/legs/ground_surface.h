@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "stages/legs/leg_search.h"
@@ -34,6 +35,9 @@ class GroundSurface {
   struct Edge {
     Eigen::Vector2d a, b;
   };
+  // The samples the span answers above share: (x, height) at 9 evenly spaced points of
+  // [x - halfWidth, x + halfWidth] that have a surface under `below`.
+  std::vector<std::pair<double, double>> spanHeights(double x, double halfWidth, double below) const;
   std::vector<Edge> edges_;
 };
 

@@ -8,6 +8,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <opencv2/imgcodecs.hpp>
+
+#include "pipeline/opencv_io.h"
 
 namespace sp {
 
@@ -232,6 +235,20 @@ Status FramePngReader::decodeBgr(const std::string& png, unsigned char* out, std
     }
   }
   return Status::ok();
+}
+
+cv::Mat decodeFrameBgr(const std::string& bytes, FramePngReader& reader) {
+  auto size = reader.size(bytes);
+  if (size.isOk()) {
+    cv::Mat frame(size->height, size->width, CV_8UC3);
+    if (reader.decodeBgr(bytes, frame.data, static_cast<std::ptrdiff_t>(frame.step)).isOk()) return frame;
+  }
+  try {
+    return opencv_io::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
+                               cv::IMREAD_COLOR);
+  } catch (const std::exception&) {
+    return cv::Mat();
+  }
 }
 
 }  // namespace sp

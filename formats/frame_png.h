@@ -14,6 +14,10 @@
 
 #include "pipeline/status.h"
 
+namespace cv {
+class Mat;
+}
+
 struct libdeflate_compressor;
 struct libdeflate_decompressor;
 
@@ -81,5 +85,9 @@ class FramePngReader {
   std::string stream_;                     // the IDAT chunks' data, joined
   std::vector<unsigned char> filtered_;    // filter byte + row, per row
 };
+
+// A frame file's bytes as a BGR image: the render stage's PNGs through `reader` (libdeflate),
+// any other image through OpenCV. Empty when the bytes are no image.
+cv::Mat decodeFrameBgr(const std::string& bytes, FramePngReader& reader);
 
 }  // namespace sp

@@ -51,6 +51,75 @@ bool pushBuffer(GstElement* src, const void* data, size_t size, GstClockTime pts
   return gst_app_src_push_buffer(GST_APP_SRC(src), buffer) == GST_FLOW_OK;  // takes the buffer
 }
 
+// Hands the samples aacSampleSpan(seconds) names to the appsrc called "sound" and ends its
+// stream. Returns how many samples per channel it handed over.
+StatusOr<long> pushSound(GstElement* pipeline, const DecodedAudio& audio, double seconds) {
+  GstElement* sound = gst_bin_get_by_name(GST_BIN(pipeline), "sound");
+  auto [from, to] = aacSampleSpan(seconds, audio.frames());
+  const long block = 4096;
+  bool ok = true;
+  for (long f = from; f < to && ok; f += block) {
+    long n = std::min(block, to - f);
+    ok = pushBuffer(sound, &audio.samples[static_cast<size_t>(f * 2)], static_cast<size_t>(n) * 2 * sizeof(float),
+                    gst_util_uint64_scale(static_cast<guint64>(f - from), GST_SECOND, 48000),
+                    gst_util_uint64_scale(static_cast<guint64>(n), GST_SECOND, 48000));
+  }
+  gst_app_src_end_of_stream(GST_APP_SRC(sound));
+  gst_object_unref(sound);
+  if (!ok) return Status::failed("the sound could not be handed to the encoder");
+  return to - from;
+}
+
+// Plays `pipeline` until its end of stream; fails with GStreamer's message on an error, as
+// interrupted when `stop()` says so. `what` names the pipeline in messages.
+Status runToEnd(GstElement* pipeline, const std::string& what, const std::function<bool()>& stop) {
+  if (gst_element_set_state(pipeline, GST_STATE_PLAYING) == GST_STATE_CHANGE_FAILURE)
+    return Status::failed("the " + what + " pipeline would not start");
+  GstBus* bus = gst_element_get_bus(pipeline);
+  Status status = Status::ok();
+  for (;;) {
+    if (stop && stop()) {
+      status = Status::interrupted("encode: interrupted");
+      break;
+    }
+    GstMessage* message = gst_bus_timed_pop_filtered(bus, 100 * GST_MSECOND,
+                                                     static_cast<GstMessageType>(GST_MESSAGE_EOS | GST_MESSAGE_ERROR));
+    if (!message) continue;
+    if (GST_MESSAGE_TYPE(message) == GST_MESSAGE_ERROR) {
+      GError* err = nullptr;
+      gchar* debug = nullptr;
+      gst_message_parse_error(message, &err, &debug);
+      status = Status::failed(what + " failed: " + (err ? err->message : "unknown error"));
+      if (err) g_error_free(err);
+      g_free(debug);
+    }
+    gst_message_unref(message);
+    break;
+  }
+  gst_object_unref(bus);
+  return status;
+}
+
+// Builds a pipeline from its description.
+StatusOr<GstElement*> launch(const std::string& description, const std::string& what) {
+  GError* error = nullptr;
+  GstElement* element = gst_parse_launch(description.c_str(), &error);
+  if (error) {
+    std::string message = error->message;
+    g_error_free(error);
+    if (element) gst_object_unref(element);
+    return Status::failed("cannot build the " + what + " pipeline: " + message);
+  }
+  return element;
+}
+
+// The sound's source and AAC encoder, ending at `sink` (a pad name, "mux.audio_0").
+std::string aacBranch(int bitrate, const std::string& sink) {
+  return " appsrc name=sound format=time max-bytes=0 caps=audio/x-raw,format=F32LE,layout=interleaved,"
+         "rate=48000,channels=2,channel-mask=(bitmask)0x3 ! audioconvert ! avenc_aac bitrate=" +
+         std::to_string(bitrate) + " ! aacparse ! queue ! " + sink;
+}
+
 }  // namespace
 
 std::pair<long, long> aacSampleSpan(double seconds, long available) {
@@ -74,44 +143,50 @@ Status checkMuxElements(bool withSound) {
   return Status::ok();
 }
 
+StatusOr<long> encodeAacTrack(const DecodedAudio& audio, double seconds, int bitrate, const std::string& outPath,
+                              const std::function<bool()>& stop) {
+  SP_RETURN_IF_ERROR(checkMuxElements(true));
+  if (audio.rate != 48000 || audio.channels != 2) return Status::internal("encodeAacTrack takes 48 kHz stereo sound");
+  auto launched = launch("mp4mux name=mux ! filesink location=" + gstreamerQuoted(outPath) +
+                             aacBranch(bitrate, "mux.audio_0"),
+                         "sound encoding");
+  if (!launched.isOk()) return launched.status();
+  Pipeline pipeline{*launched};
+  auto pushed = pushSound(pipeline.element, audio, seconds);
+  if (!pushed.isOk()) return pushed.status();
+  SP_RETURN_IF_ERROR(runToEnd(pipeline.element, "sound encoding", stop));
+  // Without the muxer's wall-clock times: qtdemux would hand them on as a date tag, which
+  // mp4mux writes into the film's metadata.
+  SP_RETURN_IF_ERROR(clearMp4TimesInFile(outPath));
+  return *pushed;
+}
+
 StatusOr<MuxResult> muxFilm(const MuxInput& input, const std::string& outPath, const std::function<bool()>& stop) {
-  SP_RETURN_IF_ERROR(checkMuxElements(input.audio != nullptr));
+  SP_RETURN_IF_ERROR(checkMuxElements(input.audio != nullptr || !input.audioTrack.empty()));
   if (input.audio && (input.audio->rate != 48000 || input.audio->channels != 2))
     return Status::internal("muxFilm takes 48 kHz stereo sound");
   std::string description = "filesrc location=" + gstreamerQuoted(input.videoPath) +
                             " ! qtdemux name=demux demux.video_0 ! queue ! mux.video_0 "
                             "mp4mux name=mux faststart=true ! filesink location=" + gstreamerQuoted(outPath);
-  if (input.audio)
-    description += " appsrc name=sound format=time max-bytes=0 caps=audio/x-raw,format=F32LE,layout=interleaved,"
-                   "rate=48000,channels=2,channel-mask=(bitmask)0x3 ! audioconvert ! avenc_aac bitrate=" +
-                   std::to_string(input.audioBitrate) + " ! aacparse ! queue ! mux.audio_0";
+  if (!input.audioTrack.empty())
+    description += " filesrc location=" + gstreamerQuoted(input.audioTrack) +
+                   " ! qtdemux name=sounddemux sounddemux.audio_0 ! queue ! mux.audio_0";
+  else if (input.audio)
+    description += aacBranch(input.audioBitrate, "mux.audio_0");
   if (!input.captions.empty())
     description += " appsrc name=captions format=time max-bytes=0 caps=text/x-raw,format=utf8 ! queue ! mux.subtitle_0";
-  GError* error = nullptr;
-  Pipeline pipeline{gst_parse_launch(description.c_str(), &error)};
-  if (error) {
-    std::string message = error->message;
-    g_error_free(error);
-    return Status::failed("cannot build the muxing pipeline: " + message);
-  }
+  auto launched = launch(description, "muxing");
+  if (!launched.isOk()) return launched.status();
+  Pipeline pipeline{*launched};
   MuxResult result;
   if (input.audio) {
-    GstElement* sound = gst_bin_get_by_name(GST_BIN(pipeline.element), "sound");
-    auto [from, to] = aacSampleSpan(input.seconds, input.audio->frames());
-    const long block = 4096;
-    bool ok = true;
-    for (long f = from; f < to && ok; f += block) {
-      long n = std::min(block, to - f);
-      ok = pushBuffer(sound, &input.audio->samples[static_cast<size_t>(f * 2)], static_cast<size_t>(n) * 2 * sizeof(float),
-                      gst_util_uint64_scale(static_cast<guint64>(f - from), GST_SECOND, 48000),
-                      gst_util_uint64_scale(static_cast<guint64>(n), GST_SECOND, 48000));
-    }
-    gst_app_src_end_of_stream(GST_APP_SRC(sound));
-    gst_object_unref(sound);
-    if (!ok) return Status::failed("the sound could not be handed to the encoder");
+    auto pushed = pushSound(pipeline.element, *input.audio, input.seconds);
+    if (!pushed.isOk()) return pushed.status();
+    result.audioSamplesEncoded = *pushed;
+  }
+  if (input.audio || !input.audioTrack.empty()) {
     result.audioCodec = "aac";
     result.audioEncoder = "avenc_aac (GStreamer)";
-    result.audioSamplesEncoded = to - from;
   }
   if (!input.captions.empty()) {
     GstElement* captions = gst_bin_get_by_name(GST_BIN(pipeline.element), "captions");
@@ -132,31 +207,7 @@ StatusOr<MuxResult> muxFilm(const MuxInput& input, const std::string& outPath, c
     if (!ok) return Status::failed("the captions could not be handed to the muxer");
     result.subtitleCodec = "mov_text";
   }
-  if (gst_element_set_state(pipeline.element, GST_STATE_PLAYING) == GST_STATE_CHANGE_FAILURE)
-    return Status::failed("the muxing pipeline would not start");
-  GstBus* bus = gst_element_get_bus(pipeline.element);
-  Status status = Status::ok();
-  for (;;) {
-    if (stop && stop()) {
-      status = Status::interrupted("encode: interrupted");
-      break;
-    }
-    GstMessage* message = gst_bus_timed_pop_filtered(bus, 100 * GST_MSECOND,
-                                                     static_cast<GstMessageType>(GST_MESSAGE_EOS | GST_MESSAGE_ERROR));
-    if (!message) continue;
-    if (GST_MESSAGE_TYPE(message) == GST_MESSAGE_ERROR) {
-      GError* err = nullptr;
-      gchar* debug = nullptr;
-      gst_message_parse_error(message, &err, &debug);
-      status = Status::failed(std::string("muxing failed: ") + (err ? err->message : "unknown error"));
-      if (err) g_error_free(err);
-      g_free(debug);
-    }
-    gst_message_unref(message);
-    break;
-  }
-  gst_object_unref(bus);
-  if (!status.isOk()) return status;
+  SP_RETURN_IF_ERROR(runToEnd(pipeline.element, "muxing", stop));
   return result;
 }
 
@@ -173,8 +224,9 @@ StatusOr<MuxResult> muxInto(const MuxInput& input, const std::vector<MuxTarget>&
     }
   } removeTemps{targets, temps};
 
-  // The targets are muxed side by side, each on a thread of its own: each pipeline encodes the
-  // sound and reads its own video, so this takes the time of the longest one.
+  // The targets are muxed side by side, each on a thread of its own: each pipeline reads its own
+  // video (and encodes the sound, unless it is given an encoded track), so this takes the time
+  // of the longest one.
   std::vector<StatusOr<MuxResult>> outcomes(targets.size(), Status::internal("not muxed"));
   {
     std::vector<std::thread> threads;

@@ -21,6 +21,7 @@ struct MuxInput {
   std::string videoPath;               // an MP4 holding one H.264 video track
   double seconds = 0;                  // the video's length
   const DecodedAudio* audio = nullptr; // 48 kHz stereo at least `seconds` long, or null for no sound
+  std::string audioTrack;              // instead of `audio`: an MP4 from encodeAacTrack, copied as it is
   std::vector<Caption> captions;       // cues for the subtitle track; empty for none
   int audioBitrate = 160000;           // bits/s
 };
@@ -39,6 +40,13 @@ struct MuxResult {
 // it was given: it gets the mix from its start, cut one frame (and the rounding) short of the
 // end, and plays kAacFrameSamples (21.3 ms) behind the picture.
 std::pair<long, long> aacSampleSpan(double seconds, long available);
+
+// Encodes `audio` (48 kHz stereo) as AAC-LC into an audio-only MP4 at `outPath`, cut to the
+// samples aacSampleSpan(seconds) names, for muxFilm's `audioTrack`: the sound of a film and its
+// preview is encoded once, while their video encodes. The file holds no wall-clock time, so
+// the film's bytes depend only on its inputs. Returns the samples per channel encoded.
+StatusOr<long> encodeAacTrack(const DecodedAudio& audio, double seconds, int bitrate, const std::string& outPath,
+                              const std::function<bool()>& stop = nullptr);
 
 // Writes `outPath` (the video, the AAC track and the subtitle track). Fails with GStreamer's
 // message when an element is missing or the pipeline stops with an error; `stop()` returning

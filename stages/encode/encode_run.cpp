@@ -1,6 +1,7 @@
 #include "stages/encode/encode_stage.h"
 
 #include <cstdio>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "formats/mix_file.h"
@@ -19,6 +20,38 @@ namespace {
 constexpr int kPreviewWidth = 480;
 constexpr int kPreviewQuality = 60;  // crf 26: a quick look, a tenth of the film's bytes
 constexpr const char* kVideoOnly = ".tmp.video.mp4";  // the H.264 alone, before the mux (a temp name)
+constexpr const char* kAudioOnly = ".tmp.audio.mp4";  // the AAC alone, before the mux (a temp name)
+
+// Encodes the sound into an audio-only MP4 on a thread of its own, from construction until
+// finish(); the file is removed when this goes, however the stage ends.
+class SoundWhileVideo {
+ public:
+  // Encodes nothing when `audio` is null.
+  SoundWhileVideo(const DecodedAudio* audio, double seconds, int bitrate, std::string path) : path_(std::move(path)) {
+    if (!audio) return;
+    thread_ = std::thread([this, audio, seconds, bitrate] {
+      auto encoded = encodeAacTrack(*audio, seconds, bitrate, path_, [] { return interruptRequested(); });
+      status_ = encoded.status();
+    });
+  }
+  ~SoundWhileVideo() {
+    (void)finish();
+    std::remove(path_.c_str());
+  }
+  SoundWhileVideo(const SoundWhileVideo&) = delete;
+  SoundWhileVideo& operator=(const SoundWhileVideo&) = delete;
+
+  // Waits for the encoding; how it went.
+  Status finish() {
+    if (thread_.joinable()) thread_.join();
+    return status_;
+  }
+
+ private:
+  std::string path_;
+  Status status_ = Status::ok();
+  std::thread thread_;
+};
 
 }  // namespace
 
@@ -64,12 +97,21 @@ Status runEncodeStage(StageContext& ctx) {
     const std::string film = ctx.outPath(scene->name + ".mp4"), preview = ctx.outPath("preview.mp4");
     std::vector<VideoTarget> targets{{muxes ? film + kVideoOnly : film, 0},
                                      {muxes ? preview + kVideoOnly : preview, kPreviewWidth, kPreviewQuality, kPreviewPreset}};
+    // The sound is encoded once, on a thread of its own while the video encodes, into an
+    // audio-only MP4 that the mux copies into the film and the preview.
+    SoundWhileVideo soundTrack(sound ? &*sound : nullptr, seconds, mux.audioBitrate, film + kAudioOnly);
     ctx.progress.start("encode", static_cast<long>(paths.size()));
     auto videos = encodeVideos(
         paths, targets, settings, [&](int done) { ctx.progress.update(done); },
         [] { return interruptRequested(); });
     ctx.progress.finish();
+    Status soundDone = soundTrack.finish();
     if (!videos.isOk()) return videos.status();
+    SP_RETURN_IF_ERROR(soundDone);
+    if (sound) {
+      mux.audio = nullptr;
+      mux.audioTrack = film + kAudioOnly;
+    }
     if (muxes) {
       auto muxed = muxInto(mux, {{targets[0].path, film}, {targets[1].path, preview}}, static_cast<int>(paths.size()),
                            [] { return interruptRequested(); });

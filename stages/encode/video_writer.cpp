@@ -43,22 +43,11 @@ std::string x264Pipeline(const std::string& path, int crf, const std::string& pr
          gstreamerQuoted(path);
 }
 
-// One frame as BGR: the render stage's PNGs through libdeflate (FramePngReader, about three
-// times zlib's inflating speed), any other image through OpenCV. Empty when unreadable.
+// One frame as BGR (decodeFrameBgr); empty when unreadable.
 cv::Mat readFrame(const std::string& path, FramePngReader& reader) {
   RealFileSystem fs;
   auto bytes = fs.readFile(path);
-  if (!bytes.isOk()) return cv::Mat();
-  auto size = reader.size(*bytes);
-  if (size.isOk()) {
-    cv::Mat frame(size->height, size->width, CV_8UC3);
-    if (reader.decodeBgr(*bytes, frame.data, static_cast<std::ptrdiff_t>(frame.step)).isOk()) return frame;
-  }
-  try {
-    return opencv_io::imdecode(cv::Mat(1, static_cast<int>(bytes->size()), CV_8U, bytes->data()), cv::IMREAD_COLOR);
-  } catch (const std::exception&) {
-    return cv::Mat();  // reported as unreadable by the caller
-  }
+  return bytes.isOk() ? decodeFrameBgr(*bytes, reader) : cv::Mat();
 }
 
 // Decodes the frames in film order on a thread of its own, up to `depth` ahead of the

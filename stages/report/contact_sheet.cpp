@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "formats/frame_png.h"
 #include "pipeline/opencv_io.h"
 
 namespace sp {
@@ -29,11 +30,12 @@ StatusOr<std::string> contactSheetPng(FileSystem& fs, const std::string& outDir,
   const int gap = 6, label = 18;
   int tileW = layout.tileWidth, tileH = 0;
   cv::Mat sheet;
+  FramePngReader reader;
   for (size_t n = 0; n < picks.size(); ++n) {
     const std::string& name = frames[picks[n]];
     auto bytes = fs.readFile(joinPath(outDir, name));
     if (!bytes.isOk()) return bytes.status();
-    cv::Mat frame = opencv_io::imdecode(cv::Mat(1, static_cast<int>(bytes->size()), CV_8U, bytes->data()), cv::IMREAD_COLOR);
+    cv::Mat frame = decodeFrameBgr(*bytes, reader);
     if (frame.empty()) return Status::failed("report: cannot decode frame " + name);
     if (sheet.empty()) {
       tileH = std::max(1, tileW * frame.rows / frame.cols);

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 
@@ -60,6 +62,14 @@ class AvMuxTest : public ::testing::Test {
     return a;
   }
 
+  // The input for a mux of `video` (the suite's 2 s one unless named), with nothing beside it.
+  static MuxInput twoSecondsOf(const std::string& video = dir + "/video.mp4") {
+    MuxInput input;
+    input.videoPath = video;
+    input.seconds = 2.0;
+    return input;
+  }
+
   static std::string dir;
 };
 std::string AvMuxTest::dir;
@@ -79,9 +89,7 @@ TEST(AacSampleSpan, EndsOneFrameShortForThePrimingFrameOnAWholeFrame) {
 
 TEST_F(AvMuxTest, MuxesAacLc48kStereoOfTheVideosLengthThatPlaysTheMix) {
   DecodedAudio sound = music();
-  MuxInput input;
-  input.videoPath = dir + "/video.mp4";
-  input.seconds = 2.0;
+  MuxInput input = twoSecondsOf();
   input.audio = &sound;
   auto result = muxFilm(input, dir + "/film.mp4");
   ASSERT_TRUE(result.isOk()) << result.status().message();
@@ -107,10 +115,65 @@ TEST_F(AvMuxTest, MuxesAacLc48kStereoOfTheVideosLengthThatPlaysTheMix) {
   EXPECT_NEAR(lag, kAacFrameSamples, 2) << "the sound plays one AAC priming frame (21.3 ms) behind the picture";
 }
 
+TEST_F(AvMuxTest, ASoundTrackEncodedAheadMuxesToTheSameSoundAsEncodingInTheMux) {
+  DecodedAudio sound = music();
+  auto encoded = encodeAacTrack(sound, 2.0, 160000, dir + "/sound.mp4");
+  ASSERT_TRUE(encoded.isOk()) << encoded.status().message();
+  EXPECT_EQ(*encoded, aacSampleSpan(2.0, sound.frames()).second);
+  EXPECT_EQ(testing::probeStream(dir + "/sound.mp4", "video"), "");
+
+  MuxInput ahead = twoSecondsOf();
+  ahead.audioTrack = dir + "/sound.mp4";
+  auto result = muxFilm(ahead, dir + "/ahead.mp4");
+  ASSERT_TRUE(result.isOk()) << result.status().message();
+  EXPECT_EQ(result->audioCodec, "aac");
+  EXPECT_EQ(countFrames(dir + "/ahead.mp4"), 50);
+  std::string audio = testing::probeStream(dir + "/ahead.mp4", "audio");
+  std::string video = testing::probeStream(dir + "/ahead.mp4", "video");
+  EXPECT_NEAR(std::stod(testing::probeValue(audio, "duration")), std::stod(testing::probeValue(video, "duration")),
+              1.0 / 25)
+      << audio << " / " << video;
+
+  MuxInput inMux = ahead;
+  inMux.audioTrack.clear();
+  inMux.audio = &sound;
+  ASSERT_TRUE(muxFilm(inMux, dir + "/in-mux.mp4").isOk());
+  std::vector<float> fromAhead = testing::decodeWithFfmpeg(dir + "/ahead.mp4");
+  std::vector<float> fromMux = testing::decodeWithFfmpeg(dir + "/in-mux.mp4");
+  ASSERT_FALSE(fromAhead.empty());
+  EXPECT_TRUE(fromAhead == fromMux) << "the same AAC frames, copied rather than encoded in the mux";
+}
+
+// The track is encoded again over a second later (the resolution of an MP4's times), and the
+// film comes out the same to the byte.
+TEST_F(AvMuxTest, ASoundTrackEncodedAheadGivesTheSameFilmAnotherSecond) {
+  DecodedAudio sound = music();
+  std::vector<std::string> films;
+  for (const char* name : {"first", "second"}) {
+    if (!films.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+    std::string track = dir + "/" + name + "-sound.mp4";
+    ASSERT_TRUE(encodeAacTrack(sound, 2.0, 160000, track).isOk());
+    MuxInput input = twoSecondsOf();
+    input.audioTrack = track;
+    films.push_back(dir + "/" + name + "-film.mp4");
+    ASSERT_TRUE(muxFilm(input, films.back()).isOk());
+    ASSERT_TRUE(clearMp4TimesInFile(films.back()).isOk());
+  }
+  std::string first = testing::readAll(films[0]), second = testing::readAll(films[1]);
+  EXPECT_GT(first.size(), 1000u);
+  EXPECT_TRUE(first == second);
+}
+
+TEST_F(AvMuxTest, ASoundTrackThatIsNotAnMp4FailsTheMux) {
+  RealFileSystem fs;
+  ASSERT_TRUE(fs.writeFileAtomic(dir + "/not-sound.mp4", "not a sound track").isOk());
+  MuxInput input = twoSecondsOf();
+  input.audioTrack = dir + "/not-sound.mp4";
+  EXPECT_FALSE(muxFilm(input, dir + "/bad-sound.mp4").isOk());
+}
+
 TEST_F(AvMuxTest, AddsTheCaptionsAsAMovTextTrack) {
-  MuxInput input;
-  input.videoPath = dir + "/video.mp4";
-  input.seconds = 2.0;
+  MuxInput input = twoSecondsOf();
   input.captions = {{0.2, 0.9, "书生过桥"}, {1.2, 1.8, "second & last"}};
   auto result = muxFilm(input, dir + "/captioned.mp4");
   ASSERT_TRUE(result.isOk()) << result.status().message();
@@ -126,9 +189,7 @@ TEST_F(AvMuxTest, AddsTheCaptionsAsAMovTextTrack) {
 
 TEST_F(AvMuxTest, TheSameInputsGiveTheSameBytes) {
   DecodedAudio sound = music();
-  MuxInput input;
-  input.videoPath = dir + "/video.mp4";
-  input.seconds = 2.0;
+  MuxInput input = twoSecondsOf();
   input.audio = &sound;
   input.captions = {{0.5, 1.5, "一"}};
   for (const char* name : {"/one.mp4", "/two.mp4"}) {
@@ -143,9 +204,7 @@ TEST_F(AvMuxTest, TheSameInputsGiveTheSameBytes) {
 TEST_F(AvMuxTest, FailsWhenTheVideoIsNotAnMp4) {
   RealFileSystem fs;
   ASSERT_TRUE(fs.writeFileAtomic(dir + "/not.mp4", "not a video").isOk());
-  MuxInput input;
-  input.videoPath = dir + "/not.mp4";
-  input.seconds = 2.0;
+  MuxInput input = twoSecondsOf(dir + "/not.mp4");
   input.captions = {{0.5, 1.5, "x"}};
   auto result = muxFilm(input, dir + "/bad.mp4");
   EXPECT_FALSE(result.isOk());

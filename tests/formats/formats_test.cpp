@@ -45,6 +45,30 @@ TEST(FramePng, DecodesToTheSamePixelsAtEveryLevelAndSize) {
     }
 }
 
+// decodeFrameBgr reads the render stage's PNGs itself and any other image through OpenCV, to
+// the same pixels as OpenCV; bytes that are no image give an empty image.
+TEST(FramePng, DecodeFrameBgrReadsFramesAndOtherImagesAsOpenCvDoes) {
+  FramePngReader reader;
+  cv::Mat rgb = testPicture(64, 36);
+  auto png = FramePngWriter(1).encode({rgb.data, rgb.cols, rgb.rows, static_cast<std::ptrdiff_t>(rgb.step[0])});
+  ASSERT_TRUE(png.isOk());
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  cv::Mat frame = decodeFrameBgr(*png, reader);
+  ASSERT_EQ(frame.type(), CV_8UC3);
+  EXPECT_EQ(cv::norm(frame, bgr, cv::NORM_INF), 0.0);
+
+  cv::Mat withAlpha(20, 30, CV_8UC4, cv::Scalar(10, 20, 30, 128));  // not a frame PNG: RGBA
+  std::vector<uchar> other;
+  ASSERT_TRUE(cv::imencode(".png", withAlpha, other));
+  cv::Mat read = decodeFrameBgr(std::string(other.begin(), other.end()), reader);
+  ASSERT_EQ(read.type(), CV_8UC3);
+  EXPECT_EQ(read.size(), cv::Size(30, 20));
+  EXPECT_EQ(read.at<cv::Vec3b>(5, 5), cv::Vec3b(10, 20, 30));
+
+  EXPECT_TRUE(decodeFrameBgr("not an image", reader).empty());
+}
+
 // Level 1 is igzip's: a frame-sized picture gives the same bytes from any writer, every time,
 // and libpng reads them as the picture.
 TEST(FramePng, LevelOneGivesTheSameBytesFromEveryWriter) {

@@ -31,7 +31,7 @@ struct MuxResult {
   std::string audioCodec;    // "aac" (LC) or empty
   std::string audioEncoder;  // "avenc_aac (GStreamer)" or empty
   std::string subtitleCodec; // "mov_text" or empty
-  long audioSamplesEncoded = 0;  // per channel, priming excluded
+  long audioSamplesEncoded = 0;  // per channel, priming excluded; 0 when the sound came encoded (audioTrack)
 };
 
 // The samples of `audio` handed to the encoder, [from, to), so that the AAC track lasts the

@@ -10,6 +10,7 @@
 #include "pipeline/kinematics.h"
 #include "stages/legs/foot_contact.h"
 #include "stages/legs/ground_surface.h"
+#include "stages/legs/swing_fairing.h"
 
 namespace sp {
 
@@ -20,21 +21,35 @@ struct LegState {
   PendulumState thigh, shin;
 };
 
-// A swing through a leg's relative joint angles (thigh to pelvis, shin to thigh): a quintic in
-// the phase u from the lift-off angles and angular velocities to the landing pose's and the
-// velocities the stance then has (so the leg neither stops at lift-off nor jolts at landing: it
-// swings on as the stance moved it and comes down moving as the stance will), plus a lift of
-// the thigh and a fold of the knee that peak at mid-swing and carry the foot over the surface.
+// A swing through a leg's relative joint angles (thigh to pelvis, shin to thigh): each angle
+// goes from its lift-off value and angular velocity to the landing pose's and the velocity the
+// stance then has (so the leg neither stops at lift-off nor jolts at landing: it swings on as
+// the stance moved it and comes down moving as the stance will) in two phases of constant
+// angular acceleration, +a then -a (the paper's section 5, dtheta = omega dt + alpha dt^2 / 2 in
+// each), the least peak acceleration that joins the two ends; plus a lift of the thigh and a
+// fold of the knee that peak at mid-swing and carry the foot over the surface.
 struct JointSwing {
   double thigh0 = 0, shin0 = 0, thighRate0 = 0, shinRate0 = 0;  // at lift-off: rad, rad/s
   double thigh1 = 0, shin1 = 0, thighRate1 = 0, shinRate1 = 0;  // at landing
   double duration = 0;  // s
   double thighLift = 0, kneeFold = 0;  // rad added at mid-swing: the thigh forwards, the knee bent further
-  // The quintic from (p0, v0, 0) to (p1, v1, 0) over the duration at phase u.
+  // From (p0, v0) to (p1, v1) over the duration at phase u: accelerating by a up to the switch
+  // at 1/2 + e of the swing, by -a after it. The velocity at the end gives a (2 e) = v1 - v0 and
+  // the angle gives a (1/4 + e - e^2) = p1 - p0 - v0 (in units of the phase): e is the root of
+  // the quadratic they make that lies inside the swing (|e| <= 1/2; the other root's is >= 1/2).
   double ease(double p0, double v0, double p1, double v1, double u) const {
-    const double T = duration, h = p1 - p0 - v0 * T, dv = (v1 - v0) * T;
-    return p0 + v0 * T * u + (10 * h - 4 * dv) * u * u * u + (-15 * h + 7 * dv) * u * u * u * u +
-           (6 * h - 3 * dv) * u * u * u * u * u;
+    const double V0 = v0 * duration, V1 = v1 * duration;  // rad per unit of phase
+    const double h = p1 - p0 - V0, dv = V1 - V0;
+    double e = 0;
+    if (std::fabs(dv) > 1e-12) {
+      const double b = 2 * h - dv, root = std::sqrt(b * b + dv * dv);
+      const double e1 = (-b + root) / (2 * dv), e2 = (-b - root) / (2 * dv);
+      e = std::fabs(e1) <= std::fabs(e2) ? e1 : e2;
+    }
+    const double a = std::fabs(e) > 1e-9 ? dv / (2 * e) : 4 * h, at = 0.5 + e;
+    if (u <= at) return p0 + V0 * u + 0.5 * a * u * u;
+    const double d = u - at;
+    return p0 + V0 * at + 0.5 * a * at * at + (V0 + a * at) * d - 0.5 * a * d * d;
   }
   // The shape of the lift and the fold: 16 (u (1 - u))^2, 1 at mid-swing, no speed at the ends
   // (it starts at once, so that the foot clears the surface early in the swing, where a leg
@@ -1043,6 +1058,27 @@ long smoothLiftedLegs(const std::vector<Leg>& legs, const LegSimulation& sim, co
   return count;
 }
 
+// Fairs the lifted legs' frames between their planted ones (fairSwings): a leg's frames keep
+// its angles where a key frame names them, and every faired pose stays free of the obstacles of
+// its frame's facing. Returns the leg-frames changed.
+long fairLegs(const std::vector<Leg>& legs, const LegSimulation& sim, const std::vector<KeyFrame>& keys,
+              const std::vector<int>& plantedFeet, const SwingFairingSettings& settings,
+              std::vector<TimedConfiguration>& frames) {
+  std::vector<FairedLeg> faired;
+  for (const Leg& leg : legs) faired.push_back({configIndexOfJoint(leg.thigh), configIndexOfJoint(leg.shin)});
+  std::vector<int> keep(frames.size(), 0);
+  for (size_t i = 0; i < frames.size(); ++i)
+    for (const KeyFrame& key : keys) {
+      if (std::fabs(key.time - frames[i].t) >= 1e-9) continue;
+      for (size_t l = 0; l < legs.size(); ++l)
+        if (key.q[static_cast<size_t>(faired[l].thighIndex)] || key.q[static_cast<size_t>(faired[l].shinIndex)])
+          keep[i] |= 1 << l;
+    }
+  return fairSwings(faired, plantedFeet, keep, settings,
+                    [&](size_t l, size_t i, const Configuration& q) { return sim.checker(l, frames[i].t).isFree(q); },
+                    frames);
+}
+
 // The key frames, the first one's leg angles dropped where every one it gives is its joint's
 // rest angle: the parser fills a first key frame's missing joints with the rest angles, and a
 // leg it never named is the contact model's to place (a straight leg standing at full stretch
@@ -1137,6 +1173,7 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
   stats.framesSmoothed =
       smoothLiftedLegs(*legs, sim, keys, stats.plantedFeet, settings.swingSmoothing, settings.swingSmoothingTap,
                        motion.frames);
+  stats.framesSmoothed += fairLegs(*legs, sim, keys, stats.plantedFeet, settings.fairing, motion.frames);
   for (size_t i = 0; i < motion.frames.size(); ++i)
     motion.frames[i].q[0] = input[i].q[0];  // back to the scene's x (the legs never move it; exact, as planned)
   const SearchTally& tally = sim.tally();

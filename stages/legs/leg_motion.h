@@ -14,6 +14,7 @@
 #include "stages/legs/ground_stance.h"
 #include "stages/legs/leg_pendulum.h"
 #include "stages/legs/leg_search.h"
+#include "stages/legs/swing_fairing.h"
 #include "stages/legs/walk_metrics.h"
 
 namespace sp {
@@ -29,6 +30,7 @@ struct LegMotionSettings {
   double keyBlend = 0.4;               // s: a key frame's leg angles are reached over this time around it
   int swingSmoothing = 3;              // passes of the [1 4 6 4 1] / 16 smoothing of a lifted leg's angles
   double swingSmoothingTap = 0.04;     // s between the smoothing's taps
+  SwingFairingSettings fairing;        // then each swing faired between its planted frames (pull 0: not)
   GroundStanceSettings stance;
   // When set and it answers true, the computation stops as interrupted (Ctrl-C); not part of
   // what the legs are, so not in the stage's key.
@@ -46,7 +48,7 @@ struct LegMotionStats {
   long posesProven = 0;         // leg poses the searches knew to collide from the leg's last search (untested)
   std::vector<long> framesWithoutFreePose;  // output frames where a search gave up (planner legs kept)
   long framesWithLegContact = 0;  // output frames whose final legs still touch an obstacle (should be 0)
-  long framesSmoothed = 0;        // leg-frames the swing smoothing changed (collision-free)
+  long framesSmoothed = 0;        // leg-frames the swing smoothing or the swing fairing changed (collision-free)
   // Per frame, the legs (legsOfPuppet's order: bit 0 the first, bit 1 the second) whose foot the
   // contact model holds planted on the surface there (static friction: it may not move).
   std::vector<int> plantedFeet;

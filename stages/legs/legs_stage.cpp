@@ -32,6 +32,8 @@ std::string settingsText(const LegMotionSettings& s) {
               {"soft_stiffness", s.softStiffness},
               {"key_blend", s.keyBlend},
               {"swing_smoothing", {s.swingSmoothing, s.swingSmoothingTap}},
+              {"swing_fairing", {s.fairing.pull, s.fairing.longest, s.fairing.heldSides, s.fairing.holdRounds,
+                                 s.fairing.harder, s.fairing.shares}},
               {"stance", {s.stance.reachMargin, s.stance.reachBand, s.stance.footSpan, s.stance.keyBlend,
                           s.stance.smoothTime, s.stance.lowSlack, s.stance.slopeTilt}}}
       .dump();

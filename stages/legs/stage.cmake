@@ -12,6 +12,7 @@ add_library(sp_stage_legs STATIC
   ${CMAKE_SOURCE_DIR}/stages/legs/leg_search.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/moving_obstacles.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/retiming.cpp
+  ${CMAKE_SOURCE_DIR}/stages/legs/swing_fairing.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/legs_stage.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/legs_run.cpp
   ${CMAKE_SOURCE_DIR}/stages/legs/walk_metrics.cpp)

@@ -244,6 +244,7 @@ TEST(Walking, TheContactModelsPlantedFeetAreRecordedAndALiftedLegIsSmoothed) {
   const auto trajectory = flatWalk(puppet);
   LegMotionSettings rough;
   rough.swingSmoothing = 0;
+  rough.fairing.pull = 0;
   auto smoothed = computeLegMotion(puppet, kFlatGround, trajectory);
   auto raw = computeLegMotion(puppet, kFlatGround, trajectory, rough);
   ASSERT_TRUE(smoothed.isOk() && raw.isOk());
@@ -427,6 +428,7 @@ TEST(Walking, ALongSwingGoesThroughTheJointAnglesAndNeedsNoSmoothing) {
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   LegMotionSettings unsmoothed;
   unsmoothed.swingSmoothing = 0;
+  unsmoothed.fairing.pull = 0;
   auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet), unsmoothed);
   ASSERT_TRUE(motion.isOk()) << motion.status().message();
   const WalkMetrics m = measureWalk(puppet, kFlatGround, motion->frames, {}, motion->stats.plantedFeet);
@@ -445,6 +447,7 @@ TEST(Walking, TheLadysStepsSwingThroughTheirJointAnglesToo) {
   const Puppet puppet = shippedScene("meeting").actors[0].puppet;
   LegMotionSettings unsmoothed;
   unsmoothed.swingSmoothing = 0;
+  unsmoothed.fairing.pull = 0;
   for (const LegMotionSettings& settings : {LegMotionSettings{}, unsmoothed}) {
     auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet), settings);
     ASSERT_TRUE(motion.isOk()) << motion.status().message();

@@ -1,0 +1,120 @@
+#include "stages/legs/swing_fairing.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <algorithm>
+
+namespace sp {
+
+std::vector<double> leastAccelerationFill(const std::vector<double>& values, const std::vector<char>& fixed,
+                                          const std::vector<double>& pull) {
+  const size_t n = values.size();
+  std::vector<int> unknown(n, -1);
+  int m = 0;
+  for (size_t k = 0; k < n; ++k)
+    if (!fixed[k]) unknown[k] = m++;
+  std::vector<double> out = values;
+  if (m == 0) return out;
+  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(m, m);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m);
+  // Each second difference x[k-1] - 2 x[k] + x[k+1]: its free terms into the normal equations,
+  // its fixed ones onto the right-hand side.
+  for (size_t k = 1; k + 1 < n; ++k) {
+    const size_t at[3] = {k - 1, k, k + 1};
+    const double w[3] = {1, -2, 1};
+    double known = 0;
+    for (int a = 0; a < 3; ++a)
+      if (unknown[at[a]] < 0) known += w[a] * values[at[a]];
+    for (int a = 0; a < 3; ++a) {
+      const int i = unknown[at[a]];
+      if (i < 0) continue;
+      rhs[i] -= w[a] * known;
+      for (int b = 0; b < 3; ++b) {
+        const int j = unknown[at[b]];
+        if (j >= 0) normal(i, j) += w[a] * w[b];
+      }
+    }
+  }
+  for (size_t k = 0; k < n; ++k) {
+    const int i = unknown[k];
+    if (i < 0) continue;
+    normal(i, i) += pull[k];
+    rhs[i] += pull[k] * values[k];
+  }
+  const Eigen::VectorXd x = normal.ldlt().solve(rhs);
+  for (size_t k = 0; k < n; ++k)
+    if (unknown[k] >= 0) out[k] = x[unknown[k]];
+  return out;
+}
+
+long fairSwings(const std::vector<FairedLeg>& legs, const std::vector<int>& plantedFeet, const std::vector<int>& keep,
+                const SwingFairingSettings& settings,
+                const std::function<bool(size_t leg, size_t frame, const Configuration& q)>& isFree,
+                std::vector<TimedConfiguration>& frames) {
+  const size_t n = frames.size();
+  if (n < 3 || plantedFeet.size() != n || !(settings.pull > 0) || settings.heldSides < 1) return 0;
+  const size_t sides = static_cast<size_t>(settings.heldSides);
+  long changed = 0;
+  for (size_t l = 0; l < legs.size(); ++l) {
+    const int ti = legs[l].thighIndex, si = legs[l].shinIndex;
+    auto lifted = [&](size_t i) { return (plantedFeet[i] & (1 << l)) == 0; };
+    for (size_t i = 0; i < n;) {
+      if (!lifted(i)) {
+        ++i;
+        continue;
+      }
+      const size_t run0 = i;
+      while (i < n && lifted(i)) ++i;
+      const size_t run1 = i;  // lifted over [run0, run1)
+      if (run0 < sides || run1 + sides > n || frames[run1 - 1].t - frames[run0].t > settings.longest + 1e-9) continue;
+      const size_t lo = run0 - sides, hi = run1 + sides;  // the window [lo, hi)
+      bool plantedAround = true;
+      for (size_t k = lo; k < hi; ++k)
+        if ((k < run0 || k >= run1) && lifted(k)) plantedAround = false;
+      if (!plantedAround) continue;
+      const double dt = (frames[hi - 1].t - frames[lo].t) / static_cast<double>(hi - 1 - lo);
+      const size_t w = hi - lo;
+      std::vector<double> thigh(w), shin(w), weight(w, settings.pull * dt * dt * dt * dt);
+      std::vector<char> fixed(w, 0);
+      for (size_t k = lo; k < hi; ++k) {
+        thigh[k - lo] = frames[k].q[ti], shin[k - lo] = frames[k].q[si];
+        fixed[k - lo] = k < run0 || k >= run1 || (k < keep.size() && (keep[k] & (1 << l)) != 0);
+      }
+      auto pose = [&](size_t k, double t, double s) {
+        Configuration q = frames[k].q;
+        q[ti] = t, q[si] = s;
+        return q;
+      };
+      std::vector<double> ft, fs;
+      for (int round = 0; round <= settings.holdRounds; ++round) {
+        ft = leastAccelerationFill(thigh, fixed, weight);
+        fs = leastAccelerationFill(shin, fixed, weight);
+        bool touching = false;
+        for (size_t k = run0; k < run1; ++k) {
+          if (isFree(l, k, pose(k, ft[k - lo], fs[k - lo]))) continue;
+          touching = true;
+          weight[k - lo] *= settings.harder;
+        }
+        if (!touching) break;
+      }
+      for (int share = settings.shares; share > 0; --share) {
+        const double f = static_cast<double>(share) / settings.shares;
+        auto blend = [&](size_t k, int d, const std::vector<double>& to) {
+          return frames[k].q[d] + f * (to[k - lo] - frames[k].q[d]);
+        };
+        bool free = true;
+        for (size_t k = run0; k < run1 && free; ++k) free = isFree(l, k, pose(k, blend(k, ti, ft), blend(k, si, fs)));
+        if (!free) continue;
+        for (size_t k = run0; k < run1; ++k) {
+          const double t = blend(k, ti, ft), s = blend(k, si, fs);
+          if (t != frames[k].q[ti] || s != frames[k].q[si]) ++changed;
+          frames[k].q[ti] = t, frames[k].q[si] = s;
+        }
+        break;
+      }
+    }
+  }
+  return changed;
+}
+
+}  // namespace sp

@@ -666,5 +666,67 @@ TEST(Walking, TheLadyWalksUpTheBridgesRampInOppositionWithAFootDown) {
   EXPECT_EQ(motion->stats.framesWithLegContact, 0);
 }
 
+// Issue 13, legs-14: the swing fairing. A planted leg's angles are the stance's (the hip and
+// the hold fix them), so at lift-off and at landing the joint's rate must turn from the
+// stance's; the fairing spreads that turn over the swing's frames.
+
+// The legs of `faired` and `unfaired` agree wherever a foot is planted: the fairing moves lifted
+// legs only, and the contact model (which feet hold, and where) is the same.
+void expectPlantedLegsUnchanged(const LegMotion& faired, const LegMotion& unfaired, const Puppet& puppet) {
+  ASSERT_EQ(faired.stats.plantedFeet, unfaired.stats.plantedFeet);
+  const auto legs = legsOfPuppet(puppet);
+  ASSERT_TRUE(legs.isOk());
+  for (size_t i = 0; i < faired.frames.size(); ++i)
+    for (size_t l = 0; l < legs->size(); ++l) {
+      if ((faired.stats.plantedFeet[i] & (1 << l)) == 0) continue;
+      for (int joint : {(*legs)[l].thigh, (*legs)[l].shin})
+        EXPECT_EQ(faired.frames[i].q[configIndexOfJoint(joint)], unfaired.frames[i].q[configIndexOfJoint(joint)])
+            << "frame " << i << " joint " << joint;
+    }
+}
+
+TEST(Walking, OverTheStairsTheSwingsAreFairedWithinTheIssuesSecondDifference) {
+  // Up four 5 cm risers and down four: 0.114 rad/frame^2 (99th percentile) without the fairing,
+  // 0.073 with it; the contact, the planted legs and the other figures as they were.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  LegMotionSettings unfairedSettings;
+  unfairedSettings.fairing.pull = 0;
+  auto faired = computeLegMotion(puppet, kStairs, stairWalk(puppet));
+  auto unfaired = computeLegMotion(puppet, kStairs, stairWalk(puppet), unfairedSettings);
+  ASSERT_TRUE(faired.isOk() && unfaired.isOk());
+  const WalkMetrics m = measureWalk(puppet, kStairs, faired->frames, {}, faired->stats.plantedFeet);
+  const WalkMetrics before = measureWalk(puppet, kStairs, unfaired->frames, {}, unfaired->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m) + " | unfaired: " + walkMetricsLine(before));
+  EXPECT_GT(before.legSecondDifferenceP99, 0.1);
+  EXPECT_LE(m.legSecondDifferenceP99, 0.08);
+  EXPECT_LE(m.plantedSlipP95, 0.004);
+  EXPECT_LE(m.thighCorrelation, -0.3);
+  EXPECT_GE(m.lowerFootOnSurface, 0.9);
+  EXPECT_EQ(faired->stats.framesWithLegContact, 0);
+  expectPlantedLegsUnchanged(*faired, *unfaired, puppet);
+}
+
+TEST(Walking, OnAFastThereAndBackTheSwingsAreFairedWithinTheIssuesSecondDifference) {
+  // At up to 0.56 m/s a swing lasts about a quarter of a second and lifts in the frame where the
+  // other foot lands: 0.083 rad/frame^2 without the fairing, 0.057 with it.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const ThereAndBack walk = thereAndBack(puppet);
+  LegMotionSettings unfairedSettings;
+  unfairedSettings.fairing.pull = 0;
+  auto faired = computeLegMotion(puppet, kFlatGround, walk.frames, {}, {}, walk.facings);
+  auto unfaired = computeLegMotion(puppet, kFlatGround, walk.frames, unfairedSettings, {}, walk.facings);
+  ASSERT_TRUE(faired.isOk() && unfaired.isOk());
+  const WalkMetrics m = measureWalk(puppet, kFlatGround, faired->frames, walk.facings, faired->stats.plantedFeet);
+  const WalkMetrics before =
+      measureWalk(puppet, kFlatGround, unfaired->frames, walk.facings, unfaired->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m) + " | unfaired: " + walkMetricsLine(before));
+  EXPECT_GT(before.legSecondDifferenceP99, 0.08);
+  EXPECT_LE(m.legSecondDifferenceP99, 0.07);
+  EXPECT_LE(m.plantedSlipP95, 0.004);
+  EXPECT_LE(m.thighCorrelation, -0.3);
+  EXPECT_EQ(faired->stats.framesWithLegContact, 0);
+  expectPlantedLegsUnchanged(*faired, *unfaired, puppet);
+}
+
 }  // namespace
 }  // namespace sp

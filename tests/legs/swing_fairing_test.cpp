@@ -1,0 +1,126 @@
+// The swing fairing (issue 13): the least-squares fill of a lifted leg's frames between its
+// planted ones, held where a faired pose would touch an obstacle.
+#include "stages/legs/swing_fairing.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sp {
+namespace {
+
+double largestSecondDifference(const std::vector<double>& v) {
+  double largest = 0;
+  for (size_t k = 1; k + 1 < v.size(); ++k) largest = std::max(largest, std::fabs(v[k - 1] - 2 * v[k] + v[k + 1]));
+  return largest;
+}
+
+// A thigh over 25 fps frames as the contact model leaves it on a walk: planted, it turns back
+// at 0.08 rad a frame as the hip passes over the foot; lifted (frames 6-13), it swings forwards
+// at once, so its rate turns within a frame at lift-off and at landing.
+struct Kinked {
+  std::vector<double> thigh;
+  std::vector<char> planted;
+};
+Kinked kinkedThigh() {
+  Kinked k;
+  for (int i = 0; i < 6; ++i) k.thigh.push_back(0.8 - 0.08 * i), k.planted.push_back(1);  // stance
+  const double from = k.thigh.back(), to = 0.8;
+  for (int i = 1; i <= 8; ++i) k.thigh.push_back(from + (to - from) * i / 9.0), k.planted.push_back(0);  // swing
+  for (int i = 0; i < 6; ++i) k.thigh.push_back(0.8 - 0.08 * i), k.planted.push_back(1);  // the next stance
+  return k;
+}
+
+TEST(SwingFairing, TheFillSpreadsTheTurnOfAKinkedSwingAndKeepsTheFixedFrames) {
+  const Kinked k = kinkedThigh();
+  ASSERT_GT(largestSecondDifference(k.thigh), 0.12);  // 0.13 rad/frame^2 at lift-off and landing
+  const std::vector<double> pull(k.thigh.size(), 3000 * std::pow(0.04, 4));
+  const std::vector<double> faired = leastAccelerationFill(k.thigh, k.planted, pull);
+  for (size_t i = 0; i < k.thigh.size(); ++i)
+    if (k.planted[i]) {
+      EXPECT_EQ(faired[i], k.thigh[i]) << i;  // planted frames exactly as they were
+    }
+  EXPECT_LT(largestSecondDifference(faired), 0.08);
+}
+
+TEST(SwingFairing, ASequenceWithoutAccelerationIsLeftAsItIs) {
+  std::vector<double> line;
+  std::vector<char> fixed;
+  for (int i = 0; i < 12; ++i) line.push_back(0.3 - 0.05 * i), fixed.push_back(i < 2 || i >= 10);
+  const std::vector<double> faired = leastAccelerationFill(line, fixed, std::vector<double>(line.size(), 0.01));
+  for (size_t i = 0; i < line.size(); ++i) EXPECT_NEAR(faired[i], line[i], 1e-12) << i;
+}
+
+// The kinked thigh as a one-leg walk: configuration entry 8 (j7) the thigh, 9 (j8) the shin.
+std::vector<TimedConfiguration> kinkedFrames(const Kinked& k) {
+  std::vector<TimedConfiguration> frames;
+  for (size_t i = 0; i < k.thigh.size(); ++i) {
+    Configuration q{};
+    q[8] = k.thigh[i];
+    q[9] = -1.2;
+    frames.push_back({0.04 * static_cast<double>(i), q});
+  }
+  return frames;
+}
+
+std::vector<int> plantedBits(const Kinked& k) {
+  std::vector<int> bits;
+  for (char p : k.planted) bits.push_back(p ? 1 : 0);
+  return bits;
+}
+
+TEST(SwingFairing, ASwingIsFairedBetweenItsPlantedFramesAndNeverOntoATouchingPose) {
+  const Kinked k = kinkedThigh();
+  const std::vector<FairedLeg> legs{{8, 9}};
+  auto frames = kinkedFrames(k);
+  const long changed = fairSwings(legs, plantedBits(k), {}, SwingFairingSettings{},
+                                  [](size_t, size_t, const Configuration&) { return true; }, frames);
+  EXPECT_EQ(changed, 8);
+  std::vector<double> thigh;
+  for (const auto& f : frames) thigh.push_back(f.q[8]);
+  EXPECT_LT(largestSecondDifference(thigh), 0.08);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    if (!k.planted[i]) continue;
+    EXPECT_EQ(frames[i].q[8], k.thigh[i]) << i;
+  }
+
+  // An obstacle behind the leg: a thigh further back than 0.4 would touch it. No faired frame
+  // goes there, though the free fill did (it carries the stance's rate on past lift-off).
+  double freeLowest = 1;
+  for (size_t i = 6; i < 14; ++i) freeLowest = std::min(freeLowest, thigh[i]);
+  ASSERT_LT(freeLowest, 0.4 - 1e-3);
+  auto blocked = kinkedFrames(k);
+  auto clearOfIt = [](size_t, size_t, const Configuration& q) { return q[8] >= 0.4 - 1e-9; };
+  fairSwings(legs, plantedBits(k), {}, SwingFairingSettings{}, clearOfIt, blocked);
+  for (size_t i = 0; i < blocked.size(); ++i) EXPECT_TRUE(clearOfIt(0, i, blocked[i].q)) << i;
+  std::vector<double> held;
+  for (const auto& f : blocked) held.push_back(f.q[8]);
+  EXPECT_LT(largestSecondDifference(held), largestSecondDifference(k.thigh));  // still fairer than it was
+}
+
+TEST(SwingFairing, KeptFramesAndSwingsWithoutPlantedFramesAroundThemStay) {
+  const Kinked k = kinkedThigh();
+  const std::vector<FairedLeg> legs{{8, 9}};
+  auto always = [](size_t, size_t, const Configuration&) { return true; };
+  // A key frame naming the leg's angles in the middle of the swing keeps them.
+  auto keyed = kinkedFrames(k);
+  std::vector<int> keep(keyed.size(), 0);
+  keep[10] = 1;
+  fairSwings(legs, plantedBits(k), keep, SwingFairingSettings{}, always, keyed);
+  EXPECT_EQ(keyed[10].q[8], k.thigh[10]);
+  EXPECT_NE(keyed[7].q[8], k.thigh[7]);
+  // A swing that runs into the end of the film (a foot still up at the last frame) is not faired.
+  Kinked cut = k;
+  cut.thigh.resize(12), cut.planted.resize(12);
+  auto open = kinkedFrames(cut);
+  EXPECT_EQ(fairSwings(legs, plantedBits(cut), {}, SwingFairingSettings{}, always, open), 0);
+  // Nor one longer than `longest` (a free pendulum, a climb).
+  SwingFairingSettings shortOnly;
+  shortOnly.longest = 0.1;
+  auto frames = kinkedFrames(k);
+  EXPECT_EQ(fairSwings(legs, plantedBits(k), {}, shortOnly, always, frames), 0);
+}
+
+}  // namespace
+}  // namespace sp

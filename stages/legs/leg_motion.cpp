@@ -1059,9 +1059,9 @@ long smoothLiftedLegs(const std::vector<Leg>& legs, const LegSimulation& sim, co
 }
 
 // Fairs the lifted legs' frames between their planted ones (fairSwings): a leg's frames keep
-// its angles where a key frame names them, and every faired pose stays free of the obstacles of
-// its frame's facing. Returns the leg-frames changed.
-long fairLegs(const std::vector<Leg>& legs, const LegSimulation& sim, const std::vector<KeyFrame>& keys,
+// its angles where a key frame names them, and every faired pose stays inside the joints'
+// limits and free of the obstacles of its frame's facing. Returns the leg-frames changed.
+long fairLegs(const Puppet& puppet, const std::vector<Leg>& legs, const LegSimulation& sim, const std::vector<KeyFrame>& keys,
               const std::vector<int>& plantedFeet, const SwingFairingSettings& settings,
               std::vector<TimedConfiguration>& frames) {
   std::vector<FairedLeg> faired;
@@ -1074,8 +1074,15 @@ long fairLegs(const std::vector<Leg>& legs, const LegSimulation& sim, const std:
         if (key.q[static_cast<size_t>(faired[l].thighIndex)] || key.q[static_cast<size_t>(faired[l].shinIndex)])
           keep[i] |= 1 << l;
     }
+  auto inside = [&](int joint, double angle) {
+    const Joint& j = puppet.joint(joint);
+    return angle >= j.minAngle - 1e-12 && angle <= j.maxAngle + 1e-12;
+  };
   return fairSwings(faired, plantedFeet, keep, settings,
-                    [&](size_t l, size_t i, const Configuration& q) { return sim.checker(l, frames[i].t).isFree(q); },
+                    [&](size_t l, size_t i, const Configuration& q) {
+                      return inside(legs[l].thigh, q[faired[l].thighIndex]) &&
+                             inside(legs[l].shin, q[faired[l].shinIndex]) && sim.checker(l, frames[i].t).isFree(q);
+                    },
                     frames);
 }
 
@@ -1173,7 +1180,7 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
   stats.framesSmoothed =
       smoothLiftedLegs(*legs, sim, keys, stats.plantedFeet, settings.swingSmoothing, settings.swingSmoothingTap,
                        motion.frames);
-  stats.framesSmoothed += fairLegs(*legs, sim, keys, stats.plantedFeet, settings.fairing, motion.frames);
+  stats.framesSmoothed += fairLegs(puppet, *legs, sim, keys, stats.plantedFeet, settings.fairing, motion.frames);
   for (size_t i = 0; i < motion.frames.size(); ++i)
     motion.frames[i].q[0] = input[i].q[0];  // back to the scene's x (the legs never move it; exact, as planned)
   const SearchTally& tally = sim.tally();

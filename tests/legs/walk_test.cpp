@@ -704,6 +704,13 @@ TEST(Walking, OverTheStairsTheSwingsAreFairedWithinTheIssuesSecondDifference) {
   EXPECT_GE(m.lowerFootOnSurface, 0.9);
   EXPECT_EQ(faired->stats.framesWithLegContact, 0);
   expectPlantedLegsUnchanged(*faired, *unfaired, puppet);
+  // The swings fold the knee near its stop going up: a faired leg stays inside its limits.
+  for (const TimedConfiguration& f : faired->frames)
+    for (int joint = 7; joint <= 10; ++joint) {
+      const double angle = f.q[configIndexOfJoint(joint)];
+      EXPECT_GE(angle, puppet.joint(joint).minAngle - 1e-9) << "t " << f.t << " joint " << joint;
+      EXPECT_LE(angle, puppet.joint(joint).maxAngle + 1e-9) << "t " << f.t << " joint " << joint;
+    }
 }
 
 TEST(Walking, OnAFastThereAndBackTheSwingsAreFairedWithinTheIssuesSecondDifference) {

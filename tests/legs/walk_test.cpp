@@ -408,7 +408,8 @@ TEST(Walking, TheLegsOfAFlatWalkHaveNoJumps) {
   // No knee flips, no snapped landings, no leg stretched to full reach as a foot lands or lets
   // go: each gave a jump of 0.3 rad/frame^2 or more. Minimum-jerk steps (legs-8) take the
   // largest accelerations off the ends of a swing: 0.128 before, 0.089 then; 0.062 (legs-9) and
-  // 0.060 (legs-10, swings through the joint angles) with the swing smoothing.
+  // 0.060 (legs-10, swings through the joint angles) with the swing smoothing; 0.051 (legs-14,
+  // constant-acceleration joint swings, faired between their planted frames).
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet));
   ASSERT_TRUE(motion.isOk()) << motion.status().message();

@@ -244,6 +244,7 @@ TEST(Walking, TheContactModelsPlantedFeetAreRecordedAndALiftedLegIsSmoothed) {
   const auto trajectory = flatWalk(puppet);
   LegMotionSettings rough;
   rough.swingSmoothing = 0;
+  rough.fairing.pull = 0;
   auto smoothed = computeLegMotion(puppet, kFlatGround, trajectory);
   auto raw = computeLegMotion(puppet, kFlatGround, trajectory, rough);
   ASSERT_TRUE(smoothed.isOk() && raw.isOk());
@@ -407,7 +408,8 @@ TEST(Walking, TheLegsOfAFlatWalkHaveNoJumps) {
   // No knee flips, no snapped landings, no leg stretched to full reach as a foot lands or lets
   // go: each gave a jump of 0.3 rad/frame^2 or more. Minimum-jerk steps (legs-8) take the
   // largest accelerations off the ends of a swing: 0.128 before, 0.089 then; 0.062 (legs-9) and
-  // 0.060 (legs-10, swings through the joint angles) with the swing smoothing.
+  // 0.060 (legs-10, swings through the joint angles) with the swing smoothing; 0.051 (legs-14,
+  // constant-acceleration joint swings, faired between their planted frames).
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet));
   ASSERT_TRUE(motion.isOk()) << motion.status().message();
@@ -427,6 +429,7 @@ TEST(Walking, ALongSwingGoesThroughTheJointAnglesAndNeedsNoSmoothing) {
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   LegMotionSettings unsmoothed;
   unsmoothed.swingSmoothing = 0;
+  unsmoothed.fairing.pull = 0;
   auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet), unsmoothed);
   ASSERT_TRUE(motion.isOk()) << motion.status().message();
   const WalkMetrics m = measureWalk(puppet, kFlatGround, motion->frames, {}, motion->stats.plantedFeet);
@@ -445,6 +448,7 @@ TEST(Walking, TheLadysStepsSwingThroughTheirJointAnglesToo) {
   const Puppet puppet = shippedScene("meeting").actors[0].puppet;
   LegMotionSettings unsmoothed;
   unsmoothed.swingSmoothing = 0;
+  unsmoothed.fairing.pull = 0;
   for (const LegMotionSettings& settings : {LegMotionSettings{}, unsmoothed}) {
     auto motion = computeLegMotion(puppet, kFlatGround, flatWalk(puppet), settings);
     ASSERT_TRUE(motion.isOk()) << motion.status().message();
@@ -661,6 +665,75 @@ TEST(Walking, TheLadyWalksUpTheBridgesRampInOppositionWithAFootDown) {
   EXPECT_LE(airborne, 10);
   EXPECT_GE(m.lowerFootOnSurface, 0.9);
   EXPECT_EQ(motion->stats.framesWithLegContact, 0);
+}
+
+// Issue 13, legs-14: the swing fairing. A planted leg's angles are the stance's (the hip and
+// the hold fix them), so at lift-off and at landing the joint's rate must turn from the
+// stance's; the fairing spreads that turn over the swing's frames.
+
+// The legs of `faired` and `unfaired` agree wherever a foot is planted: the fairing moves lifted
+// legs only, and the contact model (which feet hold, and where) is the same.
+void expectPlantedLegsUnchanged(const LegMotion& faired, const LegMotion& unfaired, const Puppet& puppet) {
+  ASSERT_EQ(faired.stats.plantedFeet, unfaired.stats.plantedFeet);
+  const auto legs = legsOfPuppet(puppet);
+  ASSERT_TRUE(legs.isOk());
+  for (size_t i = 0; i < faired.frames.size(); ++i)
+    for (size_t l = 0; l < legs->size(); ++l) {
+      if ((faired.stats.plantedFeet[i] & (1 << l)) == 0) continue;
+      for (int joint : {(*legs)[l].thigh, (*legs)[l].shin})
+        EXPECT_EQ(faired.frames[i].q[configIndexOfJoint(joint)], unfaired.frames[i].q[configIndexOfJoint(joint)])
+            << "frame " << i << " joint " << joint;
+    }
+}
+
+TEST(Walking, OverTheStairsTheSwingsAreFairedWithinTheIssuesSecondDifference) {
+  // Up four 5 cm risers and down four: 0.114 rad/frame^2 (99th percentile) without the fairing,
+  // 0.073 with it; the contact, the planted legs and the other figures as they were.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  LegMotionSettings unfairedSettings;
+  unfairedSettings.fairing.pull = 0;
+  auto faired = computeLegMotion(puppet, kStairs, stairWalk(puppet));
+  auto unfaired = computeLegMotion(puppet, kStairs, stairWalk(puppet), unfairedSettings);
+  ASSERT_TRUE(faired.isOk() && unfaired.isOk());
+  const WalkMetrics m = measureWalk(puppet, kStairs, faired->frames, {}, faired->stats.plantedFeet);
+  const WalkMetrics before = measureWalk(puppet, kStairs, unfaired->frames, {}, unfaired->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m) + " | unfaired: " + walkMetricsLine(before));
+  EXPECT_GT(before.legSecondDifferenceP99, 0.1);
+  EXPECT_LE(m.legSecondDifferenceP99, 0.08);
+  EXPECT_LE(m.plantedSlipP95, 0.004);
+  EXPECT_LE(m.thighCorrelation, -0.3);
+  EXPECT_GE(m.lowerFootOnSurface, 0.9);
+  EXPECT_EQ(faired->stats.framesWithLegContact, 0);
+  expectPlantedLegsUnchanged(*faired, *unfaired, puppet);
+  // The swings fold the knee near its stop going up: a faired leg stays inside its limits.
+  for (const TimedConfiguration& f : faired->frames)
+    for (int joint = 7; joint <= 10; ++joint) {
+      const double angle = f.q[configIndexOfJoint(joint)];
+      EXPECT_GE(angle, puppet.joint(joint).minAngle - 1e-9) << "t " << f.t << " joint " << joint;
+      EXPECT_LE(angle, puppet.joint(joint).maxAngle + 1e-9) << "t " << f.t << " joint " << joint;
+    }
+}
+
+TEST(Walking, OnAFastThereAndBackTheSwingsAreFairedWithinTheIssuesSecondDifference) {
+  // At up to 0.56 m/s a swing lasts about a quarter of a second and lifts in the frame where the
+  // other foot lands: 0.083 rad/frame^2 without the fairing, 0.057 with it.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const ThereAndBack walk = thereAndBack(puppet);
+  LegMotionSettings unfairedSettings;
+  unfairedSettings.fairing.pull = 0;
+  auto faired = computeLegMotion(puppet, kFlatGround, walk.frames, {}, {}, walk.facings);
+  auto unfaired = computeLegMotion(puppet, kFlatGround, walk.frames, unfairedSettings, {}, walk.facings);
+  ASSERT_TRUE(faired.isOk() && unfaired.isOk());
+  const WalkMetrics m = measureWalk(puppet, kFlatGround, faired->frames, walk.facings, faired->stats.plantedFeet);
+  const WalkMetrics before =
+      measureWalk(puppet, kFlatGround, unfaired->frames, walk.facings, unfaired->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m) + " | unfaired: " + walkMetricsLine(before));
+  EXPECT_GT(before.legSecondDifferenceP99, 0.08);
+  EXPECT_LE(m.legSecondDifferenceP99, 0.07);
+  EXPECT_LE(m.plantedSlipP95, 0.004);
+  EXPECT_LE(m.thighCorrelation, -0.3);
+  EXPECT_EQ(faired->stats.framesWithLegContact, 0);
+  expectPlantedLegsUnchanged(*faired, *unfaired, puppet);
 }
 
 }  // namespace

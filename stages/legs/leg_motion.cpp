@@ -918,10 +918,18 @@ class LegSimulation {
       writeLeg(q, legs_[l], thigh, shin);
       const LegCollisionChecker& checker = *checkers_[segment_][l];
       if (!checker.isFree(q)) {
+        correctedAt_[static_cast<size_t>(k)] = 1;
+        // The leg swinging into an obstacle from a free pose stops where it touches (an inelastic
+        // contact); only a leg the body carried in is searched out.
+        if (auto stop = stopAtContact(checker, q, previousTick_[l].first, previousTick_[l].second)) {
+          thigh = stop->first, shin = stop->second;
+          state = legAt(q0[2], thetaVelocity, thigh, shin);
+          previousTick_[l] = {thigh, shin};
+          continue;
+        }
         LegSearchResult r =
             searchFreeLegPose(checker, q, previousTick_[l].first, previousTick_[l].second, settings_.search, &memory_[l]);
         tally_.add(r);
-        correctedAt_[static_cast<size_t>(k)] = 1;
         if (r.found) {
           thigh = r.thigh, shin = r.shin;
         } else {  // keep the planner's (collision-free) leg pose here
@@ -1157,6 +1165,13 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
       const int ti = configIndexOfJoint(leg.thigh), si = configIndexOfJoint(leg.shin);
       if (previous.size() <= l) previous.push_back({q[ti], q[si]});
       if (!sim.checker(l, in.t).isFree(q)) {  // between two ticks the interpolated pose may touch
+        // Stopped where it touches on its way from the last frame's free pose, else searched out.
+        if (auto stop = stopAtContact(sim.checker(l, in.t), q, previous[l].first, previous[l].second)) {
+          corrected = true;
+          writeLeg(q, leg, stop->first, stop->second);
+          previous[l] = {q[ti], q[si]};
+          continue;
+        }
         LegSearchResult r =
             searchFreeLegPose(sim.checker(l, in.t), q, previous[l].first, previous[l].second, settings.search, &memory[l]);
         sim.tally().add(r);

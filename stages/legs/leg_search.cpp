@@ -234,4 +234,33 @@ LegSearchResult searchFreeLegPose(const LegCollisionChecker& checker, const Conf
   return result;
 }
 
+std::optional<std::pair<double, double>> stopAtContact(const LegCollisionChecker& checker, const Configuration& q,
+                                                       double fromThigh, double fromShin) {
+  const int ti = configIndexOfJoint(checker.leg().thigh), si = configIndexOfJoint(checker.leg().shin);
+  const double toThigh = q[ti], toShin = q[si];
+  auto at = [&](double f) {
+    Configuration p = q;
+    p[ti] = fromThigh + f * (toThigh - fromThigh);
+    p[si] = fromShin + f * (toShin - fromShin);
+    return p;
+  };
+  if (!checker.isFree(at(0))) return std::nullopt;
+  constexpr int kScan = 8;
+  double free = 0, touching = 1;
+  for (int i = 1; i <= kScan; ++i) {
+    const double f = static_cast<double>(i) / kScan;
+    if (!checker.isFree(at(f))) {
+      touching = f;
+      break;
+    }
+    free = f;
+  }
+  const double span = std::max(std::fabs(toThigh - fromThigh), std::fabs(toShin - fromShin));
+  while ((touching - free) * span > 1e-4) {
+    const double mid = 0.5 * (free + touching);
+    (checker.isFree(at(mid)) ? free : touching) = mid;
+  }
+  return std::make_pair(fromThigh + free * (toThigh - fromThigh), fromShin + free * (toShin - fromShin));
+}
+
 }  // namespace sp

@@ -97,6 +97,13 @@ LegSearchResult searchFreeLegPose(const LegCollisionChecker& checker, const Conf
                                   double preferShin, const LegSearchSettings& settings,
                                   LegSearchMemory* memory = nullptr);
 
+// An inelastic contact: the leg moving in a straight line through its (thigh, shin) angles
+// from (fromThigh, fromShin) to q's leg angles stops where it first touches an obstacle (under
+// q's body pose). The last free pose before that, within 1e-4 rad; nothing when the start is
+// not free there.
+std::optional<std::pair<double, double>> stopAtContact(const LegCollisionChecker& checker, const Configuration& q,
+                                                       double fromThigh, double fromShin);
+
 // Clamps an angle into a joint's limits.
 double clampToLimits(const Joint& joint, double angle);
 

@@ -921,7 +921,8 @@ class LegSimulation {
         correctedAt_[static_cast<size_t>(k)] = 1;
         // The leg swinging into an obstacle from a free pose stops where it touches (an inelastic
         // contact); only a leg the body carried in is searched out.
-        if (auto stop = stopAtContact(checker, q, previousTick_[l].first, previousTick_[l].second)) {
+        if (auto stop = settings_.stopAtContact ? stopAtContact(checker, q, previousTick_[l].first, previousTick_[l].second)
+                                                : std::nullopt) {
           thigh = stop->first, shin = stop->second;
           state = legAt(q0[2], thetaVelocity, thigh, shin);
           previousTick_[l] = {thigh, shin};
@@ -1166,7 +1167,8 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
       if (previous.size() <= l) previous.push_back({q[ti], q[si]});
       if (!sim.checker(l, in.t).isFree(q)) {  // between two ticks the interpolated pose may touch
         // Stopped where it touches on its way from the last frame's free pose, else searched out.
-        if (auto stop = stopAtContact(sim.checker(l, in.t), q, previous[l].first, previous[l].second)) {
+        if (auto stop = settings.stopAtContact ? stopAtContact(sim.checker(l, in.t), q, previous[l].first, previous[l].second)
+                                               : std::nullopt) {
           corrected = true;
           writeLeg(q, leg, stop->first, stop->second);
           previous[l] = {q[ti], q[si]};

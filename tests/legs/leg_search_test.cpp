@@ -96,6 +96,47 @@ TEST(LegSearch, LegPushedIntoAFloorEndsOnTheNearestFreePose) {
     }
 }
 
+TEST(LegSearch, ALegSwingingIntoAFloorStopsWhereItTouches) {
+  // From a bent leg clear of the floor towards the straight leg 2 cm in it: the leg stops on
+  // its way there, at the last free pose before it touches (an inelastic contact), where the
+  // search would have sent it to the nearest free grid pose around the straight leg instead.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const Leg leg{7, 8};
+  LegCollisionChecker checker(floorAt(kFloorTop), puppet, leg);
+  Configuration q = restConfiguration(puppet, 1.2, 0.60);
+  for (int j = 7; j <= 10; ++j) q[configIndexOfJoint(j)] = 0;
+  ASSERT_FALSE(checker.isFree(q));
+  const double fromThigh = 0.9, fromShin = -1.6;
+  Configuration from = q;
+  from[configIndexOfJoint(7)] = fromThigh;
+  from[configIndexOfJoint(8)] = fromShin;
+  ASSERT_TRUE(checker.isFree(from));
+
+  const auto stop = stopAtContact(checker, q, fromThigh, fromShin);
+  ASSERT_TRUE(stop.has_value());
+  // On the straight line from the start towards the target, free, and touching just past it.
+  const double f = 1 - stop->first / fromThigh;
+  EXPECT_GT(f, 0.05);
+  EXPECT_LT(f, 0.95);
+  EXPECT_NEAR(stop->second, fromShin * (1 - f), 1e-9);
+  auto at = [&](double share) {
+    Configuration p = q;
+    p[configIndexOfJoint(7)] = fromThigh * (1 - share);
+    p[configIndexOfJoint(8)] = fromShin * (1 - share);
+    return p;
+  };
+  EXPECT_TRUE(checker.isFree(at(f)));
+  EXPECT_FALSE(checker.isFree(at(f + 2e-3)));
+  for (double g = 0; g < f; g += 0.01) EXPECT_TRUE(checker.isFree(at(g))) << g;
+  // No nearer the start than that: the search's answer from the same target lies beyond it.
+  const LegSearchResult searched = searchFreeLegPose(checker, q, fromThigh, fromShin, {});
+  ASSERT_TRUE(searched.found);
+  EXPECT_GT(std::hypot(searched.thigh - fromThigh, searched.shin - fromShin),
+            std::hypot(stop->first - fromThigh, stop->second - fromShin));
+  // A start that touches itself gives nothing: that leg is the search's.
+  EXPECT_FALSE(stopAtContact(checker, q, 0.0, 0.0).has_value());
+}
+
 TEST(LegSearch, PrefersTheFreePoseNearestThePreviousFrame) {
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   // A thin post through the middle of the hanging shin: the leg can step off it forwards or

@@ -928,13 +928,8 @@ class LegSimulation {
           previousTick_[l] = {thigh, shin};
           continue;
         }
-        // A leg the body carried into the obstacle is pushed out the least way from where it was
-        // (the search outward from the previous tick's pose, preferring the pendulum's among the
-        // nearest free ones), not from where the pendulum would have it, which may be deep in.
-        Configuration from = q;
-        if (settings_.stopAtContact) writeLeg(from, legs_[l], previousTick_[l].first, previousTick_[l].second);
-        const auto prefer = settings_.stopAtContact ? std::make_pair(thigh, shin) : previousTick_[l];
-        LegSearchResult r = searchFreeLegPose(checker, from, prefer.first, prefer.second, settings_.search, &memory_[l]);
+        LegSearchResult r =
+            searchFreeLegPose(checker, q, previousTick_[l].first, previousTick_[l].second, settings_.search, &memory_[l]);
         tally_.add(r);
         if (r.found) {
           thigh = r.thigh, shin = r.shin;

@@ -1,7 +1,7 @@
 // The lower body rebuilt (paper section 5): the planner's leg angles are discarded, each leg
 // segment swings as a damped pendulum driven by its pivot, and a leg that swings into a
 // same-layer obstacle stops where it touches it (an inelastic contact) or, where the body
-// carried it in, is moved to the nearest free grid pose by a breadth-first search from where it was.
+// carried it in, is moved to the nearest free grid pose by a breadth-first search.
 #pragma once
 
 #include <functional>
@@ -24,7 +24,7 @@ struct LegMotionSettings {
   double internalStep = 1e-3;  // s: the pendulum's integration step, independent of the fps
   int contactEvery = 10;       // internal steps between collision corrections (10 ms)
   LegSearchSettings search;
-  bool stopAtContact = true;           // a leg swinging into an obstacle from a free pose stops where it touches, one carried in is searched out from its last pose; off: the paper's BFS from the pendulum's pose alone
+  bool stopAtContact = true;           // a leg swinging into an obstacle from a free pose stops where it touches; off: searched out (the paper's BFS alone)
   Eigen::Vector2d gravity = kGravity;
   bool footContact = true;             // feet plant on the same-layer surface (issue 13); off: free pendulums
   double softZone = 12 * M_PI / 180;   // rad: a joint limit pushes back over this last part of the range

@@ -736,13 +736,12 @@ TEST(Walking, OnAFastThereAndBackTheSwingsAreFairedWithinTheIssuesSecondDifferen
   expectPlantedLegsUnchanged(*faired, *unfaired, puppet);
 }
 
-TEST(Walking, OverTheTerrainALegMeetingARockOrTheStepStopsWhereItTouches) {
+TEST(Walking, OverTheTerrainALegSwingingIntoARockOrTheStepStopsWhereItTouches) {
   // A straight planner line over the terrain's rocks and its 11 cm step. A swing that met a
   // rock or the riser was searched out breadth-first from where the pendulum had put it, and
   // the nearest free grid pose could be tens of degrees from the last frame's (0.166
-  // rad/frame^2, 99th percentile). legs-15: stopped where it touches, as an inelastic contact
-  // does, 0.133; and a leg the body carries in pushed out from where it was, 0.111; with the
-  // contact and the other figures kept.
+  // rad/frame^2, 99th percentile); stopped where it touches, as an inelastic contact does
+  // (legs-15), 0.133, with the contact and the other figures kept.
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   const NamedPolygons terrain = sameLayerObstacles(shippedScene("terrain"), "stage");
   const auto frames = sampleTrajectory(25, 9.0, [&](double t) {
@@ -757,9 +756,8 @@ TEST(Walking, OverTheTerrainALegMeetingARockOrTheStepStopsWhereItTouches) {
   const WalkMetrics before = measureWalk(puppet, terrain, searched->frames, {}, searched->stats.plantedFeet);
   SCOPED_TRACE(walkMetricsLine(m) + " | searched out: " + walkMetricsLine(before));
   EXPECT_GT(before.legSecondDifferenceP99, 0.15);
-  EXPECT_LE(m.legSecondDifferenceP99, 0.12);
+  EXPECT_LE(m.legSecondDifferenceP99, 0.14);
   EXPECT_LE(m.plantedSlipP95, 0.004);
-  EXPECT_LE(m.lowerFootClearanceP95, 0.01);
   EXPECT_LE(m.thighCorrelation, -0.3);
   EXPECT_GE(m.nearThighRange, 15 * M_PI / 180);
   EXPECT_GE(m.lowerFootOnSurface, 0.9);

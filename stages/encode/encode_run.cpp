@@ -97,6 +97,16 @@ Status runEncodeStage(StageContext& ctx) {
     const std::string film = ctx.outPath(scene->name + ".mp4"), preview = ctx.outPath("preview.mp4");
     std::vector<VideoTarget> targets{{muxes ? film + kVideoOnly : film, 0},
                                      {muxes ? preview + kVideoOnly : preview, kPreviewWidth, kPreviewQuality, kPreviewPreset}};
+    // The video-only files wait for the mux, which removes them however it ends; removed here
+    // too should the stage end before the mux (the sound's encoding failed or was interrupted).
+    struct RemoveVideoOnly {
+      const std::vector<VideoTarget>& targets;
+      bool active;
+      ~RemoveVideoOnly() {
+        if (active)
+          for (const VideoTarget& t : targets) std::remove(t.path.c_str());
+      }
+    } removeVideoOnly{targets, muxes};
     // The sound is encoded once, on a thread of its own while the video encodes, into an
     // audio-only MP4 that the mux copies into the film and the preview.
     SoundWhileVideo soundTrack(sound ? &*sound : nullptr, seconds, mux.audioBitrate, film + kAudioOnly);

@@ -686,6 +686,13 @@ void expectPlantedLegsUnchanged(const LegMotion& faired, const LegMotion& unfair
     }
 }
 
+// What a change to the swings must keep of issue 13's targets: no planted foot slides, and the
+// legs step in opposition.
+void expectStepsKept(const WalkMetrics& m) {
+  EXPECT_LE(m.plantedSlipP95, 0.004);
+  EXPECT_LE(m.thighCorrelation, -0.3);
+}
+
 TEST(Walking, OverTheStairsTheSwingsAreFairedWithinTheIssuesSecondDifference) {
   // Up four 5 cm risers and down four: 0.114 rad/frame^2 (99th percentile) without the fairing,
   // 0.073 with it; the contact, the planted legs and the other figures as they were.
@@ -700,8 +707,7 @@ TEST(Walking, OverTheStairsTheSwingsAreFairedWithinTheIssuesSecondDifference) {
   SCOPED_TRACE(walkMetricsLine(m) + " | unfaired: " + walkMetricsLine(before));
   EXPECT_GT(before.legSecondDifferenceP99, 0.1);
   EXPECT_LE(m.legSecondDifferenceP99, 0.08);
-  EXPECT_LE(m.plantedSlipP95, 0.004);
-  EXPECT_LE(m.thighCorrelation, -0.3);
+  expectStepsKept(m);
   EXPECT_GE(m.lowerFootOnSurface, 0.9);
   EXPECT_EQ(faired->stats.framesWithLegContact, 0);
   expectPlantedLegsUnchanged(*faired, *unfaired, puppet);
@@ -730,8 +736,7 @@ TEST(Walking, OnAFastThereAndBackTheSwingsAreFairedWithinTheIssuesSecondDifferen
   SCOPED_TRACE(walkMetricsLine(m) + " | unfaired: " + walkMetricsLine(before));
   EXPECT_GT(before.legSecondDifferenceP99, 0.08);
   EXPECT_LE(m.legSecondDifferenceP99, 0.07);
-  EXPECT_LE(m.plantedSlipP95, 0.004);
-  EXPECT_LE(m.thighCorrelation, -0.3);
+  expectStepsKept(m);
   EXPECT_EQ(faired->stats.framesWithLegContact, 0);
   expectPlantedLegsUnchanged(*faired, *unfaired, puppet);
 }
@@ -757,8 +762,7 @@ TEST(Walking, OverTheTerrainALegSwingingIntoARockOrTheStepStopsWhereItTouches) {
   SCOPED_TRACE(walkMetricsLine(m) + " | searched out: " + walkMetricsLine(before));
   EXPECT_GT(before.legSecondDifferenceP99, 0.15);
   EXPECT_LE(m.legSecondDifferenceP99, 0.14);
-  EXPECT_LE(m.plantedSlipP95, 0.004);
-  EXPECT_LE(m.thighCorrelation, -0.3);
+  expectStepsKept(m);
   EXPECT_GE(m.nearThighRange, 15 * M_PI / 180);
   EXPECT_GE(m.lowerFootOnSurface, 0.9);
   EXPECT_EQ(stopped->stats.framesWithLegContact, 0);

@@ -212,6 +212,21 @@ struct SearchTally {
   }
 };
 
+// A leg that touches an obstacle in q, put where it may be: stopped where it first touched on
+// its way from `from` (an inelastic contact) when the settings say so, else at the breadth-first
+// search's nearest free pose (tallied). Nothing when neither finds one.
+std::optional<std::pair<double, double>> freeLegPose(const LegCollisionChecker& checker, const Configuration& q,
+                                                     const std::pair<double, double>& from,
+                                                     const LegMotionSettings& settings, LegSearchMemory& memory,
+                                                     SearchTally& tally) {
+  if (settings.stopAtContact)
+    if (auto stop = stopAtContact(checker, q, from.first, from.second)) return stop;
+  LegSearchResult r = searchFreeLegPose(checker, q, from.first, from.second, settings.search, &memory);
+  tally.add(r);
+  if (!r.found) return std::nullopt;
+  return std::make_pair(r.thigh, r.shin);
+}
+
 // The (thigh lift, knee fold) pairs a joint-space swing may take, 2° apart, the thigh from -20°
 // to 50°, the knee from -10° to 50°, the smallest first (the tie-break among equally smooth ones).
 const std::vector<std::pair<double, double>>& swingFolds() {
@@ -921,18 +936,8 @@ class LegSimulation {
         correctedAt_[static_cast<size_t>(k)] = 1;
         // The leg swinging into an obstacle from a free pose stops where it touches (an inelastic
         // contact); only a leg the body carried in is searched out.
-        if (auto stop = settings_.stopAtContact ? stopAtContact(checker, q, previousTick_[l].first, previousTick_[l].second)
-                                                : std::nullopt) {
-          thigh = stop->first, shin = stop->second;
-          state = legAt(q0[2], thetaVelocity, thigh, shin);
-          previousTick_[l] = {thigh, shin};
-          continue;
-        }
-        LegSearchResult r =
-            searchFreeLegPose(checker, q, previousTick_[l].first, previousTick_[l].second, settings_.search, &memory_[l]);
-        tally_.add(r);
-        if (r.found) {
-          thigh = r.thigh, shin = r.shin;
+        if (auto pose = freeLegPose(checker, q, previousTick_[l], settings_, memory_[l], tally_)) {
+          thigh = pose->first, shin = pose->second;
         } else {  // keep the planner's (collision-free) leg pose here
           unresolvedAt_[static_cast<size_t>(k)] = 1;
           thigh = q0[configIndexOfJoint(legs_[l].thigh)], shin = q0[configIndexOfJoint(legs_[l].shin)];
@@ -1020,6 +1025,15 @@ double valueAt(const std::vector<TimedConfiguration>& frames, int d, double t) {
   return a.q[d] + f * (b.q[d] - a.q[d]);
 }
 
+// Whether a key frame at time t names the leg's thigh or shin angle (the leg keeps it there).
+bool keyNamesLeg(const std::vector<KeyFrame>& keys, double t, const Leg& leg) {
+  for (const KeyFrame& key : keys)
+    if (std::fabs(key.time - t) < 1e-9 &&
+        (key.q[static_cast<size_t>(configIndexOfJoint(leg.thigh))] || key.q[static_cast<size_t>(configIndexOfJoint(leg.shin))]))
+      return true;
+  return false;
+}
+
 // Smooths the angles of each leg over the frames where its foot is lifted (a planted leg is
 // left exactly as the contact holds it; key frames naming leg angles keep them): `passes` of
 // the binomial filter [1 4 6 4 1] / 16 with taps `tap` seconds apart over the thigh and shin
@@ -1032,11 +1046,6 @@ long smoothLiftedLegs(const std::vector<Leg>& legs, const LegSimulation& sim, co
                       std::vector<TimedConfiguration>& frames) {
   const size_t n = frames.size();
   if (n < 3 || passes <= 0 || !(tap > 0)) return 0;
-  auto keyed = [&](double t, int joint) {
-    for (const KeyFrame& key : keys)
-      if (std::fabs(key.time - t) < 1e-9 && key.q[static_cast<size_t>(configIndexOfJoint(joint))]) return true;
-    return false;
-  };
   std::vector<std::vector<char>> changed(legs.size(), std::vector<char>(n, 0));
   for (size_t l = 0; l < legs.size(); ++l) {
     const int ti = configIndexOfJoint(legs[l].thigh), si = configIndexOfJoint(legs[l].shin);
@@ -1046,7 +1055,7 @@ long smoothLiftedLegs(const std::vector<Leg>& legs, const LegSimulation& sim, co
         const double t = before[i].t;
         if (t - 2 * tap < before.front().t - 1e-9 || t + 2 * tap > before.back().t + 1e-9) continue;
         if (plantedFeet[i] & (1 << l)) continue;
-        if (keyed(t, legs[l].thigh) || keyed(t, legs[l].shin)) continue;
+        if (keyNamesLeg(keys, t, legs[l])) continue;
         auto smooth = [&](int d) {
           return (valueAt(before, d, t - 2 * tap) + 4 * valueAt(before, d, t - tap) + 6 * before[i].q[d] +
                   4 * valueAt(before, d, t + tap) + valueAt(before, d, t + 2 * tap)) / 16;
@@ -1077,12 +1086,8 @@ long fairLegs(const Puppet& puppet, const std::vector<Leg>& legs, const LegSimul
   for (const Leg& leg : legs) faired.push_back({configIndexOfJoint(leg.thigh), configIndexOfJoint(leg.shin)});
   std::vector<int> keep(frames.size(), 0);
   for (size_t i = 0; i < frames.size(); ++i)
-    for (const KeyFrame& key : keys) {
-      if (std::fabs(key.time - frames[i].t) >= 1e-9) continue;
-      for (size_t l = 0; l < legs.size(); ++l)
-        if (key.q[static_cast<size_t>(faired[l].thighIndex)] || key.q[static_cast<size_t>(faired[l].shinIndex)])
-          keep[i] |= 1 << l;
-    }
+    for (size_t l = 0; l < legs.size(); ++l)
+      if (keyNamesLeg(keys, frames[i].t, legs[l])) keep[i] |= 1 << l;
   auto inside = [&](int joint, double angle) {
     const Joint& j = puppet.joint(joint);
     return angle >= j.minAngle - 1e-12 && angle <= j.maxAngle + 1e-12;
@@ -1167,19 +1172,9 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
       if (previous.size() <= l) previous.push_back({q[ti], q[si]});
       if (!sim.checker(l, in.t).isFree(q)) {  // between two ticks the interpolated pose may touch
         // Stopped where it touches on its way from the last frame's free pose, else searched out.
-        if (auto stop = settings.stopAtContact ? stopAtContact(sim.checker(l, in.t), q, previous[l].first, previous[l].second)
-                                               : std::nullopt) {
-          corrected = true;
-          writeLeg(q, leg, stop->first, stop->second);
-          previous[l] = {q[ti], q[si]};
-          continue;
-        }
-        LegSearchResult r =
-            searchFreeLegPose(sim.checker(l, in.t), q, previous[l].first, previous[l].second, settings.search, &memory[l]);
-        sim.tally().add(r);
         corrected = true;
-        if (r.found) {
-          writeLeg(q, leg, r.thigh, r.shin);
+        if (auto pose = freeLegPose(sim.checker(l, in.t), q, previous[l], settings, memory[l], sim.tally())) {
+          writeLeg(q, leg, pose->first, pose->second);
         } else {
           unresolved = true;
           writeLeg(q, leg, in.q[ti], in.q[si]);

@@ -26,6 +26,7 @@ std::string settingsText(const LegMotionSettings& s) {
               {"contact_every", s.contactEvery},
               {"grid_step", s.search.gridStep},
               {"max_depth", s.search.maxDepth},
+              {"stop_at_contact", s.stopAtContact},
               {"gravity", {s.gravity.x(), s.gravity.y()}},
               {"foot_contact", s.footContact},
               {"soft_zone", s.softZone},

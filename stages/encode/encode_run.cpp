@@ -88,13 +88,13 @@ Status runEncodeStage(StageContext& ctx) {
       sound = std::move(*decoded);
       SP_RETURN_IF_ERROR(checkMuxElements(true));
     }
+    const std::string film = ctx.outPath(scene->name + ".mp4"), preview = ctx.outPath("preview.mp4");
     MuxInput mux;
     mux.seconds = seconds;
-    mux.audio = sound ? &*sound : nullptr;
+    if (sound) mux.audioTrack = film + kAudioOnly;  // encoded by soundTrack below
     if (scene->video.captions == "track") mux.captions = captions;
-    const bool muxes = mux.audio || !mux.captions.empty();
+    const bool muxes = sound || !mux.captions.empty();
 
-    const std::string film = ctx.outPath(scene->name + ".mp4"), preview = ctx.outPath("preview.mp4");
     std::vector<VideoTarget> targets{{muxes ? film + kVideoOnly : film, 0},
                                      {muxes ? preview + kVideoOnly : preview, kPreviewWidth, kPreviewQuality, kPreviewPreset}};
     // The video-only files wait for the mux, which removes them however it ends; removed here
@@ -109,7 +109,7 @@ Status runEncodeStage(StageContext& ctx) {
     } removeVideoOnly{targets, muxes};
     // The sound is encoded once, on a thread of its own while the video encodes, into an
     // audio-only MP4 that the mux copies into the film and the preview.
-    SoundWhileVideo soundTrack(sound ? &*sound : nullptr, seconds, mux.audioBitrate, film + kAudioOnly);
+    SoundWhileVideo soundTrack(sound ? &*sound : nullptr, seconds, mux.audioBitrate, mux.audioTrack);
     ctx.progress.start("encode", static_cast<long>(paths.size()));
     auto videos = encodeVideos(
         paths, targets, settings, [&](int done) { ctx.progress.update(done); },
@@ -118,10 +118,6 @@ Status runEncodeStage(StageContext& ctx) {
     Status soundDone = soundTrack.finish();
     if (!videos.isOk()) return videos.status();
     SP_RETURN_IF_ERROR(soundDone);
-    if (sound) {
-      mux.audio = nullptr;
-      mux.audioTrack = film + kAudioOnly;
-    }
     if (muxes) {
       auto muxed = muxInto(mux, {{targets[0].path, film}, {targets[1].path, preview}}, static_cast<int>(paths.size()),
                            [] { return interruptRequested(); });

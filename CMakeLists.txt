@@ -69,7 +69,8 @@ add_library(sp_pipeline SHARED
   pipeline/scene_model.cpp
   pipeline/stage_engine.cpp
   pipeline/unit_cache.cpp
-  pipeline/written_hashes.cpp)
+  pipeline/written_hashes.cpp
+  pipeline/written_frames.cpp)
 target_include_directories(sp_pipeline PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(sp_pipeline PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads PNG::PNG JPEG::JPEG
                       opencv_core ${CMAKE_DL_LIBS})

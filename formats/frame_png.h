@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "pipeline/status.h"
+#include "pipeline/written_frames.h"
 
 namespace cv {
 class Mat;
@@ -89,5 +90,8 @@ class FramePngReader {
 // A frame file's bytes as a BGR image: the render stage's PNGs through `reader` (libdeflate),
 // any other image through OpenCV. Empty when the bytes are no image.
 cv::Mat decodeFrameBgr(const std::string& bytes, FramePngReader& reader);
+
+// `pixels` as a BGR image: what decodeFrameBgr gives for their PNG.
+cv::Mat bgrFromPixels(const FramePixels& pixels);
 
 }  // namespace sp

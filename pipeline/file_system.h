@@ -23,6 +23,9 @@ struct FileStat {
   bool operator==(const FileStat& o) const { return size == o.size && mtimeNs == o.mtimeNs && inode == o.inode; }
 };
 
+// Whether an atomic write waits for the disk (fsync) before it returns.
+enum class Durability { kSynced, kUnsynced };
+
 // Side effects on files, behind an interface (a real and a fake implementation).
 class FileSystem {
  public:
@@ -33,8 +36,10 @@ class FileSystem {
   // Writes to a temporary sibling and renames it into place: readers see the old file or the
   // new one, never a part.
   virtual Status writeFileAtomic(const std::string& path, const std::string& bytes) = 0;
-  // As writeFileAtomic, without waiting for the disk (no fsync): for the build log, which a
-  // power cut may lose but a crash never leaves cut short, and which a no-op build rewrites.
+  // As writeFileAtomic, without waiting for the disk (no fsync): for files that a power cut
+  // may lose but a crash never leaves cut short, and that nothing trusts unread: the build log,
+  // which a no-op build rewrites; the render stage's frames and their unit records, which are
+  // hashed again before any reuse.
   virtual Status writeFileAtomicUnsynced(const std::string& path, const std::string& bytes) = 0;
   // True when a regular file or folder exists at path.
   virtual bool exists(const std::string& path) = 0;
@@ -51,6 +56,12 @@ class FileSystem {
   // Bytes free for an unprivileged writer on the file system that holds path (a folder).
   virtual StatusOr<std::uint64_t> freeSpace(const std::string& path) = 0;
 };
+
+// fs.writeFileAtomic or fs.writeFileAtomicUnsynced, as `durability` says.
+inline Status writeFileAtomic(FileSystem& fs, const std::string& path, const std::string& bytes,
+                              Durability durability) {
+  return durability == Durability::kSynced ? fs.writeFileAtomic(path, bytes) : fs.writeFileAtomicUnsynced(path, bytes);
+}
 
 // The machine's file system (POSIX).
 class RealFileSystem : public FileSystem {

@@ -8,6 +8,7 @@
 #include "pipeline/file_system.h"
 #include "pipeline/progress.h"
 #include "pipeline/status.h"
+#include "pipeline/written_frames.h"
 #include "pipeline/written_hashes.h"
 
 namespace sp {
@@ -39,6 +40,9 @@ struct StageContext {
   // Hashes of outputs the stage wrote with the bytes in hand (writeFileAndRecordHash): the
   // engine then records them without reading the files back.
   WrittenHashes written;
+  // The pixels of frame images written earlier in this build (the render stage's), for a
+  // later stage to take instead of decoding the files; null outside a build.
+  WrittenFrames* frames = nullptr;
 
   std::string outPath(const std::string& relative) const { return joinPath(outDir, relative); }
 };

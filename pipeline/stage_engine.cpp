@@ -186,9 +186,11 @@ Status StageEngine::build(const std::string& sceneFile, const std::string& outDi
 
 Status StageEngine::buildStages(const std::string& sceneFile, const std::string& outDir, const BuildOptions& options,
                                 const std::string& until, HashCache& hashes, std::vector<StageOutcome>& outcomes) {
+  WrittenFrames frames;  // one build's: freed when the build ends
   for (auto& stage : stages_) {
     if (interruptRequested()) return Status::interrupted("interrupted before stage " + stage->name());
     StageContext ctx{fs_, sceneFile, outDir, options, progress_, {}, {}, {}};
+    ctx.frames = &frames;
     Stamp next;
     std::string reason;
     SP_RETURN_IF_ERROR(checkFresh(*stage, ctx, hashes, next, reason));

@@ -25,9 +25,10 @@ Status UnitCache::record(const std::string& unit, const std::string& key, const 
   return recordHash(unit, key, sha256Hex(*bytes));
 }
 
-Status UnitCache::recordHash(const std::string& unit, const std::string& key, const std::string& outputHash) {
+Status UnitCache::recordHash(const std::string& unit, const std::string& key, const std::string& outputHash,
+                             Durability durability) {
   SP_RETURN_IF_ERROR(fs_.makeDirs(parentDir(recordPath(unit))));
-  return fs_.writeFileAtomic(recordPath(unit), key + "\n" + outputHash + "\n");
+  return writeFileAtomic(fs_, recordPath(unit), key + "\n" + outputHash + "\n", durability);
 }
 
 }  // namespace sp

@@ -18,8 +18,10 @@ class UnitCache {
   bool fresh(const std::string& unit, const std::string& key, const std::string& output);
   // Records a unit whose output was just written (read back to hash it).
   Status record(const std::string& unit, const std::string& key, const std::string& output);
-  // Records a unit whose output was just written with bytes of hash `outputHash`.
-  Status recordHash(const std::string& unit, const std::string& key, const std::string& outputHash);
+  // Records a unit whose output was just written with bytes of hash `outputHash`. The record
+  // may go unsynced: fresh() trusts no record without hashing the output again.
+  Status recordHash(const std::string& unit, const std::string& key, const std::string& outputHash,
+                    Durability durability = Durability::kSynced);
 
  private:
   std::string recordPath(const std::string& unit) const;

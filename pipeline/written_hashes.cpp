@@ -17,8 +17,8 @@ std::optional<std::string> WrittenHashes::find(const std::string& path, const Fi
 }
 
 StatusOr<std::string> writeFileAndRecordHash(FileSystem& fs, WrittenHashes& written, const std::string& path,
-                                             const std::string& bytes) {
-  SP_RETURN_IF_ERROR(fs.writeFileAtomic(path, bytes));
+                                             const std::string& bytes, Durability durability) {
+  SP_RETURN_IF_ERROR(writeFileAtomic(fs, path, bytes, durability));
   std::string hash = sha256Hex(bytes);
   if (std::optional<FileStat> stat = fs.statFile(path)) written.add(path, *stat, hash);
   return hash;

@@ -29,9 +29,10 @@ class WrittenHashes {
   std::map<std::string, Entry> entries_;
 };
 
-// Writes `bytes` to `path` atomically (FileSystem::writeFileAtomic) and records its hash and
-// stat in `written`: the one call for a stage that has the bytes in hand. Returns the hash.
+// Writes `bytes` to `path` atomically (FileSystem::writeFileAtomic, waiting for the disk or
+// not) and records its hash and stat in `written`: the one call for a stage that has the bytes
+// in hand. Returns the hash.
 StatusOr<std::string> writeFileAndRecordHash(FileSystem& fs, WrittenHashes& written, const std::string& path,
-                                             const std::string& bytes);
+                                             const std::string& bytes, Durability durability = Durability::kSynced);
 
 }  // namespace sp

@@ -18,6 +18,7 @@ sp_add_gtest(unit_tests LIBS sp_stages sp_cli
   unit/image_header_test.cpp
   unit/opencv_io_test.cpp
   unit/stage_runs_test.cpp
+  unit/written_frames_test.cpp
   fuzz/caching_asset_decoder_test.cpp
   fuzz/kept_yaml_loader_test.cpp
   fuzz/kept_puppet_loader_test.cpp

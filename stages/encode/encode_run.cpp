@@ -71,6 +71,8 @@ Status runEncodeStage(StageContext& ctx) {
     EncodeSettings settings;
     settings.fps = scene->screen.fps;
     settings.quality = scene->video.quality;
+    settings.writtenFrames = ctx.frames;
+    const size_t takenBefore = ctx.frames != nullptr ? ctx.frames->taken() : 0;
     std::unique_ptr<CaptionBurner> burner;
     if (scene->video.captions == "burn" && !captions.empty()) {
       auto made = CaptionBurner::make(captions, scene->screen.width, scene->screen.height);
@@ -115,6 +117,9 @@ Status runEncodeStage(StageContext& ctx) {
         paths, targets, settings, [&](int done) { ctx.progress.update(done); },
         [] { return interruptRequested(); });
     ctx.progress.finish();
+    if (ctx.frames != nullptr)
+      ctx.notes.push_back(std::to_string(ctx.frames->taken() - takenBefore) + " of " + std::to_string(paths.size()) +
+                          " frames taken as the render stage of this build left them in memory, the rest decoded");
     Status soundDone = soundTrack.finish();
     if (!videos.isOk()) return videos.status();
     SP_RETURN_IF_ERROR(soundDone);

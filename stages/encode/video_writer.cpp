@@ -43,9 +43,13 @@ std::string x264Pipeline(const std::string& path, int crf, const std::string& pr
          gstreamerQuoted(path);
 }
 
-// One frame as BGR (decodeFrameBgr); empty when unreadable.
-cv::Mat readFrame(const std::string& path, FramePngReader& reader) {
+// One frame as BGR: the pixels `written` holds for the file as it is now, else the file
+// decoded (decodeFrameBgr); empty when unreadable.
+cv::Mat readFrame(const std::string& path, FramePngReader& reader, WrittenFrames* written) {
   RealFileSystem fs;
+  if (written != nullptr)
+    if (std::optional<FileStat> stat = fs.statFile(path))
+      if (std::optional<FramePixels> pixels = written->take(path, *stat)) return bgrFromPixels(*pixels);
   auto bytes = fs.readFile(path);
   return bytes.isOk() ? decodeFrameBgr(*bytes, reader) : cv::Mat();
 }
@@ -54,8 +58,8 @@ cv::Mat readFrame(const std::string& path, FramePngReader& reader) {
 // encoder, so PNG decoding overlaps with encoding.
 class FrameReadAhead {
  public:
-  FrameReadAhead(const std::vector<std::string>& paths, size_t from, size_t depth)
-      : paths_(paths), next_(from), depth_(depth), thread_([this] { readAll(); }) {}
+  FrameReadAhead(const std::vector<std::string>& paths, size_t from, size_t depth, WrittenFrames* written)
+      : paths_(paths), next_(from), depth_(depth), written_(written), thread_([this] { readAll(); }) {}
   ~FrameReadAhead() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -85,7 +89,7 @@ class FrameReadAhead {
         changed_.wait(lock, [&] { return stop_ || ready_.size() < depth_; });
         if (stop_) return;
       }
-      cv::Mat frame = readFrame(paths_[i], reader_);
+      cv::Mat frame = readFrame(paths_[i], reader_, written_);
       std::lock_guard<std::mutex> lock(mutex_);
       ready_.push_back(std::move(frame));
       changed_.notify_all();
@@ -94,6 +98,7 @@ class FrameReadAhead {
 
   const std::vector<std::string>& paths_;
   size_t next_, depth_;
+  WrittenFrames* written_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<cv::Mat> ready_;
@@ -234,7 +239,7 @@ StatusOr<std::vector<EncodeResult>> encodeVideos(const std::vector<std::string>&
   if (targets.empty()) return std::vector<EncodeResult>{};
   if (framePaths.empty()) return Status::failed("no frames to encode into " + targets.front().path);
   FramePngReader firstReader;
-  cv::Mat first = readFrame(framePaths.front(), firstReader);
+  cv::Mat first = readFrame(framePaths.front(), firstReader, settings.writtenFrames);
   if (first.empty()) return Status::ioError("cannot read frame " + framePaths.front());
 
   std::vector<std::unique_ptr<OpenVideo>> videos;
@@ -263,7 +268,7 @@ StatusOr<std::vector<EncodeResult>> encodeVideos(const std::vector<std::string>&
   }
 
   int done = 0;
-  FrameReadAhead reader(framePaths, 1, 4);
+  FrameReadAhead reader(framePaths, 1, 4, settings.writtenFrames);
   for (auto& framePath : framePaths) {
     if (stop && stop()) return abandon(Status::interrupted("encode: interrupted"));
     cv::Mat frame = done == 0 ? first : reader.next();

@@ -18,6 +18,8 @@ class Mat;
 
 namespace sp {
 
+class WrittenFrames;
+
 // One way of writing the video, in the order they are tried.
 enum class VideoBackend {
   kGstreamerX264,  // OpenCV + GStreamer x264enc: quality applied, reproducible bytes
@@ -60,6 +62,9 @@ struct EncodeSettings {
                                      VideoBackend::kFfmpegMpeg4};
   // When set, draws on each frame (index from 0, BGR at the frames' size) before it is encoded.
   std::function<void(int, cv::Mat&)> overlay;
+  // When set, frames whose pixels it holds (the render stage of this build wrote them) are
+  // taken from it instead of being decoded: the same pixels, without inflating the PNGs.
+  WrittenFrames* writtenFrames = nullptr;
 };
 
 // How one video's encode went.

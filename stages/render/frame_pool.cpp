@@ -142,7 +142,7 @@ void writeWorker(const FramePoolOptions& options, const FrameSink& sink, PoolSta
     auto png = encode(frame.image);
     if (!png.isOk()) return state.fail(png.status());
     auto t1 = std::chrono::steady_clock::now();
-    Status written = sink(frame.index, *png);
+    Status written = sink(frame.index, *png, frame.image);
     if (!written.isOk()) return state.fail(written);
     timings.encode += std::chrono::duration<double>(t1 - t0).count();
     timings.write += secondsSince(t1);

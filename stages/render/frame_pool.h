@@ -43,9 +43,10 @@ struct FramePoolTimings {
   long frames = 0;
 };
 
-// Receives one finished frame: its index in `frames` and the PNG bytes. Called from writer
-// threads, several at once; must be thread-safe.
-using FrameSink = std::function<Status(long index, const std::string& png)>;
+// Receives one finished frame: its index in `frames`, the PNG bytes and the pixels they encode
+// (8-bit RGB, row 0 at the bottom). Called from writer threads, several at once; must be
+// thread-safe.
+using FrameSink = std::function<Status(long index, const std::string& png, const cv::Mat& bottomUpRgb)>;
 
 // Renders frames[i] for every i in `todo`. Stops at the first error (or an interrupt).
 Status renderFramePool(const Scene& scene, const RenderAssets& assets, const std::vector<FramePoses>& frames,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <opencv2/core.hpp>
 #include <nlohmann/json.hpp>
 
 #include "formats/frames_file.h"
@@ -43,6 +45,22 @@ Status checkDiskSpace(StageContext& ctx, const Scene& scene, size_t frameCount) 
                         " free; free some space, lower screen.resolution or choose another --out");
 }
 
+// Keeps a written frame's pixels for the encode stage of this build (WrittenFrames), when
+// they fit its budget.
+void keepPixels(WrittenFrames& frames, FileSystem& fs, const std::string& path, const cv::Mat& bottomUpRgb) {
+  std::optional<FileStat> stat = fs.statFile(path);
+  const size_t bytes = bottomUpRgb.total() * bottomUpRgb.elemSize();
+  if (!stat || bottomUpRgb.type() != CV_8UC3 || !frames.hasRoomFor(bytes)) return;
+  FramePixels pixels;
+  pixels.width = bottomUpRgb.cols;
+  pixels.height = bottomUpRgb.rows;
+  const size_t row = 3 * static_cast<size_t>(pixels.width);
+  pixels.rgb.resize(row * static_cast<size_t>(pixels.height));
+  for (int y = 0; y < pixels.height; ++y)
+    std::memcpy(pixels.rgb.data() + row * static_cast<size_t>(y), bottomUpRgb.ptr(pixels.height - 1 - y), row);
+  frames.add(path, *stat, std::move(pixels));
+}
+
 // Renders the frames whose key changed, writes frames.json.
 Status renderFrames(StageContext& ctx, const Scene& scene, const RenderAssets& assets, const std::string& dir,
                     const std::vector<FramePoses>& frames) {
@@ -67,11 +85,17 @@ Status renderFrames(StageContext& ctx, const Scene& scene, const RenderAssets& a
   SP_RETURN_IF_ERROR(checkDiskSpace(ctx, scene, todo.size()));
 
   // Called from several writer threads: each frame has its own file and its own record.
-  FrameSink sink = [&](long index, const std::string& png) -> Status {
+  // Neither waits for the disk. Nothing trusts them unread: a frame is reused only once its
+  // bytes hash to its record's (UnitCache::fresh), and the stage is fresh only when its
+  // outputs have the hashes its stamp holds, so a frame or record that a power cut lost or
+  // cut short is rendered again. Waiting (two fsyncs a frame) made the stage as slow as the
+  // disk: the bridge's frames are 234 MB (issue 18).
+  FrameSink sink = [&](long index, const std::string& png, const cv::Mat& bottomUpRgb) -> Status {
     std::string path = framePath(index);
-    auto hash = writeFileAndRecordHash(ctx.fs, ctx.written, ctx.outPath(path), png);
+    auto hash = writeFileAndRecordHash(ctx.fs, ctx.written, ctx.outPath(path), png, Durability::kUnsynced);
     if (!hash.isOk()) return hash.status();
-    return cache.recordHash(path, keys[static_cast<size_t>(index)], *hash);
+    if (ctx.frames != nullptr) keepPixels(*ctx.frames, ctx.fs, ctx.outPath(path), bottomUpRgb);
+    return cache.recordHash(path, keys[static_cast<size_t>(index)], *hash, Durability::kUnsynced);
   };
   FramePoolOptions options;
   options.jobs = ctx.options.jobs;

@@ -245,7 +245,7 @@ int main(int argc, char** argv) {
           int level = options.pngCompression;
           options.makeEncoder = [level] { return [level](const cv::Mat& m) { return libpngEncode(m, level); }; };
         }
-        sp::FrameSink sink = [&](long index, const std::string& png) {
+        sp::FrameSink sink = [&](long index, const std::string& png, const cv::Mat&) {
           return fs.writeFileAtomic(tempDir + "/" + std::to_string(index) + ".png", png);
         };
         sp::FramePoolTimings t;

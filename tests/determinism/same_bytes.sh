@@ -4,7 +4,8 @@
 # file, every frame, both videos and the unit records. Left out: what records how long things
 # took (build.log, primary/timings.json, the report, the stamps' "seconds"), the lock file and the
 # stat cache (.hash-cache.json: sizes, mtimes and inodes of this machine);
-# the stamps are compared without their "seconds". Run from the repository root.
+# the stamps are compared without their "seconds". Then the first build's films are encoded
+# again from its frame files and compared with the second's. Run from the repository root.
 set -u
 bin=${1:?usage: same_bytes.sh path/to/shadowplay [scene]}
 scene=${2:-tests/crash/small.yaml}
@@ -44,5 +45,21 @@ stamps() {
 for f in "$stem.mp4" preview.mp4 motion.json trajectory.json scene.json frames/00001.png; do
   grep -qx "./$f" <<<"$a" || { echo "FAIL: $f was not built"; fail=1; }
 done
-echo "$n files compared"
+# The encode stage takes the frames' pixels from memory where the render stage of the same
+# build left them (pipeline/written_frames.h), and decodes the frame files otherwise: the film
+# must not depend on which. Re-encoding the first build's frames from its files must give
+# the same films as the second, cold build.
+taken() { grep -o '[0-9]* of [0-9]* frames taken' "$1/$stem/build.log" | head -1; }
+frames=$(ls "$work/two/$stem/frames" | wc -l)
+[ "$(taken "$work/two")" = "$frames of $frames frames taken" ] ||
+  { echo "FAIL: the cold build's encode did not take its $frames frames from memory: $(taken "$work/two")"; fail=1; }
+rm "$work/one/$stem/$stem.mp4" "$work/one/$stem/preview.mp4"
+"$bin" build "$scene" --out "$work/one" -j 2 >/dev/null 2>&1 || { echo "FAIL: the re-encode failed"; exit 1; }
+[ "$(taken "$work/one")" = "0 of $frames frames taken" ] ||
+  { echo "FAIL: the re-encode did not decode its frames from the files: $(taken "$work/one")"; fail=1; }
+for f in "$stem.mp4" preview.mp4; do
+  cmp -s "$work/one/$stem/$f" "$work/two/$stem/$f" ||
+    { echo "FAIL: $f encoded from the frame files differs from $f encoded from memory"; fail=1; }
+done
+echo "$n files compared; the films encoded from memory and from the frame files are identical"
 [ "$fail" = 0 ]

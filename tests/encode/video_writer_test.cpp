@@ -8,8 +8,10 @@
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "pipeline/file_system.h"
+#include "pipeline/written_frames.h"
 
 namespace sp {
 
@@ -176,6 +178,69 @@ TEST_F(VideoWriterTest, TwoEncodesOfTheSameFramesAreByteIdentical) {
   ASSERT_FALSE(a.empty());
   EXPECT_TRUE(a == readBytes(dir + "/b.mp4"));
   EXPECT_TRUE(readBytes(dir + "/pa.mp4") == readBytes(dir + "/pb.mp4"));
+}
+
+// The pixels a frame file decodes to, as the render stage keeps them (WrittenFrames).
+FramePixels pixelsOfFile(const std::string& path) {
+  cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR), rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  FramePixels p;
+  p.width = rgb.cols;
+  p.height = rgb.rows;
+  p.rgb.assign(rgb.data, rgb.data + rgb.total() * rgb.elemSize());
+  return p;
+}
+
+TEST_F(VideoWriterTest, FramesKeptInMemoryGiveTheSameFilmAsTheFilesDecoded) {
+  ASSERT_TRUE(encodeVideos(frames, {{dir + "/decoded.mp4", 0}, {dir + "/pdecoded.mp4", 160}}, EncodeSettings{}).isOk());
+  RealFileSystem fs;
+  WrittenFrames written;
+  for (const std::string& f : frames) ASSERT_TRUE(written.add(f, *fs.statFile(f), pixelsOfFile(f)));
+  EncodeSettings settings;
+  settings.writtenFrames = &written;
+  ASSERT_TRUE(encodeVideos(frames, {{dir + "/kept.mp4", 0}, {dir + "/pkept.mp4", 160}}, settings).isOk());
+  EXPECT_EQ(written.taken(), frames.size()) << "every frame came from memory";
+  EXPECT_EQ(written.bytesHeld(), 0u);
+  std::string decoded = readBytes(dir + "/decoded.mp4");
+  ASSERT_FALSE(decoded.empty());
+  EXPECT_TRUE(decoded == readBytes(dir + "/kept.mp4"));
+  EXPECT_TRUE(readBytes(dir + "/pdecoded.mp4") == readBytes(dir + "/pkept.mp4"));
+}
+
+TEST_F(VideoWriterTest, KeptPixelsAreUsedOnlyWhileTheFileIsAsWritten) {
+  // Held pixels that differ from the files show which way each frame came: black where taken.
+  RealFileSystem fs;
+  auto keepBlack = [&](WrittenFrames& written) {
+    for (const std::string& f : frames) {
+      FramePixels black = pixelsOfFile(f);
+      std::fill(black.rgb.begin(), black.rgb.end(), 0);
+      ASSERT_TRUE(written.add(f, *fs.statFile(f), std::move(black)));
+    }
+  };
+  auto firstFrameMean = [&](const std::string& film) {
+    cv::VideoCapture in(film, cv::CAP_FFMPEG);
+    cv::Mat frame;
+    EXPECT_TRUE(in.read(frame)) << film;
+    return frame.empty() ? -1.0 : cv::mean(frame)[0];
+  };
+  EncodeSettings settings;
+  WrittenFrames asWritten;
+  keepBlack(asWritten);
+  settings.writtenFrames = &asWritten;
+  ASSERT_TRUE(encodeVideos(frames, {{dir + "/taken.mp4", 0}}, settings).isOk());
+  EXPECT_LT(firstFrameMean(dir + "/taken.mp4"), 2.0);
+
+  WrittenFrames stale;
+  keepBlack(stale);
+  for (const std::string& f : frames) {  // each file rewritten since: another inode and mtime
+    auto bytes = fs.readFile(f);
+    ASSERT_TRUE(bytes.isOk());
+    ASSERT_TRUE(fs.writeFileAtomic(f, *bytes).isOk());
+  }
+  settings.writtenFrames = &stale;
+  ASSERT_TRUE(encodeVideos(frames, {{dir + "/decoded.mp4", 0}}, settings).isOk());
+  EXPECT_EQ(stale.taken(), 0u);
+  EXPECT_GT(firstFrameMean(dir + "/decoded.mp4"), 30.0) << "the files' blue background";
 }
 
 TEST_F(VideoWriterTest, FfmpegFallbackWarnsThatQualityWasNotApplied) {

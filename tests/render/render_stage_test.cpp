@@ -2,6 +2,7 @@
 // change, only new frames when the film grows, and the frame files themselves.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -146,6 +147,56 @@ TEST_F(RenderStageTest, RefusesToStartWhenTheFramesWouldNotFitOnTheDisk) {
   outcomes.clear();
   EXPECT_TRUE(again.build(dir_ + "/small.yaml", dir_ + "/out/small", options, "", outcomes).isOk());
   EXPECT_FALSE(frameBytes(11).empty());
+}
+
+// The real file system, counting the writes that waited for the disk and those that did not.
+class CountingDisk : public RealFileSystem {
+ public:
+  Status writeFileAtomic(const std::string& path, const std::string& bytes) override {
+    count(path, synced);
+    return RealFileSystem::writeFileAtomic(path, bytes);
+  }
+  Status writeFileAtomicUnsynced(const std::string& path, const std::string& bytes) override {
+    count(path, unsynced);
+    return RealFileSystem::writeFileAtomicUnsynced(path, bytes);
+  }
+  // Writes of frames and of their unit records, by whether they were synced.
+  std::atomic<int> synced{0}, unsynced{0};
+
+ private:
+  static void count(const std::string& path, std::atomic<int>& n) {
+    if (path.find("/frames/") != std::string::npos) ++n;
+  }
+};
+
+TEST_F(RenderStageTest, WritesFramesAndTheirRecordsWithoutWaitingForTheDisk) {
+  writeScene(base_);
+  CountingDisk fs;
+  SilentProgress progress;
+  StageEngine engine(fs, progress);
+  ASSERT_TRUE(engine.add(makeParseStage()).isOk());
+  ASSERT_TRUE(engine.add(makeRenderStage(RenderPoseSource::kKeyFrames)).isOk());
+  BuildOptions options;
+  options.jobs = 2;
+  std::vector<StageOutcome> outcomes;
+  ASSERT_TRUE(engine.build(dir_ + "/small.yaml", dir_ + "/out/small", options, "", outcomes).isOk());
+  EXPECT_EQ(fs.unsynced.load(), 2 * 11) << "each of the 11 frames and its record";
+  EXPECT_EQ(fs.synced.load(), 0);
+}
+
+TEST_F(RenderStageTest, AFrameOrRecordThatAPowerCutLostIsRenderedAgain) {
+  // What an unsynced write can leave after a power cut: the renamed file, empty, or no file.
+  writeScene(base_);
+  ASSERT_TRUE(build().ran);
+  const std::string out = dir_ + "/out/small/";
+  std::filesystem::resize_file(out + "frames/00003.png", 0);
+  std::filesystem::resize_file(out + ".units/render/frames/00006.png", 0);
+  std::filesystem::remove(out + ".units/render/frames/00008.png");
+  StageOutcome repaired = build();
+  EXPECT_TRUE(repaired.ran);
+  EXPECT_NE(note(repaired).find("rendered 3 of 11 frames (8 reused)"), std::string::npos) << note(repaired);
+  EXPECT_EQ(frameBytes(3).substr(1, 3), "PNG");
+  EXPECT_FALSE(build().ran) << "all fresh again";
 }
 
 }  // namespace

@@ -288,7 +288,7 @@ TEST(ShadowRender, PoolGivesTheSameBytesWithOneOrEightJobs) {
     std::mutex mutex;
     FramePoolOptions options;
     options.jobs = jobs;
-    FrameSink sink = [&](long index, const std::string& png) {
+    FrameSink sink = [&](long index, const std::string& png, const cv::Mat&) {
       std::lock_guard<std::mutex> lock(mutex);
       out[index] = png;
       return Status::ok();
@@ -314,7 +314,7 @@ TEST(ShadowRender, PoolFramesDecodeToTheRenderedPixels) {
   std::map<long, std::string> out;
   std::mutex mutex;
   FramePoolOptions options;
-  FrameSink sink = [&](long index, const std::string& png) {
+  FrameSink sink = [&](long index, const std::string& png, const cv::Mat&) {
     std::lock_guard<std::mutex> lock(mutex);
     out[index] = png;
     return Status::ok();

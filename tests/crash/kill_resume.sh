@@ -76,7 +76,10 @@ for i in $(seq 1 "$kills"); do
     grep -q "^$stem: $stage ran:" <<<"$log" && check no "kill $i (${delay} s): stage $stage had finished but ran again"
   done
   check ok
-  [ "$(outputs_of "$out/$stem")" = "$reference" ] && check ok || check no "kill $i (${delay} s): outputs differ from the reference"
+  resumed=$(outputs_of "$out/$stem")
+  [ "$resumed" = "$reference" ] && check ok ||
+    check no "kill $i (${delay} s): outputs differ from the reference (< reference, > resumed):
+$(diff <(echo "$reference") <(echo "$resumed") | grep '^[<>]' | head -8)"
   find "$out" -name "*.tmp.*" | grep -q . && check no "kill $i: temp files left: $(find "$out" -name '*.tmp.*')" || check ok
   echo "kill $i at ${delay} s: finished before: $(echo $before)"
 done

@@ -246,7 +246,7 @@ int main(int argc, char** argv) {
           options.makeEncoder = [level] { return [level](const cv::Mat& m) { return libpngEncode(m, level); }; };
         }
         sp::FrameSink sink = [&](long index, const std::string& png, const cv::Mat&) {
-          return fs.writeFileAtomic(tempDir + "/" + std::to_string(index) + ".png", png);
+          return fs.writeFileAtomicUnsynced(tempDir + "/" + std::to_string(index) + ".png", png);  // as the stage
         };
         sp::FramePoolTimings t;
         auto t0 = Clock::now();

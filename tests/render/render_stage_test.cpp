@@ -45,9 +45,8 @@ class RenderStageTest : public ::testing::Test {
   }
   void writeScene(const std::string& text) { std::ofstream(dir_ + "/small.yaml") << text; }
 
-  // Builds parse + render; returns the render stage's outcome.
-  StageOutcome build(int jobs = 1) {
-    RealFileSystem fs;
+  // Builds parse + render on `fs`; returns the render stage's outcome.
+  StageOutcome build(int jobs, FileSystem& fs) {
     SilentProgress progress;
     StageEngine engine(fs, progress);
     EXPECT_TRUE(engine.add(makeParseStage()).isOk());
@@ -58,6 +57,10 @@ class RenderStageTest : public ::testing::Test {
     Status s = engine.build(dir_ + "/small.yaml", dir_ + "/out/small", options, "", outcomes);
     EXPECT_TRUE(s.isOk()) << s.message();
     return outcomes.empty() ? StageOutcome{} : outcomes.back();
+  }
+  StageOutcome build(int jobs = 1) {
+    RealFileSystem fs;
+    return build(jobs, fs);
   }
   std::string note(const StageOutcome& o) { return o.notes.empty() ? "" : o.notes[0]; }
   std::string frameBytes(int number) {
@@ -172,14 +175,7 @@ class CountingDisk : public RealFileSystem {
 TEST_F(RenderStageTest, WritesFramesAndTheirRecordsWithoutWaitingForTheDisk) {
   writeScene(base_);
   CountingDisk fs;
-  SilentProgress progress;
-  StageEngine engine(fs, progress);
-  ASSERT_TRUE(engine.add(makeParseStage()).isOk());
-  ASSERT_TRUE(engine.add(makeRenderStage(RenderPoseSource::kKeyFrames)).isOk());
-  BuildOptions options;
-  options.jobs = 2;
-  std::vector<StageOutcome> outcomes;
-  ASSERT_TRUE(engine.build(dir_ + "/small.yaml", dir_ + "/out/small", options, "", outcomes).isOk());
+  ASSERT_TRUE(build(2, fs).ran);
   EXPECT_EQ(fs.unsynced.load(), 2 * 11) << "each of the 11 frames and its record";
   EXPECT_EQ(fs.synced.load(), 0);
 }

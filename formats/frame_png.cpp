@@ -252,9 +252,9 @@ cv::Mat decodeFrameBgr(const std::string& bytes, FramePngReader& reader) {
 }
 
 cv::Mat bgrFromPixels(const FramePixels& pixels) {
-  cv::Mat bgr(pixels.height, pixels.width, CV_8UC3);
   const size_t n = static_cast<size_t>(pixels.width) * static_cast<size_t>(pixels.height);
-  if (pixels.rgb.size() != 3 * n) return cv::Mat();
+  if (n == 0 || pixels.rgb.size() != 3 * n) return cv::Mat();
+  cv::Mat bgr(pixels.height, pixels.width, CV_8UC3);
   const unsigned char* in = pixels.rgb.data();
   unsigned char* out = bgr.data;  // continuous: rows packed like `pixels`
   for (size_t i = 0; i < 3 * n; i += 3) {

@@ -69,6 +69,25 @@ TEST(FramePng, DecodeFrameBgrReadsFramesAndOtherImagesAsOpenCvDoes) {
   EXPECT_TRUE(decodeFrameBgr("not an image", reader).empty());
 }
 
+TEST(FramePng, BgrFromPixelsGivesWhatDecodingTheirPngGives) {
+  FramePngReader reader;
+  cv::Mat rgb = testPicture(64, 36);  // odd colours in every channel: a swapped pair shows
+  auto png = FramePngWriter(1).encode({rgb.data, rgb.cols, rgb.rows, static_cast<std::ptrdiff_t>(rgb.step[0])});
+  ASSERT_TRUE(png.isOk());
+  FramePixels pixels;
+  pixels.width = rgb.cols;
+  pixels.height = rgb.rows;
+  pixels.rgb.assign(rgb.data, rgb.data + rgb.total() * rgb.elemSize());
+  cv::Mat kept = bgrFromPixels(pixels), decoded = decodeFrameBgr(*png, reader);
+  ASSERT_EQ(kept.type(), CV_8UC3);
+  ASSERT_EQ(kept.size(), decoded.size());
+  EXPECT_EQ(cv::norm(kept, decoded, cv::NORM_INF), 0.0);
+
+  pixels.rgb.pop_back();  // not width x height x 3 bytes
+  EXPECT_TRUE(bgrFromPixels(pixels).empty());
+  EXPECT_TRUE(bgrFromPixels(FramePixels{}).empty());
+}
+
 // Level 1 is igzip's: a frame-sized picture gives the same bytes from any writer, every time,
 // and libpng reads them as the picture.
 TEST(FramePng, LevelOneGivesTheSameBytesFromEveryWriter) {

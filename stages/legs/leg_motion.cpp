@@ -1092,12 +1092,46 @@ long fairLegs(const Puppet& puppet, const std::vector<Leg>& legs, const LegSimul
     const Joint& j = puppet.joint(joint);
     return angle >= j.minAngle - 1e-12 && angle <= j.maxAngle + 1e-12;
   };
+  const Kinematics kinematics(puppet);
+  // The planted leg at frame i put back onto its hold from `q`: the sole point it rests on keeps
+  // its x (static friction) and the foot may only rise; of those poses the one nearest q's angles.
+  auto release = [&](size_t l, size_t i, Configuration& q) {
+    const size_t part = static_cast<size_t>(legs[l].shin - 1);
+    const int ti = faired[l].thighIndex, si = faired[l].shinIndex;
+    const Polygon stance = kinematics.worldOutlines(frames[i].q)[part];
+    size_t v = 0;
+    for (size_t j = 1; j < stance.size(); ++j)
+      if (stance[j].y() < stance[v].y()) v = j;
+    const Eigen::Vector2d held = stance[v];
+    const double t0 = frames[i].q[ti], s0 = frames[i].q[si], wantT = q[ti], wantS = q[si];
+    auto pointAt = [&](double t, double sh) {
+      Configuration c = frames[i].q;
+      c[ti] = t, c[si] = sh;
+      return kinematics.worldOutlines(c)[part][v];
+    };
+    double bestT = t0, bestS = s0, best = (t0 - wantT) * (t0 - wantT) + (s0 - wantS) * (s0 - wantS);
+    for (int step = 1; step <= 12; ++step) {  // thigh angles from the hold's towards q's and a little past
+      const double t = t0 + step / 10.0 * (wantT - t0);
+      // The shin angle that keeps the held point's x (secant steps from the hold's).
+      double a = s0, fa = pointAt(t, a).x() - held.x(), b = s0 + 0.01, fb = pointAt(t, b).x() - held.x();
+      for (int it = 0; it < 8 && std::fabs(fb) > 1e-6 && fb != fa; ++it) {
+        const double c = b - fb * (b - a) / (fb - fa);
+        a = b, fa = fb, b = c, fb = pointAt(t, b).x() - held.x();
+      }
+      if (std::fabs(fb) > 1e-5 || pointAt(t, b).y() < held.y() - 1e-5) continue;
+      const double d = (t - wantT) * (t - wantT) + (b - wantS) * (b - wantS);
+      if (d < best) best = d, bestT = t, bestS = b;
+    }
+    if (bestT == t0 && bestS == s0) return false;
+    q[ti] = bestT, q[si] = bestS;
+    return inside(legs[l].thigh, bestT) && inside(legs[l].shin, bestS);
+  };
   return fairSwings(faired, plantedFeet, keep, settings,
                     [&](size_t l, size_t i, const Configuration& q) {
                       return inside(legs[l].thigh, q[faired[l].thighIndex]) &&
                              inside(legs[l].shin, q[faired[l].shinIndex]) && sim.checker(l, frames[i].t).isFree(q);
                     },
-                    frames);
+                    frames, release);
 }
 
 // The key frames, the first one's leg angles dropped where every one it gives is its joint's

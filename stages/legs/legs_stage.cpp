@@ -34,7 +34,8 @@ std::string settingsText(const LegMotionSettings& s) {
               {"key_blend", s.keyBlend},
               {"swing_smoothing", {s.swingSmoothing, s.swingSmoothingTap}},
               {"swing_fairing", {s.fairing.pull, s.fairing.longest, s.fairing.heldSides, s.fairing.holdRounds,
-                                 s.fairing.harder, s.fairing.shares}},
+                                 s.fairing.harder, s.fairing.shares, s.fairing.clearBisections, s.fairing.clearMargin,
+                                 s.fairing.releasePull}},
               {"stance", {s.stance.reachMargin, s.stance.reachBand, s.stance.footSpan, s.stance.keyBlend,
                           s.stance.smoothTime, s.stance.lowSlack, s.stance.slopeTilt}}}
       .dump();

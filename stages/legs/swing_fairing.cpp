@@ -50,7 +50,8 @@ std::vector<double> leastAccelerationFill(const std::vector<double>& values, con
 long fairSwings(const std::vector<FairedLeg>& legs, const std::vector<int>& plantedFeet, const std::vector<int>& keep,
                 const SwingFairingSettings& settings,
                 const std::function<bool(size_t leg, size_t frame, const Configuration& q)>& isFree,
-                std::vector<TimedConfiguration>& frames) {
+                std::vector<TimedConfiguration>& frames,
+                const std::function<bool(size_t leg, size_t frame, Configuration& q)>& release) {
   const size_t n = frames.size();
   if (n < 3 || plantedFeet.size() != n || !(settings.pull > 0) || settings.heldSides < 1) return 0;
   const size_t sides = static_cast<size_t>(settings.heldSides);
@@ -85,15 +86,50 @@ long fairSwings(const std::vector<FairedLeg>& legs, const std::vector<int>& plan
         q[ti] = t, q[si] = s;
         return q;
       };
+      // The planted frame at each end of the swing lets go (and takes hold) softly: it is faired
+      // with the swing, pulled to its own angles by releasePull, then put back on its hold
+      // (release: the point it rests on keeps its place, the foot may only rise), where that pose
+      // is free; the swing is then faired between those frames.
+      std::vector<size_t> released;
+      if (settings.releasePull > 0 && release) {
+        std::vector<double> pull = weight;
+        std::vector<char> loose = fixed;
+        std::vector<size_t> ends;
+        for (size_t k : {run0 - 1, run1})
+          if (!(k < keep.size() && (keep[k] & (1 << l)) != 0))
+            ends.push_back(k), loose[k - lo] = 0, pull[k - lo] = settings.releasePull * dt * dt * dt * dt;
+        const std::vector<double> rt = leastAccelerationFill(thigh, loose, pull);
+        const std::vector<double> rs = leastAccelerationFill(shin, loose, pull);
+        for (size_t k : ends) {
+          Configuration q = pose(k, rt[k - lo], rs[k - lo]);
+          if (!release(l, k, q) || !isFree(l, k, q)) continue;
+          thigh[k - lo] = q[ti], shin[k - lo] = q[si];
+          released.push_back(k);
+        }
+      }
+      // A faired frame that would touch an obstacle is held harder, round by round, towards the
+      // free pose nearest it on the way back to its own (free) angles (bisected): the fairing bends
+      // around the obstacle, just clear of it, instead of being pulled back onto the frame's own
+      // angles, whose kinks at lift-off and landing are what it takes out.
+      std::vector<double> targetThigh = thigh, targetShin = shin;
       std::vector<double> ft, fs;
       for (int round = 0; round <= settings.holdRounds; ++round) {
-        ft = leastAccelerationFill(thigh, fixed, weight);
-        fs = leastAccelerationFill(shin, fixed, weight);
+        ft = leastAccelerationFill(targetThigh, fixed, weight);
+        fs = leastAccelerationFill(targetShin, fixed, weight);
         bool touching = false;
         for (size_t k = run0; k < run1; ++k) {
-          if (isFree(l, k, pose(k, ft[k - lo], fs[k - lo]))) continue;
+          const size_t j = k - lo;
+          if (isFree(l, k, pose(k, ft[j], fs[j]))) continue;
           touching = true;
-          weight[k - lo] *= settings.harder;
+          weight[j] *= settings.harder;
+          double touches = 0, free = 1;  // shares of the way from the faired pose back to the frame's own
+          for (int b = 0; b < settings.clearBisections; ++b) {
+            const double mid = 0.5 * (touches + free);
+            (isFree(l, k, pose(k, ft[j] + mid * (thigh[j] - ft[j]), fs[j] + mid * (shin[j] - fs[j]))) ? free : touches) = mid;
+          }
+          const double back = std::min(1.0, free + settings.clearMargin);
+          targetThigh[j] = ft[j] + back * (thigh[j] - ft[j]);
+          targetShin[j] = fs[j] + back * (shin[j] - fs[j]);
         }
         if (!touching) break;
       }
@@ -109,6 +145,10 @@ long fairSwings(const std::vector<FairedLeg>& legs, const std::vector<int>& plan
           const double t = blend(k, ti, ft), s = blend(k, si, fs);
           if (t != frames[k].q[ti] || s != frames[k].q[si]) ++changed;
           frames[k].q[ti] = t, frames[k].q[si] = s;
+        }
+        for (size_t k : released) {  // the ends let go softly only where the swing is faired onto them
+          if (thigh[k - lo] != frames[k].q[ti] || shin[k - lo] != frames[k].q[si]) ++changed;
+          frames[k].q[ti] = thigh[k - lo], frames[k].q[si] = shin[k - lo];
         }
         break;
       }

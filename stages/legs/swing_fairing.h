@@ -25,6 +25,9 @@ struct SwingFairingSettings {
   int holdRounds = 20;    // rounds of holding a frame that touches an obstacle harder
   double harder = 10;     // how much harder each round holds it
   int shares = 8;         // if still touching, the fairing is blended in, in eighths, down to none
+  int clearBisections = 12;   // a touching frame is held towards the free pose nearest it on the way to its own (bisected so often; 0: its own)
+  double clearMargin = 0.1;   // ... that far (a share of the way) further towards its own
+  double releasePull = 4e5;   // 1/s^4 (times the frame interval^4): the swing's end frames are faired too, pulled this hard to their own angles, then put back on their holds (0: held as they are)
 };
 
 // One leg as the configuration holds it.
@@ -38,13 +41,17 @@ struct FairedLeg {
 // difference with the planted frames held (a planted leg's angles are the stance's) and each
 // lifted frame pulled towards its own angles by `pull`. A frame whose bit l is set in `keep`
 // (a key frame naming the leg's angles) is held too. A lifted frame whose faired leg would not
-// be free (isFree(l, i, q) false) is held harder towards its own angles, round by round, so that
-// the fairing bends smoothly around it; if some frame still touches, the fairing is blended in
+// be free (isFree(l, i, q) false) is held harder, round by round, towards the free pose nearest
+// it on the way back to its own angles, so that the fairing bends smoothly around it, just clear; if some frame still touches, the fairing is blended in
 // by the largest share that leaves every frame of the run free, none at all if no share does.
-// The frames' own angles must be free. Returns the leg-frames changed.
+// The held frame at each end of the run (where no key frame keeps it) is faired first with the
+// swing, pulled to its own angles by releasePull, then `release` puts that pose back on its
+// foot's hold (false: none); a free one is kept for the swing's fairing (a foot that lets go and
+// lands softly). The frames' own angles must be free. Returns the leg-frames changed.
 long fairSwings(const std::vector<FairedLeg>& legs, const std::vector<int>& plantedFeet, const std::vector<int>& keep,
                 const SwingFairingSettings& settings,
                 const std::function<bool(size_t leg, size_t frame, const Configuration& q)>& isFree,
-                std::vector<TimedConfiguration>& frames);
+                std::vector<TimedConfiguration>& frames,
+                const std::function<bool(size_t leg, size_t frame, Configuration& q)>& release = {});
 
 }  // namespace sp

@@ -122,5 +122,84 @@ TEST(SwingFairing, KeptFramesAndSwingsWithoutPlantedFramesAroundThemStay) {
   EXPECT_EQ(fairSwings(legs, plantedBits(k), {}, shortOnly, always, frames), 0);
 }
 
+// legs-16: a faired frame that would touch is held towards the free pose nearest it, not pulled
+// back onto its own angles. The swing folds the knee (up to 0.6 rad at mid-swing) to carry the
+// foot over the ground, which it clears while the thigh is forward enough or the knee folded
+// enough; the fair fill flattens the fold and would dig the toe in. Held towards their own
+// angles (clearBisections 0, legs-15) the touching frames take back their whole fold and kinks
+// with it (0.114 rad/frame^2); held just clear, 0.100.
+TEST(SwingFairing, ATouchingFrameIsHeldJustClearInsteadOfOnItsOwnAngles) {
+  Kinked k = kinkedThigh();
+  std::vector<double> shin(k.thigh.size(), -1.2);
+  for (size_t i = 6; i < 14; ++i) {
+    const double u = static_cast<double>(i - 5) / 9.0;
+    shin[i] = -1.2 - 0.6 * 16 * std::pow(u * (1 - u), 2);
+  }
+  const std::vector<FairedLeg> legs{{8, 9}};
+  auto clears = [](size_t, size_t, const Configuration& q) { return (q[8] - 0.45) + 0.5 * (-1.2 - q[9]) >= -1e-9; };
+  auto faired = [&](const SwingFairingSettings& settings) {
+    auto frames = kinkedFrames(k);
+    for (size_t i = 0; i < frames.size(); ++i) frames[i].q[9] = shin[i];
+    for (size_t i = 6; i < 14; ++i) EXPECT_TRUE(clears(0, i, frames[i].q)) << i;  // its own swing clears
+    fairSwings(legs, plantedBits(k), {}, settings, clears, frames);
+    std::vector<double> thigh, knee;
+    for (size_t i = 0; i < frames.size(); ++i) {
+      if (k.planted[i]) {
+        EXPECT_EQ(frames[i].q[8], k.thigh[i]) << i;
+      } else {
+        EXPECT_TRUE(clears(0, i, frames[i].q)) << i;
+      }
+      thigh.push_back(frames[i].q[8]), knee.push_back(frames[i].q[9]);
+    }
+    return std::max(largestSecondDifference(thigh), largestSecondDifference(knee));
+  };
+  SwingFairingSettings ownAngles;
+  ownAngles.clearBisections = 0;
+  const double before = faired(ownAngles), now = faired(SwingFairingSettings{});
+  EXPECT_GT(before, 0.11);
+  EXPECT_LT(now, 0.9 * before) << before << " -> " << now;
+}
+
+// legs-16: the planted frame at each end of a swing is faired with it and put back on its hold by
+// `release`; a pose that cannot be put back (release false) or would touch keeps the stance's.
+TEST(SwingFairing, TheSwingsEndFramesLetGoSoftlyWhereTheirHoldAllowsIt) {
+  const Kinked k = kinkedThigh();
+  const std::vector<FairedLeg> legs{{8, 9}};
+  auto always = [](size_t, size_t, const Configuration&) { return true; };
+  auto thighOf = [](const std::vector<TimedConfiguration>& frames) {
+    std::vector<double> thigh;
+    for (const auto& f : frames) thigh.push_back(f.q[8]);
+    return thigh;
+  };
+  auto held = kinkedFrames(k);
+  fairSwings(legs, plantedBits(k), {}, SwingFairingSettings{}, always, held);  // no release: ends as they were
+  EXPECT_EQ(held[5].q[8], k.thigh[5]);
+  EXPECT_EQ(held[14].q[8], k.thigh[14]);
+  // A hold that takes any pose (the shin moved to keep the foot in place: here, the shin's
+  // angle set to a marker): both ends are faired, the rest of the stance is as it was.
+  auto soft = kinkedFrames(k);
+  auto anyPose = [](size_t, size_t, Configuration& q) {
+    q[9] = -1.1;
+    return true;
+  };
+  fairSwings(legs, plantedBits(k), {}, SwingFairingSettings{}, always, soft, anyPose);
+  EXPECT_NE(soft[5].q[8], k.thigh[5]);
+  EXPECT_NE(soft[14].q[8], k.thigh[14]);
+  EXPECT_EQ(soft[5].q[9], -1.1);
+  EXPECT_EQ(soft[14].q[9], -1.1);
+  for (size_t i : {0u, 1u, 2u, 3u, 4u, 15u, 16u, 17u, 18u, 19u}) EXPECT_EQ(soft[i].q[8], k.thigh[i]) << i;
+  EXPECT_LT(largestSecondDifference(thighOf(soft)), largestSecondDifference(thighOf(held)));
+  // No hold for the faired pose, or one that would touch: the ends keep the stance's angles.
+  auto none = kinkedFrames(k);
+  fairSwings(legs, plantedBits(k), {}, SwingFairingSettings{}, always, none,
+             [](size_t, size_t, Configuration&) { return false; });
+  EXPECT_EQ(none[5].q[8], k.thigh[5]);
+  auto touching = kinkedFrames(k);
+  fairSwings(legs, plantedBits(k), {}, SwingFairingSettings{},
+             [&](size_t, size_t i, const Configuration& q) { return !(i == 5 && q[9] == -1.1); }, touching, anyPose);
+  EXPECT_EQ(touching[5].q[8], k.thigh[5]);
+  EXPECT_NE(touching[14].q[8], k.thigh[14]);
+}
+
 }  // namespace
 }  // namespace sp

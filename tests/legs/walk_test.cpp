@@ -239,6 +239,40 @@ TEST(WalkMetrics, ASkimmingSwingFootIsNotTakenForAPlantedOne) {
   EXPECT_EQ(measureWalk(puppet, kFlatGround, skim).plantedSlipP95, 0.0);
 }
 
+// The legs of `faired` and `unfaired` agree wherever a foot is planted: the fairing moves lifted
+// legs only, and the contact model (which feet hold, and where) is the same. The planted frame at
+// each end of a swing lets go and takes hold softly (legs-16): there the point of the foot that
+// rests on the surface keeps its x (no slide) and the foot may only rise off it.
+void expectPlantedLegsUnchanged(const LegMotion& faired, const LegMotion& unfaired, const Puppet& puppet,
+                                const std::vector<int>& facings = {}) {
+  ASSERT_EQ(faired.stats.plantedFeet, unfaired.stats.plantedFeet);
+  const auto legs = legsOfPuppet(puppet);
+  ASSERT_TRUE(legs.isOk());
+  const Kinematics kinematics(puppet);
+  const std::vector<int>& planted = faired.stats.plantedFeet;
+  for (size_t i = 0; i < faired.frames.size(); ++i)
+    for (size_t l = 0; l < legs->size(); ++l) {
+      if ((planted[i] & (1 << l)) == 0) continue;
+      const bool swingEnd = (i > 0 && (planted[i - 1] & (1 << l)) == 0) ||
+                            (i + 1 < planted.size() && (planted[i + 1] & (1 << l)) == 0);
+      if (swingEnd) {
+        const int facing = i < facings.size() ? facings[i] : 1;
+        const size_t part = static_cast<size_t>((*legs)[l].shin - 1);
+        const Polygon held = kinematics.worldOutlines(unfaired.frames[i].q, facing)[part];
+        const Polygon soft = kinematics.worldOutlines(faired.frames[i].q, facing)[part];
+        size_t v = 0;
+        for (size_t j = 1; j < held.size(); ++j)
+          if (held[j].y() < held[v].y()) v = j;
+        EXPECT_NEAR(soft[v].x(), held[v].x(), 1e-4) << "frame " << i << " leg " << l;
+        EXPECT_GE(soft[v].y(), held[v].y() - 1e-4) << "frame " << i << " leg " << l;
+        continue;
+      }
+      for (int joint : {(*legs)[l].thigh, (*legs)[l].shin})
+        EXPECT_EQ(faired.frames[i].q[configIndexOfJoint(joint)], unfaired.frames[i].q[configIndexOfJoint(joint)])
+            << "frame " << i << " joint " << joint;
+    }
+}
+
 TEST(Walking, TheContactModelsPlantedFeetAreRecordedAndALiftedLegIsSmoothed) {
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   const auto trajectory = flatWalk(puppet);
@@ -255,15 +289,9 @@ TEST(Walking, TheContactModelsPlantedFeetAreRecordedAndALiftedLegIsSmoothed) {
   EXPECT_GT(both, 0);  // standing at the start and the end
   EXPECT_GT(smoothed->stats.framesSmoothed, 0);
   EXPECT_EQ(raw->stats.framesSmoothed, 0);
-  // A planted leg is exactly as the contact holds it; only lifted legs change, and they stay free.
-  const auto legs = legsOfPuppet(puppet);
-  ASSERT_TRUE(legs.isOk());
-  for (size_t i = 0; i < trajectory.size(); ++i)
-    for (size_t l = 0; l < legs->size(); ++l) {
-      if (!(smoothed->stats.plantedFeet[i] >> l & 1)) continue;
-      for (int joint : {(*legs)[l].thigh, (*legs)[l].shin})
-        EXPECT_EQ(smoothed->frames[i].q[configIndexOfJoint(joint)], raw->frames[i].q[configIndexOfJoint(joint)]) << i;
-    }
+  // A planted leg is exactly as the contact holds it (at a swing's ends its foot keeps its
+  // hold); only lifted legs change, and they stay free.
+  expectPlantedLegsUnchanged(*smoothed, *raw, puppet);
   EXPECT_EQ(smoothed->stats.framesWithLegContact, 0);
   const WalkMetrics a = measureWalk(puppet, kFlatGround, smoothed->frames, {}, smoothed->stats.plantedFeet);
   const WalkMetrics b = measureWalk(puppet, kFlatGround, raw->frames, {}, raw->stats.plantedFeet);
@@ -671,21 +699,6 @@ TEST(Walking, TheLadyWalksUpTheBridgesRampInOppositionWithAFootDown) {
 // the hold fix them), so at lift-off and at landing the joint's rate must turn from the
 // stance's; the fairing spreads that turn over the swing's frames.
 
-// The legs of `faired` and `unfaired` agree wherever a foot is planted: the fairing moves lifted
-// legs only, and the contact model (which feet hold, and where) is the same.
-void expectPlantedLegsUnchanged(const LegMotion& faired, const LegMotion& unfaired, const Puppet& puppet) {
-  ASSERT_EQ(faired.stats.plantedFeet, unfaired.stats.plantedFeet);
-  const auto legs = legsOfPuppet(puppet);
-  ASSERT_TRUE(legs.isOk());
-  for (size_t i = 0; i < faired.frames.size(); ++i)
-    for (size_t l = 0; l < legs->size(); ++l) {
-      if ((faired.stats.plantedFeet[i] & (1 << l)) == 0) continue;
-      for (int joint : {(*legs)[l].thigh, (*legs)[l].shin})
-        EXPECT_EQ(faired.frames[i].q[configIndexOfJoint(joint)], unfaired.frames[i].q[configIndexOfJoint(joint)])
-            << "frame " << i << " joint " << joint;
-    }
-}
-
 // What a change to the swings must keep of issue 13's targets: no planted foot slides, and the
 // legs step in opposition.
 void expectStepsKept(const WalkMetrics& m) {
@@ -738,7 +751,36 @@ TEST(Walking, OnAFastThereAndBackTheSwingsAreFairedWithinTheIssuesSecondDifferen
   EXPECT_LE(m.legSecondDifferenceP99, 0.07);
   expectStepsKept(m);
   EXPECT_EQ(faired->stats.framesWithLegContact, 0);
-  expectPlantedLegsUnchanged(*faired, *unfaired, puppet);
+  expectPlantedLegsUnchanged(*faired, *unfaired, puppet, walk.facings);
+}
+
+// legs-16: on a brisk walk (2.4 m in 4 s, up to 0.9 m/s, as the shipped there-and-back and the
+// meeting walk) a swing lasts five or six frames and its foot skims the ground: the fair fill of
+// the swing touched the ground near lift-off and landing, and those frames were held back onto
+// their own angles, kinks and all. Held just clear of the ground instead, and with the planted
+// frame at each end of the swing letting go and taking hold softly (its foot keeps its place on
+// the ground and may only rise), the 99th-percentile second difference drops; the contact, the
+// stepping and the clearance are kept: 0.218 -> 0.171 rad/frame^2.
+TEST(Walking, OnABriskWalkTheSwingsBendJustClearOfTheGroundAndTheirEndsLetGoSoftly) {
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const auto frames = sampleTrajectory(25, 5.0, [&](double t) {
+    return restConfiguration(puppet, 0.3 + 2.4 * smoothStep(t / 4.0), 0.6);
+  });
+  LegMotionSettings legs15;
+  legs15.fairing.clearBisections = 0;
+  legs15.fairing.releasePull = 0;
+  auto now = computeLegMotion(puppet, kFlatGround, frames);
+  auto before = computeLegMotion(puppet, kFlatGround, frames, legs15);
+  ASSERT_TRUE(now.isOk() && before.isOk());
+  const WalkMetrics m = measureWalk(puppet, kFlatGround, now->frames, {}, now->stats.plantedFeet);
+  const WalkMetrics b = measureWalk(puppet, kFlatGround, before->frames, {}, before->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m) + " | legs-15: " + walkMetricsLine(b));
+  EXPECT_LT(m.legSecondDifferenceP99, 0.85 * b.legSecondDifferenceP99);
+  expectStepsKept(m);
+  EXPECT_GE(m.lowerFootOnSurface, 0.9);
+  EXPECT_LE(m.lowerFootClearanceP95, 0.01);
+  EXPECT_EQ(now->stats.framesWithLegContact, 0);
+  expectPlantedLegsUnchanged(*now, *before, puppet);
 }
 
 TEST(Walking, OverTheTerrainALegSwingingIntoARockOrTheStepStopsWhereItTouches) {
@@ -752,9 +794,12 @@ TEST(Walking, OverTheTerrainALegSwingingIntoARockOrTheStepStopsWhereItTouches) {
   const auto frames = sampleTrajectory(25, 9.0, [&](double t) {
     return restConfiguration(puppet, 0.4 + 2.3 * smoothStep(t / 9.0), 0.6);
   });
-  LegMotionSettings searchedOut;
+  LegMotionSettings stoppedSettings;  // the swings faired as on legs-15, so that only the contact differs
+  stoppedSettings.fairing.clearBisections = 0;
+  stoppedSettings.fairing.releasePull = 0;
+  LegMotionSettings searchedOut = stoppedSettings;
   searchedOut.stopAtContact = false;
-  auto stopped = computeLegMotion(puppet, terrain, frames);
+  auto stopped = computeLegMotion(puppet, terrain, frames, stoppedSettings);
   auto searched = computeLegMotion(puppet, terrain, frames, searchedOut);
   ASSERT_TRUE(stopped.isOk() && searched.isOk());
   const WalkMetrics m = measureWalk(puppet, terrain, stopped->frames, {}, stopped->stats.plantedFeet);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 
 #include "pipeline/kinematics.h"
@@ -286,6 +287,66 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
     if (stats && std::fabs(tilt[i]) >= kTiltCounted) ++stats->framesTilted;
   }
   return out;
+}
+
+long easeStanceAcrossTurns(const Puppet& puppet, const std::vector<NamedPolygons>& obstacles,
+                           const std::vector<size_t>& segmentOf, const std::vector<TimedConfiguration>& planned,
+                           const std::vector<KeyFrame>& keys, double blend, std::vector<TimedConfiguration>& grounded) {
+  const size_t n = grounded.size();
+  if (n < 2 || !(blend > 0) || planned.size() != n || segmentOf.size() != n) return 0;
+  const int torsoIndex = configIndexOfJoint(2);
+  const int entries[] = {1, 2, torsoIndex};
+  // The share of an entry's easing a frame takes: none at a key frame that names the entry.
+  auto keyShare = [&](int d, double t) {
+    double share = 1;
+    if (d == 1) return share;  // y is the grounding's everywhere
+    for (const KeyFrame& key : keys)
+      if (key.q[static_cast<size_t>(d)]) share *= smoothStep01(std::fabs(t - key.time) / blend);
+    return share;
+  };
+  std::vector<Configuration> correction(n, Configuration{});
+  bool any = false;
+  for (size_t b = 1; b < n; ++b) {
+    if (segmentOf[b] == segmentOf[b - 1]) continue;
+    const double turn = 0.5 * (grounded[b - 1].t + grounded[b].t);
+    for (int d : entries) {
+      const double jump = (grounded[b].q[d] - planned[b].q[d]) - (grounded[b - 1].q[d] - planned[b - 1].q[d]);
+      if (std::fabs(jump) < 1e-12) continue;
+      any = true;
+      for (size_t i = 0; i < n; ++i) {
+        const double u = std::fabs(grounded[i].t - turn) / blend;
+        if (u >= 1) continue;
+        const double w = 1 - smoothStep01(u);
+        correction[i][d] += (i < b ? 0.5 : -0.5) * jump * w * keyShare(d, grounded[i].t);
+      }
+    }
+  }
+  if (!any) return 0;
+  std::vector<std::unique_ptr<CollisionWorld>> bodies;
+  const Puppet body = bodyOnlyPuppet(puppet);
+  for (const NamedPolygons& o : obstacles) bodies.push_back(std::make_unique<CollisionWorld>(o, body));
+  long changed = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (std::all_of(correction[i].begin(), correction[i].end(), [](double c) { return std::fabs(c) < 1e-12; })) continue;
+    const CollisionWorld& world = *bodies[std::min(segmentOf[i], bodies.size() - 1)];
+    auto eased = [&](double share) {
+      Configuration q = grounded[i].q;
+      for (size_t d = 0; d < q.size(); ++d) q[d] += share * correction[i][d];
+      return q;
+    };
+    double share = 1;
+    if (world.touches(eased(1))) {  // the most of the easing that keeps the body free
+      double free = 0, touching = 1;
+      for (int k = 0; k < 12; ++k) {
+        const double s = 0.5 * (free + touching);
+        (world.touches(eased(s)) ? touching : free) = s;
+      }
+      share = free;
+    }
+    grounded[i].q = eased(share);
+    ++changed;
+  }
+  return changed;
 }
 
 }  // namespace sp

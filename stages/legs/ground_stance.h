@@ -50,4 +50,19 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
                                                  const std::vector<KeyFrame>& keys,
                                                  const GroundStanceSettings& settings, GroundStanceStats* stats);
 
+// At a turn the puppet flips about the vertical through its pelvis, and each facing's frames are
+// grounded apart in that facing's own frame (x' continuous across the flip): on a slope the
+// pelvis turns with the surface the other way after the flip (uphill becomes downhill), so the
+// grounding's offsets from the planner's pose (y, θ and the torso's j2) jump there, and every
+// planted leg with them. Each jump is eased out over `blend` seconds either side of the flip
+// (half of it taken up before, half after, smoothstep), so that the own-frame pose is
+// continuous; the pelvis comes upright as it flips. A key frame naming θ or j2 keeps it; a frame
+// whose body above the legs would touch takes the most of the easing that keeps it free
+// (bisected). `planned[i]` is frame i before grounding, `grounded[i]` after it (both in the own
+// frame); `segmentOf[i]` the facing segment of frame i and `obstacles[s]` that segment's
+// obstacles (in its own frame). Returns the frames changed.
+long easeStanceAcrossTurns(const Puppet& puppet, const std::vector<NamedPolygons>& obstacles,
+                           const std::vector<size_t>& segmentOf, const std::vector<TimedConfiguration>& planned,
+                           const std::vector<KeyFrame>& keys, double blend, std::vector<TimedConfiguration>& grounded);
+
 }  // namespace sp

@@ -91,6 +91,24 @@ struct AngleFade {
   bool applyTo(LegState& leg, double t, double duration) const;
 };
 
+// A planted foot's hold moved up by `dy` (down where negative) over a time (smoothstep), x kept.
+// At a turn the flip mirrors a foot about the pelvis's vertical, where the surface may be lower
+// than under it before: its hold comes down to it after the flip instead of jumping. Where the
+// surface will be higher (`rising`), the leg is instead eased before the flip from the pose that
+// holds it on the surface now to the one that will hold it on that higher surface (the hold
+// itself moves at the flip), so that the foot is never under either surface.
+struct HoldShift {
+  double start = 0, duration = 0;  // s
+  double dy = 0;                   // m, the whole shift
+  double applied = 0;              // m, the part of it already added to the hold (not rising)
+  bool rising = false;             // before the flip: the leg eased towards its pose on the next facing's surface
+  // The share of the shift due by time t (smoothstep).
+  double shareAt(double t) const {
+    const double u = duration > 0 ? std::clamp((t - start) / duration, 0.0, 1.0) : 1.0;
+    return u * u * (3 - 2 * u);
+  }
+};
+
 // Whether a foot holds the surface, and where; a lifted foot's step towards its next hold.
 struct FootState {
   bool planted = false;
@@ -106,6 +124,7 @@ struct FootState {
   std::optional<AngleFade> rest;    // planted by a step whose path ended above where the foot rests: onto that rest
   int pivot = -1;                   // planted on a tilted sole: the foot point it rests on (index in footPoints_); -1 flat
   Eigen::Vector2d pivotAt{0, 0};    // that point's world position, held by friction while the foot rolls about it
+  std::optional<HoldShift> shift;   // planted across a turn: its hold (or, rising, its leg) moving to where the flip puts it
 };
 
 constexpr double kFootGap = 0.002;  // m: a planted sole rests this far above the surface
@@ -287,7 +306,8 @@ class LegSimulation {
     for (long k = 0; k < steps_; ++k) {
       const size_t before = segment_;
       enterSegmentAt(k + 1);
-      if (segment_ != before) reseatFeet(*surfaces_[before]);
+      if (segment_ != before) reseatFeet(*surfaces_[before], timeOfStep(k));
+      raiseFeetBeforeTurn(k);
       for (size_t l = 0; l < legs_.size(); ++l) {
         history_[l][static_cast<size_t>(k + 1)] = advanceLeg(l, k);
         if (feet_[l].planted) plantedAt_[static_cast<size_t>(k + 1)] |= 1 << l;
@@ -561,18 +581,69 @@ class LegSimulation {
     return false;
   }
 
+  // Moves a held foot's hold (its anchor and the point it rolls about) up by dy.
+  static void raiseHold(FootState& foot, double dy) {
+    foot.anchor.y() += dy;
+    foot.pivotAt.y() += dy;
+  }
+  // Adds to a held foot's hold what its (not rising) shift has come to by time t.
+  static void advanceShift(FootState& foot, double t) {
+    if (!foot.shift || foot.shift->rising) return;
+    const double due = foot.shift->dy * foot.shift->shareAt(t);
+    raiseHold(foot, due - foot.shift->applied);
+    foot.shift->applied = due;
+    if (t >= foot.shift->start + foot.shift->duration - 1e-12) foot.shift.reset();
+  }
+  // How much higher the surface `to` is than `from` under a held foot (the point it rests on),
+  // in the same own frame.
+  double surfaceRiseUnder(const FootState& foot, const GroundSurface& from, const GroundSurface& to) const {
+    const Eigen::Vector2d at = foot.pivot >= 0 ? foot.pivotAt : foot.anchor;
+    const double before = from.heightOr(at.x(), at.y() + 0.05, at.y());
+    return to.heightOr(at.x(), at.y() + 0.05, before) - before;
+  }
+  // Ahead of a turn at most settings.turnEase away (from step k + 1 on), a held foot whose
+  // mirrored place will be on higher surface starts easing towards the pose that holds it there.
+  void raiseFeetBeforeTurn(long k) {
+    if (segment_ + 1 >= segments_.size() || !(settings_.turnEase > 0)) return;
+    const double now = timeOfStep(k), flip = segments_[segment_ + 1].startTime;
+    if (timeOfStep(k + 1) < flip - settings_.turnEase || timeOfStep(k + 1) >= flip) return;
+    for (FootState& foot : feet_) {
+      if (!foot.planted || foot.shift) continue;
+      const double dy = surfaceRiseUnder(foot, *surface_, *surfaces_[segment_ + 1]);
+      if (dy > 1e-6) foot.shift = HoldShift{now, flip - now, dy, 0, true};
+    }
+  }
+  // A held leg rising ahead of a turn (holdFoot has put it on the surface now, `next`): eased
+  // towards the pose the flip will hold it in, its hold raised onto the next facing's surface.
+  void easeTowardsTurn(size_t l, long k, const FootState& foot, const LegState& now, LegState& next) {
+    FootState mirrored = foot;
+    mirrored.shift.reset();
+    raiseHold(mirrored, foot.shift->dy);
+    const GroundSurface* current = surface_;
+    surface_ = surfaces_[segment_ + 1].get();
+    LegState there = next;
+    holdFoot(l, k + 1, mirrored, now, there);
+    surface_ = current;
+    const double w = foot.shift->shareAt(timeOfStep(k + 1));
+    next.thigh.angle += w * (near(there.thigh.angle, next.thigh.angle) - next.thigh.angle);
+    next.shin.angle += w * (near(there.shin.angle, next.shin.angle) - next.shin.angle);
+  }
+
   // At a turn the puppet flips about the vertical through its pelvis: a planted foot comes
   // down where its mirrored sole now is, raised or lowered by the difference of the surface
-  // under it (`was`: the surface before the turn, in the same own frame).
-  void reseatFeet(const GroundSurface& was) {
-    for (size_t l = 0; l < legs_.size(); ++l) {
-      FootState& foot = feet_[l];
+  // under it (`was`: the surface before the turn, in the same own frame), at time t: where the
+  // surface is higher, at once (its leg eased there before the flip); where lower, it comes
+  // down onto it over settings.turnEase (turnEase 0: at once).
+  void reseatFeet(const GroundSurface& was, double t) {
+    for (FootState& foot : feet_) {
+      foot.shift.reset();
       if (!foot.planted && !foot.settling) continue;
-      const Eigen::Vector2d at = foot.pivot >= 0 ? foot.pivotAt : foot.anchor;
-      const double before = was.heightOr(at.x(), at.y() + 0.05, at.y());
-      const double dy = surface_->heightOr(at.x(), at.y() + 0.05, before) - before;
-      foot.anchor.y() += dy;
-      foot.pivotAt.y() += dy;
+      const double dy = surfaceRiseUnder(foot, was, *surface_);
+      if (dy >= 0 || !(settings_.turnEase > 0)) {
+        raiseHold(foot, dy);
+      } else {
+        foot.shift = HoldShift{t, settings_.turnEase, dy, 0, false};
+      }
     }
   }
 
@@ -603,6 +674,7 @@ class LegSimulation {
     foot.stepping = true;
     foot.pivot = -1;
     foot.rest.reset();
+    foot.shift.reset();
     foot.liftTime = timeOfStep(k);
     foot.swingTime = static_cast<double>(swing) * h;
     foot.from = foot.anchor;
@@ -770,6 +842,7 @@ class LegSimulation {
     const LegState& now = history_[l][static_cast<size_t>(k)];
     const double t = timeOfStep(k + 1);
     const double landing = std::max(h, puppet_.contact.landing);
+    advanceShift(foot, t);
     if (foot.settling) {  // a free leg that came down: the offset to the planted pose fades out
       LegState next = now;
       plantedLeg(l, k + 1, foot, now, next);
@@ -830,6 +903,7 @@ class LegSimulation {
       return withVelocity(l, k, now, next);
     }
     holdFoot(l, k + 1, foot, now, next);
+    if (foot.shift && foot.shift->rising) easeTowardsTurn(l, k, foot, now, next);
     // A foot come down by its path over a falling slope: the offset to its rest fades out.
     if (foot.rest && foot.rest->applyTo(next, t, landing)) foot.rest.reset();
     const size_t other = 1 - l;
@@ -854,6 +928,7 @@ class LegSimulation {
       if (hip.y() - foot.anchor.y() > holdReach(l) + kStepClearance) {
         foot.planted = false;  // lifted well clear of the surface (a climb, a leap): a free pendulum again
         foot.pivot = -1;
+        foot.shift.reset();
         ++liftoffs_;
       } else {
         startStep(l, k, forwards);  // the only support, carried off or lifted a little: it steps after the body
@@ -1166,11 +1241,14 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
   LegMotionStats& stats = motion.stats;
   // Into the puppet's own frame, segment by segment; grounded there against each one's obstacles.
   const std::vector<FacingSegment> segments = facingSegments(input, facings, obstacles);
-  std::vector<TimedConfiguration> trajectory;
+  std::vector<TimedConfiguration> trajectory, planned;
+  std::vector<size_t> segmentOf;
   for (size_t s = 0; s < segments.size(); ++s) {
     std::vector<TimedConfiguration> part;
     for (const TimedConfiguration& f : input)
       if (segmentAt(segments, f.t) == s) part.push_back({f.t, f.q}), part.back().q[0] = segments[s].own(f.q[0]);
+    planned.insert(planned.end(), part.begin(), part.end());
+    segmentOf.insert(segmentOf.end(), part.size(), s);
     if (settings.footContact) {
       GroundStanceStats partStats;
       part = groundTrajectory(puppet, segments[s].obstacles, part, keys, settings.stance, &partStats);
@@ -1179,6 +1257,11 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
       stats.stance.framesTilted += partStats.framesTilted;
     }
     trajectory.insert(trajectory.end(), part.begin(), part.end());
+  }
+  if (settings.footContact && segments.size() > 1) {  // the stance continuous through each turn
+    std::vector<NamedPolygons> segmentObstacles;
+    for (const FacingSegment& seg : segments) segmentObstacles.push_back(seg.obstacles);
+    easeStanceAcrossTurns(puppet, segmentObstacles, segmentOf, planned, keys, settings.turnEase, trajectory);
   }
   LegSimulation sim(puppet, *legs, segments, trajectory, settings, keys);
   if (!sim.run()) return Status::interrupted("legs: interrupted");

@@ -34,6 +34,7 @@ struct LegMotionSettings {
   double swingSmoothingTap = 0.04;     // s between the smoothing's taps
   SwingFairingSettings fairing;        // then each swing faired between its planted frames (pull 0: not)
   GroundStanceSettings stance;
+  double turnEase = 0.4;               // s: at a turn the stance (easeStanceAcrossTurns) and the planted feet's holds ease over this (0: at once)
   // When set and it answers true, the computation stops as interrupted (Ctrl-C); not part of
   // what the legs are, so not in the stage's key.
   std::function<bool()> stop;

@@ -37,7 +37,8 @@ std::string settingsText(const LegMotionSettings& s) {
                                  s.fairing.harder, s.fairing.shares, s.fairing.clearBisections, s.fairing.clearMargin,
                                  s.fairing.releasePull}},
               {"stance", {s.stance.reachMargin, s.stance.reachBand, s.stance.footSpan, s.stance.keyBlend,
-                          s.stance.smoothTime, s.stance.lowSlack, s.stance.slopeTilt}}}
+                          s.stance.smoothTime, s.stance.lowSlack, s.stance.slopeTilt}},
+              {"turn_ease", s.turnEase}}
       .dump();
 }
 

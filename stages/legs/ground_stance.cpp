@@ -7,6 +7,7 @@
 
 #include "pipeline/kinematics.h"
 #include "stages/legs/foot_contact.h"
+#include "stages/legs/free_share.h"
 #include "stages/legs/ground_surface.h"
 #include "motion/collision_world.h"
 
@@ -16,6 +17,7 @@ namespace {
 
 constexpr double kFootGap = 0.002;  // m: a grounded foot rests this far above the surface (touching is a collision)
 constexpr double kTiltCounted = 0.5 * M_PI / 180;  // rad: a pelvis turned by this much or more counts as tilted
+constexpr int kBodyBisections = 12;  // halvings of the share of a grounding or easing that keeps the body free
 
 double smoothStep01(double u) {
   u = std::clamp(u, 0.0, 1.0);
@@ -269,12 +271,7 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
   auto bodyFreeAt = [&](size_t i, double w) { return !body.touches(posed(i, w)); };
   for (size_t i = 0; i < n; ++i) {
     if (weight[i] <= 0 || bodyFreeAt(i, weight[i])) continue;
-    double free = 0, touching = weight[i];
-    for (int k = 0; k < 12; ++k) {
-      const double w = 0.5 * (free + touching);
-      (bodyFreeAt(i, w) ? free : touching) = w;
-    }
-    weight[i] = free;
+    weight[i] = lastFreeShare(0.0, weight[i], kBodyBisections, [&](double w) { return bodyFreeAt(i, w); });
     if (stats) ++stats->framesHeldByBody;
   }
   // Smooth the weight without raising it anywhere: a running minimum, then an average.
@@ -334,15 +331,10 @@ long easeStanceAcrossTurns(const Puppet& puppet, const std::vector<NamedPolygons
       for (size_t d = 0; d < q.size(); ++d) q[d] += share * correction[i][d];
       return q;
     };
-    double share = 1;
-    if (world.touches(eased(1))) {  // the most of the easing that keeps the body free
-      double free = 0, touching = 1;
-      for (int k = 0; k < 12; ++k) {
-        const double s = 0.5 * (free + touching);
-        (world.touches(eased(s)) ? touching : free) = s;
-      }
-      share = free;
-    }
+    // The most of the easing that keeps the body free.
+    const double share = !world.touches(eased(1))
+                             ? 1.0
+                             : lastFreeShare(0.0, 1.0, kBodyBisections, [&](double s) { return !world.touches(eased(s)); });
     grounded[i].q = eased(share);
     ++changed;
   }

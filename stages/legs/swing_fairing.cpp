@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <algorithm>
 
+#include "stages/legs/free_share.h"
+
 namespace sp {
 
 std::vector<double> leastAccelerationFill(const std::vector<double>& values, const std::vector<char>& fixed,
@@ -122,11 +124,10 @@ long fairSwings(const std::vector<FairedLeg>& legs, const std::vector<int>& plan
           if (isFree(l, k, pose(k, ft[j], fs[j]))) continue;
           touching = true;
           weight[j] *= settings.harder;
-          double touches = 0, free = 1;  // shares of the way from the faired pose back to the frame's own
-          for (int b = 0; b < settings.clearBisections; ++b) {
-            const double mid = 0.5 * (touches + free);
-            (isFree(l, k, pose(k, ft[j] + mid * (thigh[j] - ft[j]), fs[j] + mid * (shin[j] - fs[j]))) ? free : touches) = mid;
-          }
+          // Shares of the way from the faired pose (touching) back to the frame's own (free).
+          const double free = lastFreeShare(1.0, 0.0, settings.clearBisections, [&](double share) {
+            return isFree(l, k, pose(k, ft[j] + share * (thigh[j] - ft[j]), fs[j] + share * (shin[j] - fs[j])));
+          });
           const double back = std::min(1.0, free + settings.clearMargin);
           targetThigh[j] = ft[j] + back * (thigh[j] - ft[j]);
           targetShin[j] = fs[j] + back * (shin[j] - fs[j]);

@@ -42,8 +42,9 @@ struct FairedLeg {
 // lifted frame pulled towards its own angles by `pull`. A frame whose bit l is set in `keep`
 // (a key frame naming the leg's angles) is held too. A lifted frame whose faired leg would not
 // be free (isFree(l, i, q) false) is held harder, round by round, towards the free pose nearest
-// it on the way back to its own angles, so that the fairing bends smoothly around it, just clear; if some frame still touches, the fairing is blended in
-// by the largest share that leaves every frame of the run free, none at all if no share does.
+// it on the way back to its own angles, so that the fairing bends smoothly around it, just
+// clear; if some frame still touches, the fairing is blended in by the largest share that
+// leaves every frame of the run free, none at all if no share does.
 // The held frame at each end of the run (where no key frame keeps it) is faired first with the
 // swing, pulled to its own angles by releasePull, then `release` puts that pose back on its
 // foot's hold (false: none); a free one is kept for the swing's fairing (a foot that lets go and

@@ -173,7 +173,7 @@ struct PlannerSettings {
 };
 
 struct TimingSettings {
-  std::string easing = "ease";  // ease | walk | linear
+  std::string easing = "walk";  // walk | ease | linear
 };
 
 struct RenderSettings {

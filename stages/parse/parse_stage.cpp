@@ -12,8 +12,8 @@ class ParseStage : public Stage {
   explicit ParseStage(StageRunsSource runs) : runs_(runs) {}
   std::string name() const override { return "parse"; }
   // 2: audio and captions in scene.json, files and outlines checked, puppets carry their foot contact
-  // 3: facing and stance; 4: parts and objects from images (outlines traced, image_rect); 5: timing.easing walk
-  std::string codeVersion() const override { return "parse-5"; }
+  // 3: facing and stance; 4: parts and objects from images (outlines traced, image_rect); 5: timing.easing walk; 6: walk is the default easing
+  std::string codeVersion() const override { return "parse-6"; }
   std::vector<std::string> dependsOn() const override { return {}; }
 
   StatusOr<KeyParts> keyParts(StageContext& ctx) override {

@@ -486,7 +486,7 @@ Status parseSettings(const YamlMap& top, Scene& scene) {
   if (top.has("timing")) {
     YamlMap m(top.node("timing"), src, "timing", {"easing"});
     SP_RETURN_IF_ERROR(m.status());
-    SP_RETURN_IF_ERROR(m.choice("easing", scene.timing.easing, {"walk", "ease", "linear"}, std::string("ease")));
+    SP_RETURN_IF_ERROR(m.choice("easing", scene.timing.easing, {"walk", "ease", "linear"}, std::string("walk")));
   }
   if (top.has("render")) {
     YamlMap m(top.node("render"), src, "render", {"rods", "weave", "vignette", "png_compression"});

@@ -1,5 +1,5 @@
 # expect-exit: 1
-# expect: tests/bad-input/avoid-cannot-keep-clear.yaml:30:13: error: actor 'scholar' cannot keep clear of 'lady' at t = 1.2 s: waiting, slowing down or hurrying (up to twice its pace) along its path does not get it past 'lady' and to its next key frame on time (no timing is clear after t = 2.1 s); hint: give 'scholar' more time (a later key frame), a key frame that waits, or a path that goes round
+# expect: tests/bad-input/avoid-cannot-keep-clear.yaml:30:13: error: actor 'scholar' cannot keep clear of 'lady' at t = 1 s: waiting, slowing down or hurrying (up to twice its pace) along its path does not get it past 'lady' and to its next key frame on time (no timing is clear after t = 2 s); hint: give 'scholar' more time (a later key frame), a key frame that waits, or a path that goes round
 # parses: yes
 # The scholar avoids the lady, who stands in his way the whole time: no timing gets him past her.
 screen:

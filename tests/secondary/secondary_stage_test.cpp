@@ -276,7 +276,7 @@ TEST(SecondaryTwoPhases, WalkKeepsASteadyPaceBetweenRestsAtTheKeyFrames) {
   Built walked = build(writeWalkScene(dir, "walk", kTwoPhases, "walk"), dir + "/walk");
   Built eased = build(writeWalkScene(dir, "ease", kTwoPhases, "ease"), dir + "/ease");
   EXPECT_EQ(walked.scene.timing.easing, "walk");
-  EXPECT_EQ(build(writeWalkScene(dir, "default", kTwoPhases, ""), dir + "/default").scene.timing.easing, "ease");
+  EXPECT_EQ(build(writeWalkScene(dir, "default", kTwoPhases, ""), dir + "/default").scene.timing.easing, "walk");  // the default
   expectKeyFramesHit(walked);
   expectValidEverywhere(walked, 7);
   const auto& frames = walked.trajectory.frames;

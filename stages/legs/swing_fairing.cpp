@@ -69,20 +69,27 @@ long fairSwings(const std::vector<FairedLeg>& legs, const std::vector<int>& plan
       const size_t run0 = i;
       while (i < n && lifted(i)) ++i;
       const size_t run1 = i;  // lifted over [run0, run1)
-      if (run0 < sides || run1 + sides > n || frames[run1 - 1].t - frames[run0].t > settings.longest + 1e-9) continue;
-      const size_t lo = run0 - sides, hi = run1 + sides;  // the window [lo, hi)
+      // The window: `sides` planted frames on each side. Past either end of the film the leg
+      // is held as at the film's first or last frame (the puppet stands there before and after
+      // it), so that a step that lands on the last frame is faired too; a run that starts or
+      // ends the film (a foot lifted at the first or last frame) is not.
+      if (run0 < 1 || run1 >= n || frames[run1 - 1].t - frames[run0].t > settings.longest + 1e-9) continue;
+      const long lo = static_cast<long>(run0) - static_cast<long>(sides), hi = static_cast<long>(run1 + sides);
+      auto frameOf = [&](long k) { return static_cast<size_t>(std::clamp<long>(k, 0, static_cast<long>(n) - 1)); };
       bool plantedAround = true;
-      for (size_t k = lo; k < hi; ++k)
-        if ((k < run0 || k >= run1) && lifted(k)) plantedAround = false;
+      for (long k = lo; k < hi; ++k)
+        if ((k < static_cast<long>(run0) || k >= static_cast<long>(run1)) && lifted(frameOf(k))) plantedAround = false;
       if (!plantedAround) continue;
-      const double dt = (frames[hi - 1].t - frames[lo].t) / static_cast<double>(hi - 1 - lo);
-      const size_t w = hi - lo;
+      const double dt = (frames[run1].t - frames[run0 - 1].t) / static_cast<double>(run1 - run0 + 1);
+      const size_t w = static_cast<size_t>(hi - lo);
       std::vector<double> thigh(w), shin(w), weight(w, settings.pull * dt * dt * dt * dt);
       std::vector<char> fixed(w, 0);
-      for (size_t k = lo; k < hi; ++k) {
-        thigh[k - lo] = frames[k].q[ti], shin[k - lo] = frames[k].q[si];
-        fixed[k - lo] = k < run0 || k >= run1 || (k < keep.size() && (keep[k] & (1 << l)) != 0);
+      for (long k = lo; k < hi; ++k) {
+        const size_t j = static_cast<size_t>(k - lo), f = frameOf(k);
+        thigh[j] = frames[f].q[ti], shin[j] = frames[f].q[si];
+        fixed[j] = k < static_cast<long>(run0) || k >= static_cast<long>(run1) || (f < keep.size() && (keep[f] & (1 << l)) != 0);
       }
+      auto at = [&](size_t k) { return static_cast<size_t>(static_cast<long>(k) - lo); };  // a frame's place in the window
       auto pose = [&](size_t k, double t, double s) {
         Configuration q = frames[k].q;
         q[ti] = t, q[si] = s;
@@ -99,13 +106,13 @@ long fairSwings(const std::vector<FairedLeg>& legs, const std::vector<int>& plan
         std::vector<size_t> ends;
         for (size_t k : {run0 - 1, run1})
           if (!(k < keep.size() && (keep[k] & (1 << l)) != 0))
-            ends.push_back(k), loose[k - lo] = 0, pull[k - lo] = settings.releasePull * dt * dt * dt * dt;
+            ends.push_back(k), loose[at(k)] = 0, pull[at(k)] = settings.releasePull * dt * dt * dt * dt;
         const std::vector<double> rt = leastAccelerationFill(thigh, loose, pull);
         const std::vector<double> rs = leastAccelerationFill(shin, loose, pull);
         for (size_t k : ends) {
-          Configuration q = pose(k, rt[k - lo], rs[k - lo]);
+          Configuration q = pose(k, rt[at(k)], rs[at(k)]);
           if (!release(l, k, q) || !isFree(l, k, q)) continue;
-          thigh[k - lo] = q[ti], shin[k - lo] = q[si];
+          thigh[at(k)] = q[ti], shin[at(k)] = q[si];
           released.push_back(k);
         }
       }
@@ -120,7 +127,7 @@ long fairSwings(const std::vector<FairedLeg>& legs, const std::vector<int>& plan
         fs = leastAccelerationFill(targetShin, fixed, weight);
         bool touching = false;
         for (size_t k = run0; k < run1; ++k) {
-          const size_t j = k - lo;
+          const size_t j = at(k);
           if (isFree(l, k, pose(k, ft[j], fs[j]))) continue;
           touching = true;
           weight[j] *= settings.harder;
@@ -137,7 +144,7 @@ long fairSwings(const std::vector<FairedLeg>& legs, const std::vector<int>& plan
       for (int share = settings.shares; share > 0; --share) {
         const double f = static_cast<double>(share) / settings.shares;
         auto blend = [&](size_t k, int d, const std::vector<double>& to) {
-          return frames[k].q[d] + f * (to[k - lo] - frames[k].q[d]);
+          return frames[k].q[d] + f * (to[at(k)] - frames[k].q[d]);
         };
         bool free = true;
         for (size_t k = run0; k < run1 && free; ++k) free = isFree(l, k, pose(k, blend(k, ti, ft), blend(k, si, fs)));
@@ -148,8 +155,8 @@ long fairSwings(const std::vector<FairedLeg>& legs, const std::vector<int>& plan
           frames[k].q[ti] = t, frames[k].q[si] = s;
         }
         for (size_t k : released) {  // the ends let go softly only where the swing is faired onto them
-          if (thigh[k - lo] != frames[k].q[ti] || shin[k - lo] != frames[k].q[si]) ++changed;
-          frames[k].q[ti] = thigh[k - lo], frames[k].q[si] = shin[k - lo];
+          if (thigh[at(k)] != frames[k].q[ti] || shin[at(k)] != frames[k].q[si]) ++changed;
+          frames[k].q[ti] = thigh[at(k)], frames[k].q[si] = shin[at(k)];
         }
         break;
       }

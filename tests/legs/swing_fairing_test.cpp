@@ -122,6 +122,40 @@ TEST(SwingFairing, KeptFramesAndSwingsWithoutPlantedFramesAroundThemStay) {
   EXPECT_EQ(fairSwings(legs, plantedBits(k), {}, shortOnly, always, frames), 0);
 }
 
+// legs-18: a step that lands on the film's last frame (or lifts right after its first) is faired
+// too: past the end the leg is held as at that frame, where the puppet stands after the film.
+TEST(SwingFairing, AStepThatLandsOnTheLastFrameIsFairedWithTheLegHeldAfterIt) {
+  const Kinked k = kinkedThigh();
+  const std::vector<FairedLeg> legs{{8, 9}};
+  auto always = [](size_t, size_t, const Configuration&) { return true; };
+  Kinked last = k;  // the swing (frames 6-13) lands on frame 14, the last
+  last.thigh.resize(15), last.planted.resize(15);
+  auto frames = kinkedFrames(last);
+  EXPECT_EQ(fairSwings(legs, plantedBits(last), {}, SwingFairingSettings{}, always, frames), 8);
+  std::vector<double> thigh;
+  for (const auto& f : frames) thigh.push_back(f.q[8]);
+  thigh.push_back(thigh.back());  // held after the film
+  std::vector<double> before = last.thigh;
+  before.push_back(before.back());
+  EXPECT_LT(largestSecondDifference(thigh), 0.08);
+  EXPECT_GT(largestSecondDifference(before), 0.12);
+  for (size_t i = 0; i < last.thigh.size(); ++i)
+    if (last.planted[i]) {
+      EXPECT_EQ(frames[i].q[8], last.thigh[i]) << i;
+    }
+  // The same swing lifting right after the first frame (frames 0-5 of the stance dropped but one).
+  Kinked first;
+  first.thigh.assign(k.thigh.begin() + 5, k.thigh.end());
+  first.planted.assign(k.planted.begin() + 5, k.planted.end());
+  auto early = kinkedFrames(first);
+  EXPECT_EQ(fairSwings(legs, plantedBits(first), {}, SwingFairingSettings{}, always, early), 8);
+  // A foot lifted at the first frame is not faired.
+  Kinked up = first;
+  up.thigh.erase(up.thigh.begin()), up.planted.erase(up.planted.begin());
+  auto lifted = kinkedFrames(up);
+  EXPECT_EQ(fairSwings(legs, plantedBits(up), {}, SwingFairingSettings{}, always, lifted), 0);
+}
+
 // legs-16: a faired frame that would touch is held towards the free pose nearest it, not pulled
 // back onto its own angles. The swing folds the knee (up to 0.6 rad at mid-swing) to carry the
 // foot over the ground, which it clears while the thigh is forward enough or the knee folded

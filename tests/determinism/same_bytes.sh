@@ -31,7 +31,14 @@ fi
 n=0
 while read -r f; do
   n=$((n + 1))
-  cmp -s "$work/one/$stem/$f" "$work/two/$stem/$f" || { echo "FAIL: $f differs between -j 1 and -j 2"; fail=1; }
+  if ! cmp -s "$work/one/$stem/$f" "$work/two/$stem/$f"; then
+    echo "FAIL: $f differs between -j 1 and -j 2"
+    fail=1
+    # A frame: whether its pixels differ or only its PNG bytes, and by how much.
+    case "$f" in
+      ./frames/*.png) echo "  pixels: $("$bin" compare "$work/one/$stem/$f" "$work/two/$stem/$f" --min-psnr 1000 2>&1 | head -1)" ;;
+    esac
+  fi
 done <<<"$a"
 # The stamps (the output hashes they hold included), without the time each stage took.
 stamps() {

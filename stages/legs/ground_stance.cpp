@@ -90,6 +90,63 @@ double surfaceSlope(const GroundSurface& surface, double x, double halfWidth, do
   return count >= 2 && d > 1e-12 ? (count * sxy - sx * sy) / d : 0.0;
 }
 
+// How a leg of the stance reaches the surface: the hip's height over the pelvis's origin, and
+// the sole's middle at most `radius` from the hip (the hold reach: the knee bent by kHoldBend).
+struct StanceReach {
+  double hipDrop = 0;       // m: how far below the pelvis's origin the hip is
+  double radius = 0;        // m: the farthest the sole's middle is held from the hip
+  double leanDistance = 0;  // m: how far ahead of (or behind) the hip a foot holds at the friction cone's lean
+  double soleHalf = 0;      // m: half the sole, heel to toe (the nearest its middle stands past an edge)
+  // The pelvis's height over a sole's middle `d` from the hip (horizontally) at full hold reach.
+  double heightAt(double d) const { return hipDrop + std::sqrt(std::max(0.0, radius * radius - d * d)); }
+};
+
+StanceReach stanceReach(const Puppet& puppet) {
+  StanceReach best;
+  const double lean = std::atan(std::max(0.0, puppet.contact.friction));
+  double height = -1;
+  for (const Joint& thigh : puppet.joints) {
+    if (!thigh.pendulum || thigh.parent != 1) continue;
+    for (const Joint& shin : puppet.joints)
+      if (shin.pendulum && shin.parent == thigh.id) {
+        StanceReach r;
+        r.hipDrop = -thigh.pivot.y();
+        r.radius = holdReach(shin) - kReachMargin;
+        r.leanDistance = r.radius * std::sin(lean);
+        const Sole sole = soleOfShin(shin);
+        r.soleHalf = 0.5 * (sole.toe - sole.heel).norm();
+        if (r.heightAt(r.leanDistance) > height) height = r.heightAt(r.leanDistance), best = r;  // the leg stancePelvisHeight takes
+      }
+  }
+  return best;
+}
+
+// The highest the pelvis may stand over x (less the stance height) for its legs to reach every
+// level of the surface a foot can stand on under the stride: the level under the hip, and each
+// lower one ahead or behind whose edge is near enough that a whole sole stands on it within the
+// friction cone's lean (its middle half a sole past the edge), at the reach of a leg to that
+// middle. A lower level farther off is no foothold of this stride (a step lands at most at the
+// lean), so it does not hold the pelvis down yet.
+double footholdFloor(const GroundSurface& surface, double x, double below, double span, const StanceReach& reach,
+                     double stance) {
+  constexpr double kSampleStep = 0.005;  // m
+  const auto under = surface.heightBelow(x, below);
+  if (!under) return surface.lowestHeight(x, span, below, 0.0);
+  double highest = *under;  // feet stand on it at the lean either side: the stance height over it
+  for (const int side : {-1, 1}) {
+    double level = *under;
+    for (double d = kSampleStep; d <= span + 1e-9; d += kSampleStep) {
+      const auto h = surface.heightBelow(x + side * d, below);
+      if (!h || *h >= level - 1e-9) continue;
+      level = *h;
+      const double middle = d + reach.soleHalf;
+      if (middle > reach.leanDistance) break;
+      highest = std::min(highest, level + reach.heightAt(middle) - stance);
+    }
+  }
+  return highest;
+}
+
 }  // namespace
 
 double walkingPelvisHeight(const Puppet& puppet, double lean) {
@@ -127,6 +184,7 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
   if (frames.empty() || surface.empty()) return out;
   const size_t n = frames.size();
   const double walking = stancePelvisHeight(puppet);
+  const StanceReach reach = stanceReach(puppet);
   const double frameTime = n > 1 ? (frames.back().t - frames.front().t) / static_cast<double>(n - 1) : 1.0;
   const int radius = std::max(1, static_cast<int>(std::lround(settings.smoothTime / frameTime)));
 
@@ -165,15 +223,19 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
       continue;
     }
     hasSurface[i] = 1;
-    // The mean under the feet, but no higher over the lowest point there than a foot on it can
-    // still hold (a riser or a kink under the stride: the knee of the higher foot bends). What
-    // a straight slope accounts for of the mean's height over the lowest point is no riser:
-    // there both feet stand off the mean alike, and holding the pelvis down to the lower foot
-    // would crouch the body on every slope (the knees near their stops going down the bridge).
+    // The mean under the feet, but no higher than the legs reach every level a foot can stand on
+    // under the stride (footholdFloor: over a riser or a kink the lower foot must still reach its
+    // tread, and the knee of the higher foot bends). What a straight slope accounts for of the
+    // mean's height over the lowest point is no riser: there both feet stand off the mean alike,
+    // and holding the pelvis down to the lower foot would crouch the body on every slope (the
+    // knees near their stops going down the bridge). legs-17 held it over the lowest point
+    // of the span: down the stairs the pelvis sank to the next tread 12 cm before its riser,
+    // before any step could land there, and the scholar went down crouched over the upper foot.
     const double mean = surface.meanHeight(q[0], settings.footSpan, below, 0.0);
     const double lowest = surface.lowestHeight(q[0], settings.footSpan, below, 0.0);
     const double slope = std::max(0.0, mean - lowest - 2 * surface.chordDeviation(q[0], settings.footSpan, below));
-    groundY[i] = std::min(mean, lowest + settings.lowSlack + slope);
+    const double footholds = footholdFloor(surface, q[0], below, settings.footSpan, reach, walking);
+    groundY[i] = std::min(mean, footholds + settings.lowSlack + slope);
   }
   groundY = boxAverage(boxAverage(groundY, radius), radius);
   // `stance: free` from a key frame to the next: no grounding there (the smoothing below then

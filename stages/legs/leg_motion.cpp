@@ -133,6 +133,8 @@ constexpr long kLandingLead = 5;        // internal steps: a step lands this lon
 constexpr double kFootDepth = 0.04;     // m: the shin outline's points this far over its sole are the foot's
 constexpr double kSettleDepth = 0.008;   // m: the farthest a held foot comes down below its anchor's level to rest on a falling surface
 constexpr double kEdgeTolerance = 0.01;  // m: a surface this far off straight under a sole has an edge there
+constexpr double kEdgeSetBack = 0.03;    // m: a step's toe comes down at least this far short of an edge ahead of it
+constexpr double kEdgeProbe = 0.002;     // m: the spacing of the look for such an edge
 constexpr double kFoldMargin = 10 * M_PI / 180;  // rad: a planted knee lets go this far short of its stop
 constexpr long kRateSpan = 10;        // internal steps over which a swing's end rates are taken (10 ms)
 constexpr double kSwingClearance = 0.005;     // m: how far a joint-space swing keeps the foot over the surface at mid-swing
@@ -691,6 +693,19 @@ class LegSimulation {
       const double dy = hipThen.y() - y;
       if (ahead > puppet_.contact.friction * dy || std::hypot(ahead, dy) > reach) break;
       landX = x, landY = y;
+    }
+    // A toe set down at an edge, a tread's nose falling away ahead or a riser rising, hooks on
+    // the nose and hangs over the tread below, or is lifted onto the tread above as the foot
+    // comes to rest (a toe-down sole rests farther forward than it lifted): the step lands
+    // short of the edge, its toe kEdgeSetBack behind it, the whole sole on its own tread.
+    // (An edge: the surface kEdgeTolerance off the straight line it runs along under the toe.)
+    const double rise = (landY - surfaceAt(landX - forwards * kEdgeProbe)) / kEdgeProbe;  // along `forwards`, per m
+    for (double d = kEdgeProbe; d <= kEdgeSetBack + 1e-9; d += kEdgeProbe) {
+      if (std::fabs(surfaceAt(landX + forwards * d) - (landY + rise * d)) <= kEdgeTolerance) continue;
+      const double back = d - kEdgeSetBack;  // <= 0
+      const double x = landX + forwards * back;
+      if (std::fabs(surfaceAt(x) - (landY + rise * back)) <= kEdgeTolerance) landX = x, landY = surfaceAt(x);
+      break;
     }
     foot.to = {landX, landY};
     if (target) {

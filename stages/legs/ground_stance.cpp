@@ -121,30 +121,39 @@ StanceReach stanceReach(const Puppet& puppet) {
   return best;
 }
 
-// The highest the pelvis may stand over x (less the stance height) for its legs to reach every
-// level of the surface a foot can stand on under the stride: the level under the hip, and each
-// lower one ahead or behind whose edge is near enough that a whole sole stands on it within the
-// friction cone's lean (its middle half a sole past the edge), at the reach of a leg to that
-// middle. A lower level farther off is no foothold of this stride (a step lands at most at the
-// lean), so it does not hold the pelvis down yet.
-double footholdFloor(const GroundSurface& surface, double x, double below, double span, const StanceReach& reach,
-                     double stance) {
+// The lowest surface under the stride that holds the pelvis down (the stance is added to it):
+// legs-17's lowest point within `span` of x, but for a lower tread past an edge ahead, the way
+// the pelvis travels (`travel`: +1 or -1 along x, 0 standing: none ahead). An edge is a riser:
+// the surface jumps by over a centimetre between neighbouring samples. Such a tread holds the
+// pelvis down only once a whole sole can stand on it within the friction cone's lean (its
+// middle half a sole beyond the edge; a step lands at most at the lean), and then only as far
+// as the leg reaches that nearest foothold (a step onto it lands as far out as the leg
+// reaches). So going down stairs the pelvis stays over the upper tread until a step can land on
+// the lower one, and then stands no lower than the reach to it needs. Behind, the trailing foot
+// stands where it was planted, anywhere out to the lean: the lowest point, as before.
+double footholdFloor(const GroundSurface& surface, double x, double below, double span, int travel,
+                     const StanceReach& reach, double stance) {
   constexpr double kSampleStep = 0.005;  // m
+  constexpr double kEdgeRise = 0.01;     // m: a surface changing by this much between samples has an edge there
   const auto under = surface.heightBelow(x, below);
-  if (!under) return surface.lowestHeight(x, span, below, 0.0);
-  double highest = *under;  // feet stand on it at the lean either side: the stance height over it
-  for (const int side : {-1, 1}) {
-    double level = *under;
-    for (double d = kSampleStep; d <= span + 1e-9; d += kSampleStep) {
-      const auto h = surface.heightBelow(x + side * d, below);
-      if (!h || *h >= level - 1e-9) continue;
-      level = *h;
-      const double middle = d + reach.soleHalf;
-      if (middle > reach.leanDistance) break;
-      highest = std::min(highest, level + reach.heightAt(middle) - stance);
+  if (!under || travel == 0) return surface.lowestHeight(x, span, below, 0.0);
+  bool edged = false;
+  double lowest = surface.lowestHeight(x - travel * 0.5 * span, 0.5 * span, below, *under);  // behind: as before
+  double previous = *under, edge = -1;  // the distance of the last edge passed ahead (none: -1)
+  bool footed = false;                   // whether the tread past it has been counted
+  for (double d = kSampleStep; d <= span + 1e-9; d += kSampleStep) {
+    const auto h = surface.heightBelow(x + travel * d, below);
+    if (!h) continue;
+    if (std::fabs(*h - previous) > kEdgeRise) edge = d, footed = false, edged = true;
+    previous = *h;
+    if (edge < 0) {
+      lowest = std::min(lowest, *h);
+    } else if (!footed && d >= edge + reach.soleHalf) {
+      footed = true;  // its nearest foothold
+      if (d <= reach.leanDistance) lowest = std::min(lowest, *h + reach.heightAt(d) - stance);
     }
   }
-  return highest;
+  return edged ? std::min(lowest, *under) : surface.lowestHeight(x, span, below, 0.0);
 }
 
 }  // namespace
@@ -223,9 +232,9 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
       continue;
     }
     hasSurface[i] = 1;
-    // The mean under the feet, but no higher than the legs reach every level a foot can stand on
-    // under the stride (footholdFloor: over a riser or a kink the lower foot must still reach its
-    // tread, and the knee of the higher foot bends). What a straight slope accounts for of the
+    // The mean under the feet, but no higher over the lowest point there than a foot on it can
+    // still hold (a riser or a kink under the stride: the knee of the higher foot bends), a
+    // lower tread ahead past a riser counting only once a step can land on it (footholdFloor). What a straight slope accounts for of the
     // mean's height over the lowest point is no riser: there both feet stand off the mean alike,
     // and holding the pelvis down to the lower foot would crouch the body on every slope (the
     // knees near their stops going down the bridge). legs-17 held it over the lowest point
@@ -234,7 +243,9 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
     const double mean = surface.meanHeight(q[0], settings.footSpan, below, 0.0);
     const double lowest = surface.lowestHeight(q[0], settings.footSpan, below, 0.0);
     const double slope = std::max(0.0, mean - lowest - 2 * surface.chordDeviation(q[0], settings.footSpan, below));
-    const double footholds = footholdFloor(surface, q[0], below, settings.footSpan, reach, walking);
+    const double travel = frames[std::min(i + 1, n - 1)].q[0] - frames[i > 0 ? i - 1 : 0].q[0];
+    const int direction = travel > 1e-9 ? 1 : travel < -1e-9 ? -1 : 0;  // the way it walks: steps land that way
+    const double footholds = footholdFloor(surface, q[0], below, settings.footSpan, direction, reach, walking);
     groundY[i] = std::min(mean, footholds + settings.lowSlack + slope);
   }
   groundY = boxAverage(boxAverage(groundY, radius), radius);

@@ -135,6 +135,7 @@ constexpr double kSettleDepth = 0.008;   // m: the farthest a held foot comes do
 constexpr double kEdgeTolerance = 0.01;  // m: a surface this far off straight under a sole has an edge there
 constexpr double kEdgeSetBack = 0.03;    // m: a step's toe comes down at least this far short of an edge ahead of it
 constexpr double kEdgeProbe = 0.002;     // m: the spacing of the look for such an edge
+constexpr double kRestLookUp = 0.05;     // m: how far above a foot point the surface under it is looked for (heightAbove)
 constexpr double kFoldMargin = 10 * M_PI / 180;  // rad: a planted knee lets go this far short of its stop
 constexpr long kRateSpan = 10;        // internal steps over which a swing's end rates are taken (10 ms)
 constexpr double kSwingClearance = 0.005;     // m: how far a joint-space swing keeps the foot over the surface at mid-swing
@@ -394,7 +395,7 @@ class LegSimulation {
   }
   // How high a world point is above the surface under it (infinite when nothing is under it).
   double heightAbove(const Eigen::Vector2d& p) const {
-    auto h = surface_->heightBelow(p.x(), p.y() + 0.05);
+    auto h = surface_->heightBelow(p.x(), p.y() + kRestLookUp);
     return h ? p.y() - *h : std::numeric_limits<double>::infinity();
   }
 
@@ -697,14 +698,17 @@ class LegSimulation {
     // A toe set down at an edge, a tread's nose falling away ahead or a riser rising, hooks on
     // the nose and hangs over the tread below, or is lifted onto the tread above as the foot
     // comes to rest (a toe-down sole rests farther forward than it lifted): the step lands
-    // short of the edge, its toe kEdgeSetBack behind it, the whole sole on its own tread.
-    // (An edge: the surface kEdgeTolerance off the straight line it runs along under the toe.)
-    const double rise = (landY - surfaceAt(landX - forwards * kEdgeProbe)) / kEdgeProbe;  // along `forwards`, per m
+    // short of the edge, its toe kEdgeSetBack behind it, the whole sole on its own tread. (An
+    // edge: the surface jumps by more than kEdgeTolerance between neighbouring probes, a step's
+    // face, not a rock's slanting side; a riser higher than kRestLookUp is a wall the toe stops at.)
+    double before = landY;
     for (double d = kEdgeProbe; d <= kEdgeSetBack + 1e-9; d += kEdgeProbe) {
-      if (std::fabs(surfaceAt(landX + forwards * d) - (landY + rise * d)) <= kEdgeTolerance) continue;
-      const double back = d - kEdgeSetBack;  // <= 0
-      const double x = landX + forwards * back;
-      if (std::fabs(surfaceAt(x) - (landY + rise * back)) <= kEdgeTolerance) landX = x, landY = surfaceAt(x);
+      const double here = surfaceAt(landX + forwards * d), jump = here - before;
+      before = here;
+      if (std::fabs(jump) <= kEdgeTolerance) continue;
+      if (jump > kRestLookUp) break;
+      const double x = landX + forwards * (d - kEdgeSetBack);
+      if (std::fabs(surfaceAt(x) - landY) <= kEdgeTolerance) landX = x, landY = surfaceAt(x);
       break;
     }
     foot.to = {landX, landY};

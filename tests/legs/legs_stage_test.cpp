@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <numeric>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include "legs_test_support.h"
 #include "pipeline/progress.h"
 #include "pipeline/stage_engine.h"
+#include "stages/legs/ground_surface.h"
 #include "stages/legs/legs_stage.h"
 #include "stages/parse/parse_stage.h"
 #include "stages/primary/primary_stage.h"
@@ -121,6 +123,78 @@ TEST(LegsStage, OnTheBridgesFallingDeckASteppingFootSettlesOntoItsRest) {
   }
   EXPECT_LE(atLandings, 0.1);
   EXPECT_LE(over, 3);
+}
+
+TEST(LegsStage, TheScholarWalksDownTheShippedStairsWithoutCrouchingAndWithinTheIssuesTargets) {
+  // Issue 13 on scenes/stairs.yaml at its steady `walk` pace. legs-17 held the pelvis over the
+  // lowest point within 12 cm of it, so going down it sank to the next tread before any step
+  // could land there, and the feet landed toe on the nose of the tread above: the scholar went
+  // down crouched, both thighs forward and a knee within 5 deg of its stop in 32 of the 57
+  // frames over the flights down (j7/j9 correlation -0.22 there, -0.12 over the walk; leg 2nd
+  // diff p99 0.081), and planted feet hung by the toe over a nose, up to 5 cm over the tread
+  // below (7 foot-frames mid-stance). legs-18: 4 frames, -0.42 there, -0.49 over the walk, 0.059, none.
+  const std::string dir = makeTempDir();
+  std::vector<StageOutcome> outcomes;
+  Status status = buildLegs("stairs", dir, outcomes);
+  ASSERT_TRUE(status.isOk()) << status.message();
+  const json motion = json::parse(readAll(dir + "/motion.json"))["actors"][0];
+  const json& walk = motion["walk"];
+  SCOPED_TRACE(walk.dump());
+  EXPECT_GE(walk["lower_foot_on_surface"].get<double>(), 0.9);
+  EXPECT_LE(walk["lower_foot_clearance_p95"].get<double>(), 0.01);
+  EXPECT_LE(walk["planted_slip_p95"].get<double>(), 0.004);
+  EXPECT_LE(walk["thigh_correlation"].get<double>(), -0.3);
+  EXPECT_GE(walk["near_thigh_range"].get<double>(), 15 * M_PI / 180);
+  EXPECT_LE(walk["leg_second_difference_p99"].get<double>(), 0.08);
+  EXPECT_LE(walk["pelvis_step_ratio_p99"].get<double>(), 0.5);
+  // Over the flights down (the pelvis from the landing's edge at x = 1.9 to the foot of the
+  // stairs at 2.5): the knees clear of their stops, the thighs in opposition.
+  const Scene scene = legs_testing::shippedScene("stairs");
+  const Puppet& puppet = scene.actors[0].puppet;
+  const int near = configIndexOfJoint(7), far = configIndexOfJoint(9);
+  std::vector<double> nearThigh, farThigh;
+  long nearStop = 0;
+  for (const json& frame : motion["frames"]) {
+    const std::vector<double> q = frame["q"].get<std::vector<double>>();
+    if (q[0] < 1.9 || q[0] > 2.5) continue;
+    nearThigh.push_back(q[static_cast<size_t>(near)]);
+    farThigh.push_back(q[static_cast<size_t>(far)]);
+    for (int knee : {8, 10})
+      if (q[static_cast<size_t>(configIndexOfJoint(knee))] < puppet.joint(knee).minAngle + 5 * M_PI / 180) {
+        ++nearStop;
+        break;
+      }
+  }
+  ASSERT_GT(nearThigh.size(), 40u);
+  auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); };
+  const double mn = mean(nearThigh), mf = mean(farThigh);
+  double sab = 0, saa = 0, sbb = 0;
+  for (size_t i = 0; i < nearThigh.size(); ++i) {
+    sab += (nearThigh[i] - mn) * (farThigh[i] - mf);
+    saa += (nearThigh[i] - mn) * (nearThigh[i] - mn);
+    sbb += (farThigh[i] - mf) * (farThigh[i] - mf);
+  }
+  EXPECT_LE(sab / std::sqrt(saa * sbb), -0.3);
+  EXPECT_LE(nearStop, 10);
+  // A planted foot rests on its tread: none hooked on a nose with its toe, hanging over the tread
+  // below (the frames at either end of a stance, its soft landing and lift-off, may rise a little).
+  const GroundSurface surface(sameLayerObstacles(scene, "stage"));
+  const std::vector<int> planted = motion["stats"]["planted_feet"].get<std::vector<int>>();
+  const json& frames = motion["frames"];
+  ASSERT_EQ(planted.size(), frames.size());
+  long hanging = 0;
+  for (size_t i = 0; i < frames.size(); ++i)
+    for (int leg = 0; leg < 2; ++leg) {
+      auto plantedAt = [&](size_t j) { return (planted[j] >> leg & 1) != 0; };
+      if (i == 0 || i + 1 == frames.size() || !plantedAt(i - 1) || !plantedAt(i) || !plantedAt(i + 1)) continue;
+      double lowest = 1;
+      for (const json& p : frames[i]["parts"][leg == 0 ? "near_shin" : "far_shin"]) {
+        const double x = p[0].get<double>(), y = p[1].get<double>();
+        if (auto h = surface.heightBelow(x, y + 0.05)) lowest = std::min(lowest, y - *h);
+      }
+      if (lowest > 0.01) ++hanging;
+    }
+  EXPECT_EQ(hanging, 0);
 }
 
 TEST(LegsStage, IsCachedAndGivesTheSameBytesInAFreshFolder) {

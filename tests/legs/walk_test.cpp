@@ -558,6 +558,42 @@ TEST(GroundStance, OverTheStairsAFootUnderTheHipIsInReach) {
   EXPECT_LE(worst, 0.0);
 }
 
+TEST(GroundStance, DownARiserThePelvisIsHeldDownOnlyWhereAStepCanLandBeyondIt) {
+  // A level at 0.35 falls by a 5 cm riser at x = 1.5 to 0.30; a slow walk (0.05 m/s) down it,
+  // so that the smoothing spans under 2 cm. legs-17 held the pelvis 5 mm over the lowest point
+  // within 12 cm of it: from x = 1.38 on it stood over the lower level, 10 cm before a step
+  // could land there, and the leg on the upper level folded. Now a lower level ahead holds it
+  // down only once a whole sole can stand on it within the friction cone's lean (its middle half
+  // a sole past the edge), and only as far as the leg reaches that nearest foothold.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const NamedPolygons step{{"step", {{0.0, 0.0}, {4.0, 0.0}, {4.0, 0.30}, {1.5, 0.30}, {1.5, 0.35}, {0.0, 0.35}}}};
+  const double stance = stancePelvisHeight(puppet);
+  const auto frames = sampleTrajectory(25, 24.0, [&](double t) {
+    return restConfiguration(puppet, 0.9 + 0.05 * t, 0.35 + stance + 0.03);
+  });
+  const auto out = groundTrajectory(puppet, step, frames, {}, {}, nullptr);
+  auto yAt = [&](double x) { return out[static_cast<size_t>(std::lround((x - 0.9) / 0.05 * 25))].q[1]; };
+  // 10 cm before the riser: still over the upper level (at most the mean's 6 mm below it).
+  EXPECT_GT(yAt(1.40), 0.35 + stance - 0.007);
+  // 1 cm before it: over the lower level, higher than legs-17's 5 mm, but no higher than a leg
+  // reaches a sole half a sole past the edge (the hold reach less its margin, plus the 5 mm).
+  const Joint& shin = puppet.joint(8);
+  const Sole sole = soleOfShin(shin);
+  const double soleHalf = 0.5 * (sole.toe - sole.heel).norm(), reach = holdReach(shin) - 0.002;
+  EXPECT_GT(yAt(1.49), 0.30 + stance + 0.005 + 0.003);
+  EXPECT_LT(yAt(1.49), 0.30 + std::sqrt(reach * reach - soleHalf * soleHalf) + 0.005 + 1e-6);
+  // Past the riser: the stance over the lower level, as before.
+  EXPECT_NEAR(yAt(1.70), 0.30 + stance, 1e-6);
+  // Never lower than legs-17 held it.
+  const GroundSurface surface(step);
+  for (const TimedConfiguration& f : out) {
+    if (f.q[0] < 1.4 || f.q[0] > 1.6) continue;  // (the smoothing's reach short of legs-17's own steps)
+    const double below = f.q[1] - 0.05;
+    const double legs17 = std::min(surface.meanHeight(f.q[0], 0.12, below, 0.0), surface.lowestHeight(f.q[0], 0.12, below, 0.0) + 0.005);
+    EXPECT_GE(f.q[1], legs17 + stance - 1e-3) << f.q[0];
+  }
+}
+
 TEST(Walking, OnTheStairsAFootIsAlwaysDownAndTheLegsStepInOpposition) {
   const Puppet puppet = shippedScene("bridge").actors[0].puppet;
   auto motion = computeLegMotion(puppet, kStairs, stairWalk(puppet));

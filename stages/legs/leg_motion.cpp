@@ -706,7 +706,7 @@ class LegSimulation {
       const double here = surfaceAt(landX + forwards * d), jump = here - before;
       before = here;
       if (std::fabs(jump) <= kEdgeTolerance) continue;
-      if (jump > kRestLookUp) break;
+      if (jump > kRestLookUp + 1e-6) break;
       const double x = landX + forwards * (d - kEdgeSetBack);
       if (std::fabs(surfaceAt(x) - landY) <= kEdgeTolerance) landX = x, landY = surfaceAt(x);
       break;

@@ -234,12 +234,13 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
     hasSurface[i] = 1;
     // The mean under the feet, but no higher over the lowest point there than a foot on it can
     // still hold (a riser or a kink under the stride: the knee of the higher foot bends), a
-    // lower tread ahead past a riser counting only once a step can land on it (footholdFloor). What a straight slope accounts for of the
-    // mean's height over the lowest point is no riser: there both feet stand off the mean alike,
-    // and holding the pelvis down to the lower foot would crouch the body on every slope (the
-    // knees near their stops going down the bridge). legs-17 held it over the lowest point
-    // of the span: down the stairs the pelvis sank to the next tread 12 cm before its riser,
-    // before any step could land there, and the scholar went down crouched over the upper foot.
+    // lower tread ahead past a riser counting only once a step can land on it (footholdFloor:
+    // legs-17 took the lowest point 12 cm ahead, so down the stairs the pelvis sank to the next
+    // tread before any step could land there, and the scholar went down crouched over the upper
+    // foot). What a straight slope accounts for of the mean's height over the lowest point is
+    // no riser: there both feet stand off the mean alike, and holding the pelvis down to the
+    // lower foot would crouch the body on every slope (the knees near their stops going down
+    // the bridge).
     const double mean = surface.meanHeight(q[0], settings.footSpan, below, 0.0);
     const double lowest = surface.lowestHeight(q[0], settings.footSpan, below, 0.0);
     const double slope = std::max(0.0, mean - lowest - 2 * surface.chordDeviation(q[0], settings.footSpan, below));

@@ -90,6 +90,72 @@ double surfaceSlope(const GroundSurface& surface, double x, double halfWidth, do
   return count >= 2 && d > 1e-12 ? (count * sxy - sx * sy) / d : 0.0;
 }
 
+// How a leg of the stance reaches the surface: the hip's height over the pelvis's origin, and
+// the sole's middle at most `radius` from the hip (the hold reach: the knee bent by kHoldBend).
+struct StanceReach {
+  double hipDrop = 0;       // m: how far below the pelvis's origin the hip is
+  double radius = 0;        // m: the farthest the sole's middle is held from the hip
+  double leanDistance = 0;  // m: how far ahead of (or behind) the hip a foot holds at the friction cone's lean
+  double soleHalf = 0;      // m: half the sole, heel to toe (the nearest its middle stands past an edge)
+  // The pelvis's height over a sole's middle `d` from the hip (horizontally) at full hold reach.
+  double heightAt(double d) const { return hipDrop + std::sqrt(std::max(0.0, radius * radius - d * d)); }
+};
+
+StanceReach stanceReach(const Puppet& puppet) {
+  StanceReach best;
+  const double lean = std::atan(std::max(0.0, puppet.contact.friction));
+  double height = -1;
+  for (const Joint& thigh : puppet.joints) {
+    if (!thigh.pendulum || thigh.parent != 1) continue;
+    for (const Joint& shin : puppet.joints)
+      if (shin.pendulum && shin.parent == thigh.id) {
+        StanceReach r;
+        r.hipDrop = -thigh.pivot.y();
+        r.radius = holdReach(shin) - kReachMargin;
+        r.leanDistance = r.radius * std::sin(lean);
+        const Sole sole = soleOfShin(shin);
+        r.soleHalf = 0.5 * (sole.toe - sole.heel).norm();
+        if (r.heightAt(r.leanDistance) > height) height = r.heightAt(r.leanDistance), best = r;  // the leg stancePelvisHeight takes
+      }
+  }
+  return best;
+}
+
+// The lowest surface under the stride that holds the pelvis down (the stance is added to it):
+// legs-17's lowest point within `span` of x, but for a lower tread past an edge ahead, the way
+// the pelvis travels (`travel`: +1 or -1 along x, 0 standing: none ahead). An edge is a riser:
+// the surface jumps by over a centimetre between neighbouring samples. Such a tread holds the
+// pelvis down only once a whole sole can stand on it within the friction cone's lean (its
+// middle half a sole beyond the edge; a step lands at most at the lean), and then only as far
+// as the leg reaches that nearest foothold (a step onto it lands as far out as the leg
+// reaches). So going down stairs the pelvis stays over the upper tread until a step can land on
+// the lower one, and then stands no lower than the reach to it needs. Behind, the trailing foot
+// stands where it was planted, anywhere out to the lean: the lowest point, as before.
+double footholdFloor(const GroundSurface& surface, double x, double below, double span, int travel,
+                     const StanceReach& reach, double stance) {
+  constexpr double kSampleStep = 0.005;  // m
+  constexpr double kEdgeRise = 0.01;     // m: a surface changing by this much between samples has an edge there
+  const auto under = surface.heightBelow(x, below);
+  if (!under || travel == 0) return surface.lowestHeight(x, span, below, 0.0);
+  bool edged = false;
+  double lowest = surface.lowestHeight(x - travel * 0.5 * span, 0.5 * span, below, *under);  // behind: as before
+  double previous = *under, edge = -1;  // the distance of the last edge passed ahead (none: -1)
+  bool footed = false;                   // whether the tread past it has been counted
+  for (double d = kSampleStep; d <= span + 1e-9; d += kSampleStep) {
+    const auto h = surface.heightBelow(x + travel * d, below);
+    if (!h) continue;
+    if (std::fabs(*h - previous) > kEdgeRise) edge = d, footed = false, edged = true;
+    previous = *h;
+    if (edge < 0) {
+      lowest = std::min(lowest, *h);
+    } else if (!footed && d >= edge + reach.soleHalf) {
+      footed = true;  // its nearest foothold
+      if (d <= reach.leanDistance) lowest = std::min(lowest, *h + reach.heightAt(d) - stance);
+    }
+  }
+  return edged ? std::min(lowest, *under) : surface.lowestHeight(x, span, below, 0.0);
+}
+
 }  // namespace
 
 double walkingPelvisHeight(const Puppet& puppet, double lean) {
@@ -127,6 +193,7 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
   if (frames.empty() || surface.empty()) return out;
   const size_t n = frames.size();
   const double walking = stancePelvisHeight(puppet);
+  const StanceReach reach = stanceReach(puppet);
   const double frameTime = n > 1 ? (frames.back().t - frames.front().t) / static_cast<double>(n - 1) : 1.0;
   const int radius = std::max(1, static_cast<int>(std::lround(settings.smoothTime / frameTime)));
 
@@ -166,14 +233,21 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
     }
     hasSurface[i] = 1;
     // The mean under the feet, but no higher over the lowest point there than a foot on it can
-    // still hold (a riser or a kink under the stride: the knee of the higher foot bends). What
-    // a straight slope accounts for of the mean's height over the lowest point is no riser:
-    // there both feet stand off the mean alike, and holding the pelvis down to the lower foot
-    // would crouch the body on every slope (the knees near their stops going down the bridge).
+    // still hold (a riser or a kink under the stride: the knee of the higher foot bends), a
+    // lower tread ahead past a riser counting only once a step can land on it (footholdFloor:
+    // legs-17 took the lowest point 12 cm ahead, so down the stairs the pelvis sank to the next
+    // tread before any step could land there, and the scholar went down crouched over the upper
+    // foot). What a straight slope accounts for of the mean's height over the lowest point is
+    // no riser: there both feet stand off the mean alike, and holding the pelvis down to the
+    // lower foot would crouch the body on every slope (the knees near their stops going down
+    // the bridge).
     const double mean = surface.meanHeight(q[0], settings.footSpan, below, 0.0);
     const double lowest = surface.lowestHeight(q[0], settings.footSpan, below, 0.0);
     const double slope = std::max(0.0, mean - lowest - 2 * surface.chordDeviation(q[0], settings.footSpan, below));
-    groundY[i] = std::min(mean, lowest + settings.lowSlack + slope);
+    const double travel = frames[std::min(i + 1, n - 1)].q[0] - frames[i > 0 ? i - 1 : 0].q[0];
+    const int direction = travel > 1e-9 ? 1 : travel < -1e-9 ? -1 : 0;  // the way it walks: steps land that way
+    const double footholds = footholdFloor(surface, q[0], below, settings.footSpan, direction, reach, walking);
+    groundY[i] = std::min(mean, footholds + settings.lowSlack + slope);
   }
   groundY = boxAverage(boxAverage(groundY, radius), radius);
   // `stance: free` from a key frame to the next: no grounding there (the smoothing below then

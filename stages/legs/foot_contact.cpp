@@ -35,6 +35,16 @@ double holdReach(const Joint& shin) {
   return std::sqrt(a * a + b * b + 2 * a * b * std::cos(kHoldBend)) - kReachMargin;
 }
 
+double foldReach(const Joint& shin) {
+  const Sole sole = soleOfShin(shin);
+  const Eigen::Vector2d middle = 0.5 * (sole.heel + sole.toe);
+  const double a = shin.pivot.norm(), b = middle.norm();
+  const double bend = M_PI + shin.minAngle + kFoldMargin;  // the knee's inner angle there
+  const double gamma = std::atan2(middle.x(), -middle.y());  // the sole middle's offset from the shin's axis
+  const double inner = std::clamp(bend + gamma, 0.0, M_PI);
+  return std::sqrt(a * a + b * b - 2 * a * b * std::cos(inner));
+}
+
 LegReach reachPoint(const Eigen::Vector2d& hip, const Eigen::Vector2d& kneeInThigh, const Eigen::Vector2d& pointInShin,
                     const Eigen::Vector2d& target) {
   const double l1 = kneeInThigh.norm(), l2 = pointInShin.norm();

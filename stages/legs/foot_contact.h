@@ -33,6 +33,13 @@ inline constexpr double kReachMargin = 0.002;  // m
 // margin: the reach over which a planted foot holds.
 double holdReach(const Joint& shin);
 
+// A planted knee lets go this far short of its stop (nearer, the stop would drag the foot).
+inline constexpr double kFoldMargin = 10 * M_PI / 180;  // rad
+
+// The nearest `shin`'s sole middle may come to the hip with the knee folded to kFoldMargin short
+// of its stop: the reach of a leg folded as far as a planted foot holds.
+double foldReach(const Joint& shin);
+
 // The world angles that put `pointInShin` (shin frame, from the knee) on `target`, the hip at
 // `hip` and the knee at `kneeInThigh` (thigh frame, from the hip). Of the two knee positions it
 // always takes the one with the knee forwards (bent the way a knee bends): the two meet at full

@@ -90,6 +90,53 @@ double surfaceSlope(const GroundSurface& surface, double x, double halfWidth, do
   return count >= 2 && d > 1e-12 ? (count * sxy - sx * sy) / d : 0.0;
 }
 
+// The least rise of the surface within 2 mm that is a riser's edge, m.
+constexpr double kRiserEdge = 0.01;
+// A riser is high where a leg on its tread, under a hip held at the stance height over the
+// lower surface, would come nearer the hip than this much more than its folded reach.
+constexpr double kRiserFoldSpare = 0.02;  // m
+
+// A high riser up (stages/legs, issue 13): the surface under the pelvis follows the lower
+// surface up to the riser (the grounding holds the pelvis down to the lowest point under the
+// stride, so that the lower foot still reaches it), and rose onto the tread only once the hip had
+// passed the riser by the stride's half width, smoothed: by then the foot on the tread was
+// folded to its stop and the other could not swing up over the edge. A puppeteer lifts the
+// body as the front foot goes up: here, walking up a riser high enough that a leg on its tread
+// under a hip at the lower stance height would fold within kRiserFoldSpare of its folded
+// reach, the surface the pelvis follows rises by the riser's height from `from` to `to`
+// (along the walk from the riser's edge; a smoothstep), where that is higher than the
+// smoothed grounding. Lower risers (stairs) and walks down a riser are left as they are.
+// `heights` are the smoothed surface heights under the frames' pelvises (own frame).
+void liftOverHighRisers(const GroundSurface& surface, const std::vector<TimedConfiguration>& frames,
+                        const std::vector<char>& hasSurface, double stanceHeight, double foldedReach,
+                        const GroundStanceSettings& settings, std::vector<double>& heights) {
+  const size_t n = frames.size();
+  const double from = settings.riserRiseFrom, to = settings.riserRiseTo;
+  if (n < 2 || !(to > from)) return;
+  constexpr double kScan = 0.002;     // m between the surface samples searched for an edge
+  constexpr double kAfter = 0.2;      // m: frames this far past `to` may still lie under the smoothed rise
+  for (size_t i = 0; i < n; ++i) {
+    if (!hasSurface[i]) continue;
+    const double x = frames[i].q[0], below = frames[i].q[1] - 0.05;
+    const double travel = frames[std::min(i + 1, n - 1)].q[0] - frames[i == 0 ? 0 : i - 1].q[0];
+    if (std::fabs(travel) < 1e-6) continue;  // standing
+    const double d = travel > 0 ? 1 : -1;
+    auto h = [&](double at) { return surface.heightOr(at, below, heights[i]); };
+    // The edges up (along the walk) the pelvis may be rising over: from `to` + kAfter behind to `from` ahead.
+    for (double s = from; s <= to + kAfter; s += kScan) {
+      const double edge = x - d * s;
+      const double rise = h(edge + d * kScan) - h(edge);
+      if (rise <= kRiserEdge) continue;
+      const double lower = h(edge - d * kScan), upper = h(edge + 2 * d * kScan);
+      const double height = upper - lower;
+      if (stanceHeight - height >= foldedReach + kRiserFoldSpare) continue;  // a low riser (a stair)
+      const double u = std::clamp((s - from) / (to - from), 0.0, 1.0);
+      heights[i] = std::max(heights[i], lower + height * smoothStep01(u));
+      s += kScan;  // past this edge
+    }
+  }
+}
+
 }  // namespace
 
 double walkingPelvisHeight(const Puppet& puppet, double lean) {
@@ -176,6 +223,10 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
     groundY[i] = std::min(mean, lowest + settings.lowSlack + slope);
   }
   groundY = boxAverage(boxAverage(groundY, radius), radius);
+  double folded = 0;  // the largest folded reach of the legs
+  for (const Joint& shin : puppet.joints)
+    if (shin.pendulum && shin.parent != 1) folded = std::max(folded, foldReach(shin));
+  liftOverHighRisers(surface, frames, hasSurface, walking, folded, settings, groundY);
   // `stance: free` from a key frame to the next: no grounding there (the smoothing below then
   // eases it in and out without touching the free frames).
   auto freeAt = [&](double t) {

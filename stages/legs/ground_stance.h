@@ -21,6 +21,8 @@ struct GroundStanceSettings {
   double keyBlend = 0.6;      // s: a key frame's own leg pose sets the height this long around it
   double smoothTime = 0.16;   // s: the radius of the smoothing of the grounding
   double slopeTilt = 0.5;     // the share of the slope's angle (under the stride) the pelvis turns by
+  double riserRiseFrom = -0.08;  // m along the walk from a high riser's edge: there the pelvis starts rising onto the tread
+  double riserRiseTo = 0.04;     // m: ... and there it has risen by the riser's height (liftOverHighRisers)
 };
 
 struct GroundStanceStats {

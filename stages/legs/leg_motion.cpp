@@ -118,6 +118,7 @@ struct FootState {
   double liftTime = 0, swingTime = 0;    // stepping: when it lifted and how long the swing takes, s
   double clearance = 0;             // stepping: how high the sole's middle rises over the straight line, m
   bool jointSwing = false;          // stepping: the leg swings through its angles (below), not its foot along a path
+  bool overEdge = false;            // stepping: over a riser or a rock's side (liftOverEdge)
   JointSwing swing;                 // jointSwing: the swing's angles, relative, from lift-off to landing
   bool settling = false;            // a free leg come down on the surface, settling onto `anchor`
   AngleFade settle;                 // settling: from where it touched onto the planted pose
@@ -133,10 +134,14 @@ constexpr long kLandingLead = 5;        // internal steps: a step lands this lon
 constexpr double kFootDepth = 0.04;     // m: the shin outline's points this far over its sole are the foot's
 constexpr double kSettleDepth = 0.008;   // m: the farthest a held foot comes down below its anchor's level to rest on a falling surface
 constexpr double kEdgeTolerance = 0.01;  // m: a surface this far off straight under a sole has an edge there
-constexpr double kFoldMargin = 10 * M_PI / 180;  // rad: a planted knee lets go this far short of its stop
+constexpr double kEdgeClearance = 0.02;  // m: a landing foot keeps this far from an edge either side of it
+constexpr double kEdgeRetreat = 0.15;    // m: the farthest a landing is moved back (or on up a riser) to keep the foot off an edge
+constexpr double kRiserFoldSpare = 0.01;  // m: a foot stepping up a riser lands this much farther from the hip than the folded knee allows
 constexpr long kRateSpan = 10;        // internal steps over which a swing's end rates are taken (10 ms)
 constexpr double kSwingClearance = 0.005;     // m: how far a joint-space swing keeps the foot over the surface at mid-swing
 constexpr int kSwingSamples = 10;             // poses of a planned joint-space swing checked for clearance
+constexpr int kEdgeSamples = 40;              // ... and of one over an edge, and of its path's lift (liftOverEdge)
+constexpr double kEdgeLift = 0.15;            // m: the most a step over an edge lifts its foot over the straight line
 constexpr double kShortestJointSwing = 0.5;   // of the leg's half period: a shorter swing follows its foot's path
 constexpr long kStopEvery = 50;       // internal steps between looks at settings.stop (50 ms of simulated time)
 
@@ -542,13 +547,7 @@ class LegSimulation {
   // The nearest a planted foot's sole middle may come to the hip: the leg's reach with the
   // knee folded to kFoldMargin short of its stop (nearer, the knee would pass its stop and the
   // stop would drag the foot).
-  double foldReach(size_t l) const {
-    const double a = shinOf(l).pivot.norm(), b = soleMiddle(l).norm();
-    const double bend = M_PI + shinOf(l).minAngle + kFoldMargin;  // the knee's inner angle at the stop
-    const double gamma = std::atan2(soleMiddle(l).x(), -soleMiddle(l).y());  // the sole middle's offset from the shin's axis
-    const double inner = std::clamp(bend + gamma, 0.0, M_PI);
-    return std::sqrt(a * a + b * b - 2 * a * b * std::cos(inner));
-  }
+  double foldReach(size_t l) const { return sp::foldReach(shinOf(l)); }
   // Whether leg l's planted foot at step k is nearer its hip than the folded knee allows.
   bool tooFolded(size_t l, long k) const { return (feet_[l].anchor - hipAt(k, l)).norm() < foldReach(l); }
 
@@ -707,6 +706,11 @@ class LegSimulation {
       const double heelY = surfaceAt(x + back), toeY = surfaceAt(x + lead);
       const bool even = std::fabs(heelY + (toeY - heelY) * back / (back - lead) - y) < kEdgeTolerance;
       if (forwards * lead > 0 && even) foot.to = {x, y};
+      if (auto up = overRiser(l, hipThen, foot.to, forwards, reach, surfaceAt)) {
+        foot.to = *up;
+      } else {
+        foot.to = clearOfEdges(l, foot.to, forwards, surfaceAt);
+      }
     }
     double highest = std::max(foot.from.y(), foot.to.y());
     for (int i = 1; i < 8; ++i) {
@@ -714,8 +718,123 @@ class LegSimulation {
       highest = std::max(highest, surface_->heightOr(xi, hipThen.y() - 0.05, highest - kFootGap) + kFootGap);
     }
     foot.clearance = kStepClearance + highest - std::max(foot.from.y(), foot.to.y());
+    foot.overEdge = false;
+    if (!target) liftOverEdge(l, hipThen, foot);
     foot.jointSwing = planJointSwing(l, k, swing);
     ++liftoffs_;
+  }
+
+  // A step over an edge (a riser, a rock's side: the surface along the way more than
+  // kEdgeTolerance off the straight line from lift-off to landing): the path's lift is raised
+  // until at each fortieth of the swing the whole foot, kEdgeClearance / 2 either side, passes
+  // kSwingClearance over the surface under it (the lift is least near lift-off and landing,
+  // where a foot lifting from the foot of a riser or landing just past its edge would otherwise
+  // drag its toe or heel through the corner), at most kEdgeLift; and the swing is marked, so
+  // that a swing through the joint angles is checked at as many poses.
+  void liftOverEdge(size_t l, const Eigen::Vector2d& hipThen, FootState& foot) const {
+    const double below = std::max(hipThen.y(), foot.from.y() + 0.1) - 0.05;
+    auto surfaceAt = [&](double x) { return surface_->heightOr(x, below, foot.from.y() - kFootGap); };
+    bool edge = false;
+    for (int i = 1; i < 40 && !edge; ++i) {
+      const double f = i / 40.0, x = foot.from.x() + f * (foot.to.x() - foot.from.x());
+      edge = surfaceAt(x) + kFootGap - (foot.from.y() + f * (foot.to.y() - foot.from.y())) > kEdgeTolerance;
+    }
+    if (!edge) return;
+    foot.overEdge = true;
+    const auto [rear, front] = footExtent(l);
+    double lift = foot.clearance;
+    for (int i = 1; i < kEdgeSamples; ++i) {
+      const double u = static_cast<double>(i) / kEdgeSamples;
+      const double along = u * u * u * (10 - 15 * u + 6 * u * u);
+      const double x = foot.from.x() + along * (foot.to.x() - foot.from.x());
+      const double base = foot.from.y() + along * (foot.to.y() - foot.from.y());
+      double top = -std::numeric_limits<double>::infinity();
+      for (int j = 0; j <= 8; ++j)
+        top = std::max(top, surfaceAt(x + rear - 0.5 * kEdgeClearance + (front - rear + kEdgeClearance) * j / 8.0));
+      const double arch = u * (1 - u), rise = 64 * arch * arch * arch;
+      lift = std::max(lift, (top + kFootGap + kSwingClearance - base) / rise);
+    }
+    foot.clearance = std::min(lift, kEdgeLift);
+  }
+
+  // A landing point (the sole's middle) moved back, towards where the foot comes from, until the
+  // whole foot with kEdgeClearance either side lies over a surface without an edge (a riser, a
+  // rock's side): a foot set down with its toe against a riser's face or its heel over a tread's
+  // edge would have the stance drive the boot into the riser as the shin turns over it (the leg
+  // then was pushed out of the obstacle, its planted foot dragged back 10 cm). At most
+  // kEdgeRetreat back; the point unchanged where no position within that is clear.
+  template <typename SurfaceAt>
+  Eigen::Vector2d clearOfEdges(size_t l, const Eigen::Vector2d& to, double forwards, const SurfaceAt& surfaceAt) const {
+    for (double back = 0; back <= kEdgeRetreat + 1e-9; back += 0.002) {
+      const double x = to.x() - forwards * back;
+      if (evenUnderFoot(l, x, surfaceAt)) return {x, back > 0 ? surfaceAt(x) : to.y()};
+    }
+    return to;
+  }
+
+  // The foot's extent behind and ahead of its sole's middle along x (shin frame; rear <= 0 <= front).
+  std::pair<double, double> footExtent(size_t l) const {
+    double rear = 0, front = 0;
+    for (const Eigen::Vector2d& p : footPoints_[l]) {
+      rear = std::min(rear, p.x() - soleMiddle(l).x());
+      front = std::max(front, p.x() - soleMiddle(l).x());
+    }
+    return {rear, front};
+  }
+
+  // A step up a riser: where a rise of the surface (an edge up, more than kEdgeTolerance within
+  // 2 mm) lies between the hip and the front of the foot at its landing point `to` (with
+  // kEdgeClearance), the foot goes up onto the tread instead of being set down against the
+  // riser's foot: its heel kEdgeClearance past the edge, and farther on where the leg would fold
+  // its knee within kFoldMargin of its stop (the hip, held down to the lower foot's reach, is
+  // little higher over the tread than the leg is long folded), the first such point whose
+  // surface is even under the foot and which the leg reaches from where the hip will be. A
+  // puppeteer puts the front foot well up on a high step and lifts the body over it.
+  // Nothing when there is no rise ahead or no such point within kEdgeRetreat.
+  template <typename SurfaceAt>
+  std::optional<Eigen::Vector2d> overRiser(size_t l, const Eigen::Vector2d& hipThen, const Eigen::Vector2d& to,
+                                           double forwards, double reach, const SurfaceAt& surfaceAt) const {
+    const auto [rear, front] = footExtent(l);
+    const double ahead = forwards > 0 ? front : -rear, behind = forwards > 0 ? -rear : front;  // along the step
+    const double end = forwards * (to.x() - hipThen.x()) + ahead + kEdgeClearance;
+    std::optional<double> edge;
+    for (double d = 0; d <= end; d += 0.002) {
+      const double x = hipThen.x() + forwards * d;
+      if (surfaceAt(x + forwards * 0.002) - surfaceAt(x) > kEdgeTolerance) {
+        edge = d + 0.002;
+        break;
+      }
+    }
+    if (!edge) return std::nullopt;
+    // Half way through the swing the foot must be over the edge, kStepClearance above the tread:
+    // a hip still low over the lower surface holds it there only with the knee past its fold or
+    // the thigh past its limit, and the swing would be stopped against the riser's face. Then the
+    // foot lands short of the riser, and the other foot, coming from behind under the rising
+    // hip, steps up first.
+    const double fold = foldReach(l) + kRiserFoldSpare;
+    for (double d = *edge + behind + kEdgeClearance; d <= *edge + behind + kEdgeClearance + kEdgeRetreat; d += 0.002) {
+      const double x = hipThen.x() + forwards * d;
+      const Eigen::Vector2d at{x, surfaceAt(x)};
+      const double distance = (at - hipThen).norm();
+      if (distance > reach) break;
+      if (distance < fold || !evenUnderFoot(l, x, surfaceAt)) continue;
+      return at;
+    }
+    return std::nullopt;
+  }
+
+  // Whether the surface under leg l's foot with its sole's middle at x, with kEdgeClearance
+  // either side, lies on a straight line (within kEdgeTolerance).
+  template <typename SurfaceAt>
+  bool evenUnderFoot(size_t l, double x, const SurfaceAt& surfaceAt) const {
+    const auto [rear, front] = footExtent(l);
+    const double a = x + rear - kEdgeClearance, b = x + front + kEdgeClearance;
+    const double ya = surfaceAt(a), yb = surfaceAt(b);
+    for (int i = 1; i < 8; ++i) {
+      const double xi = a + (b - a) * i / 8.0;
+      if (std::fabs(ya + (yb - ya) * i / 8.0 - surfaceAt(xi)) >= kEdgeTolerance) return false;
+    }
+    return true;
   }
 
   // Where a foot stepping along its path has its sole's middle at phase u: minimum jerk along
@@ -806,8 +925,9 @@ class LegSimulation {
       if (peak >= pathPeak) break;  // the foot's path swings more smoothly
       js.thighLift = fold.first, js.kneeFold = fold.second;
       bool clear = true;
-      for (int i = 1; i < kSwingSamples && clear; ++i) {
-        const long kk = k + swing * i / kSwingSamples;
+      const int samples = foot.overEdge ? kEdgeSamples : kSwingSamples;
+      for (int i = 1; i < samples && clear; ++i) {
+        const long kk = k + swing * i / samples;
         const double u = static_cast<double>(kk - k) / static_cast<double>(swing);
         const auto [t, sh] = js.at(u);
         if (t < thigh.minAngle || t > thigh.maxAngle || sh < shin.minAngle || sh > shin.maxAngle) {

@@ -94,7 +94,7 @@ double surfaceSlope(const GroundSurface& surface, double x, double halfWidth, do
 constexpr double kRiserEdge = 0.01;
 // A riser is high where a leg on its tread, under a hip held at the stance height over the
 // lower surface, would come nearer the hip than this much more than its folded reach.
-constexpr double kRiserFoldSpare = 0.02;  // m
+constexpr double kRiserFoldSpare = 0.01;  // m
 
 // A high riser up (stages/legs, issue 13): the surface under the pelvis follows the lower
 // surface up to the riser (the grounding holds the pelvis down to the lowest point under the
@@ -107,9 +107,9 @@ constexpr double kRiserFoldSpare = 0.02;  // m
 // (along the walk from the riser's edge; a smoothstep), where that is higher than the
 // smoothed grounding. Lower risers (stairs) and walks down a riser are left as they are.
 // `heights` are the smoothed surface heights under the frames' pelvises (own frame).
-void liftOverHighRisers(const GroundSurface& surface, const std::vector<TimedConfiguration>& frames,
-                        const std::vector<char>& hasSurface, double stanceHeight, double foldedReach,
-                        const GroundStanceSettings& settings, std::vector<double>& heights) {
+void liftOverHighRisers(const Puppet& puppet, const GroundSurface& surface, const std::vector<TimedConfiguration>& frames,
+                        const std::vector<char>& hasSurface, const GroundStanceSettings& settings,
+                        std::vector<double>& heights) {
   const size_t n = frames.size();
   const double from = settings.riserRiseFrom, to = settings.riserRiseTo;
   if (n < 2 || !(to > from)) return;
@@ -129,7 +129,7 @@ void liftOverHighRisers(const GroundSurface& surface, const std::vector<TimedCon
       if (rise <= kRiserEdge) continue;
       const double lower = h(edge - d * kScan), upper = h(edge + 2 * d * kScan);
       const double height = upper - lower;
-      if (stanceHeight - height >= foldedReach + kRiserFoldSpare) continue;  // a low riser (a stair)
+      if (!isHighRiser(puppet, height)) continue;  // a low riser (a stair)
       const double u = std::clamp((s - from) / (to - from), 0.0, 1.0);
       heights[i] = std::max(heights[i], lower + height * smoothStep01(u));
       s += kScan;  // past this edge
@@ -151,6 +151,14 @@ double walkingPelvisHeight(const Puppet& puppet, double lean) {
     }
   }
   return height;
+}
+
+bool isHighRiser(const Puppet& puppet, double height) {
+  if (height <= kRiserEdge) return false;
+  double folded = 0;  // the largest folded reach of the legs
+  for (const Joint& shin : puppet.joints)
+    if (shin.pendulum && shin.parent != 1) folded = std::max(folded, foldReach(shin));
+  return stancePelvisHeight(puppet) - height < folded + kRiserFoldSpare;
 }
 
 double stancePelvisHeight(const Puppet& puppet) {
@@ -223,10 +231,7 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
     groundY[i] = std::min(mean, lowest + settings.lowSlack + slope);
   }
   groundY = boxAverage(boxAverage(groundY, radius), radius);
-  double folded = 0;  // the largest folded reach of the legs
-  for (const Joint& shin : puppet.joints)
-    if (shin.pendulum && shin.parent != 1) folded = std::max(folded, foldReach(shin));
-  liftOverHighRisers(surface, frames, hasSurface, walking, folded, settings, groundY);
+  liftOverHighRisers(puppet, surface, frames, hasSurface, settings, groundY);
   // `stance: free` from a key frame to the next: no grounding there (the smoothing below then
   // eases it in and out without touching the free frames).
   auto freeAt = [&](double t) {

@@ -36,6 +36,11 @@ struct GroundStanceStats {
 // rocks from heel to toe).
 double walkingPelvisHeight(const Puppet& puppet, double lean = 0);
 
+// Whether a riser `height` high (m) is high for this puppet's legs: a leg on its tread, under
+// a hip at the stance height over the lower surface, would come within 1 cm of its folded reach
+// (foldReach). The terrain's 11 cm step is, a stair's 5 cm riser is not (for the scholar).
+bool isHighRiser(const Puppet& puppet, double height);
+
 // The pelvis height of ground stance: that of a leg at its hold reach (holdReach: the knee bent
 // by kHoldBend, less the margin) leaning at the friction cone's edge, atan(contact.friction).
 // Then a planted foot can hold from that lean ahead of the hip to that lean behind it with the

@@ -9,6 +9,7 @@
 
 #include "pipeline/kinematics.h"
 #include "stages/legs/foot_contact.h"
+#include "stages/legs/ground_stance.h"
 #include "stages/legs/ground_surface.h"
 #include "stages/legs/swing_fairing.h"
 
@@ -706,7 +707,8 @@ class LegSimulation {
       const double heelY = surfaceAt(x + back), toeY = surfaceAt(x + lead);
       const bool even = std::fabs(heelY + (toeY - heelY) * back / (back - lead) - y) < kEdgeTolerance;
       if (forwards * lead > 0 && even) foot.to = {x, y};
-      if (auto up = overRiser(l, hipThen, foot.to, forwards, reach, surfaceAt)) {
+      if (!settings_.highRiserSteps) {
+      } else if (auto up = overRiser(l, hipThen, foot.to, forwards, reach, surfaceAt)) {
         foot.to = *up;
       } else {
         foot.to = clearOfEdges(l, foot.to, forwards, surfaceAt);
@@ -719,7 +721,7 @@ class LegSimulation {
     }
     foot.clearance = kStepClearance + highest - std::max(foot.from.y(), foot.to.y());
     foot.overEdge = false;
-    if (!target) liftOverEdge(l, hipThen, foot);
+    if (!target && settings_.highRiserSteps) liftOverEdge(l, hipThen, foot);
     foot.jointSwing = planJointSwing(l, k, swing);
     ++liftoffs_;
   }
@@ -734,14 +736,10 @@ class LegSimulation {
   void liftOverEdge(size_t l, const Eigen::Vector2d& hipThen, FootState& foot) const {
     const double below = std::max(hipThen.y(), foot.from.y() + 0.1) - 0.05;
     auto surfaceAt = [&](double x) { return surface_->heightOr(x, below, foot.from.y() - kFootGap); };
-    bool edge = false;
-    for (int i = 1; i < 40 && !edge; ++i) {
-      const double f = i / 40.0, x = foot.from.x() + f * (foot.to.x() - foot.from.x());
-      edge = surfaceAt(x) + kFootGap - (foot.from.y() + f * (foot.to.y() - foot.from.y())) > kEdgeTolerance;
-    }
-    if (!edge) return;
-    foot.overEdge = true;
     const auto [rear, front] = footExtent(l);
+    if (!highRiserWithin(std::min(foot.from.x(), foot.to.x()) + rear, std::max(foot.from.x(), foot.to.x()) + front, surfaceAt))
+      return;
+    foot.overEdge = true;
     double lift = foot.clearance;
     for (int i = 1; i < kEdgeSamples; ++i) {
       const double u = static_cast<double>(i) / kEdgeSamples;
@@ -765,12 +763,31 @@ class LegSimulation {
   // kEdgeRetreat back; the point unchanged where no position within that is clear.
   template <typename SurfaceAt>
   Eigen::Vector2d clearOfEdges(size_t l, const Eigen::Vector2d& to, double forwards, const SurfaceAt& surfaceAt) const {
+    const auto [rear, front] = footExtent(l);
     for (double back = 0; back <= kEdgeRetreat + 1e-9; back += 0.002) {
       const double x = to.x() - forwards * back;
-      if (evenUnderFoot(l, x, surfaceAt)) return {x, back > 0 ? surfaceAt(x) : to.y()};
+      if (evenUnderFoot(l, x, surfaceAt) || lowRiserWithin(x + rear - kEdgeClearance, x + front + kEdgeClearance, surfaceAt))
+        return {x, back > 0 ? surfaceAt(x) : to.y()};
     }
     return to;
   }
+
+  // Whether a riser's edge (a rise or drop of the surface by more than kEdgeTolerance within
+  // 2 mm) lies between x = a and b (a < b) that is high against this puppet's legs
+  // (isHighRiser: the terrain's step is, a stair's is not); lowRiserWithin: one that is not.
+  template <typename SurfaceAt>
+  bool riserWithin(double a, double b, bool high, const SurfaceAt& surfaceAt) const {
+    for (double x = a; x < b; x += 0.002) {
+      const double step = std::fabs(surfaceAt(x + 0.002) - surfaceAt(x));
+      if (step > kEdgeTolerance && isHighRiser(puppet_, std::fabs(surfaceAt(x + 0.004) - surfaceAt(x - 0.002))) == high)
+        return true;
+    }
+    return false;
+  }
+  template <typename SurfaceAt>
+  bool highRiserWithin(double a, double b, const SurfaceAt& surfaceAt) const { return riserWithin(a, b, true, surfaceAt); }
+  template <typename SurfaceAt>
+  bool lowRiserWithin(double a, double b, const SurfaceAt& surfaceAt) const { return riserWithin(a, b, false, surfaceAt); }
 
   // The foot's extent behind and ahead of its sole's middle along x (shin frame; rear <= 0 <= front).
   std::pair<double, double> footExtent(size_t l) const {
@@ -800,7 +817,8 @@ class LegSimulation {
     std::optional<double> edge;
     for (double d = 0; d <= end; d += 0.002) {
       const double x = hipThen.x() + forwards * d;
-      if (surfaceAt(x + forwards * 0.002) - surfaceAt(x) > kEdgeTolerance) {
+      if (surfaceAt(x + forwards * 0.002) - surfaceAt(x) > kEdgeTolerance &&
+          isHighRiser(puppet_, surfaceAt(x + forwards * 0.004) - surfaceAt(x - forwards * 0.002))) {
         edge = d + 0.002;
         break;
       }

@@ -24,6 +24,7 @@ struct LegMotionSettings {
   double internalStep = 1e-3;  // s: the pendulum's integration step, independent of the fps
   int contactEvery = 10;       // internal steps between collision corrections (10 ms)
   LegSearchSettings search;
+  bool highRiserSteps = true;          // up a high riser (isHighRiser) a step lands clear of its edge or up on its tread, and lifts the whole foot over the edge; off: as legs-17
   bool stopAtContact = true;           // a leg swinging into an obstacle from a free pose stops where it touches; off: searched out (the paper's BFS alone)
   Eigen::Vector2d gravity = kGravity;
   bool footContact = true;             // feet plant on the same-layer surface (issue 13); off: free pendulums

@@ -27,6 +27,7 @@ std::string settingsText(const LegMotionSettings& s) {
               {"grid_step", s.search.gridStep},
               {"max_depth", s.search.maxDepth},
               {"stop_at_contact", s.stopAtContact},
+              {"high_riser_steps", s.highRiserSteps},
               {"gravity", {s.gravity.x(), s.gravity.y()}},
               {"foot_contact", s.footContact},
               {"soft_zone", s.softZone},
@@ -37,7 +38,8 @@ std::string settingsText(const LegMotionSettings& s) {
                                  s.fairing.harder, s.fairing.shares, s.fairing.clearBisections, s.fairing.clearMargin,
                                  s.fairing.releasePull}},
               {"stance", {s.stance.reachMargin, s.stance.reachBand, s.stance.footSpan, s.stance.keyBlend,
-                          s.stance.smoothTime, s.stance.lowSlack, s.stance.slopeTilt}},
+                          s.stance.smoothTime, s.stance.lowSlack, s.stance.slopeTilt, s.stance.riserRiseFrom,
+                          s.stance.riserRiseTo}},
               {"turn_ease", s.turnEase}}
       .dump();
 }

@@ -642,15 +642,18 @@ TEST(GroundStance, OnAStraightSlopeThePelvisStandsAsHighOverTheSurfaceAsOnTheFla
   const double stance = stancePelvisHeight(puppet);
   const NamedPolygons ramp{{"ramp", {{0.0, 0.0}, {4.0, 0.0}, {4.0, 0.25}, {3.2, 0.25}, {2.2, 0.45}, {1.8, 0.45}, {0.8, 0.25}, {0.0, 0.25}}}};
   const NamedPolygons step{{"step", {{0.0, 0.0}, {4.0, 0.0}, {4.0, 0.35}, {1.5, 0.35}, {1.5, 0.25}, {0.0, 0.25}}}};
-  auto walk = [&](const NamedPolygons& surface, const std::function<double(double)>& heightAt) {
+  GroundStanceSettings lowestHeld;  // legs-18 lifts the pelvis up a riser as high as this one (riser_test.cpp)
+  lowestHeld.riserRiseTo = lowestHeld.riserRiseFrom;
+  auto walk = [&](const NamedPolygons& surface, const std::function<double(double)>& heightAt,
+                  const GroundStanceSettings& settings) {
     auto frames = sampleTrajectory(25, 6.0, [&](double t) {
       const double x = 0.3 + 0.2 * t;
       return restConfiguration(puppet, x, heightAt(x) + stance + 0.03);  // the planner a little high
     });
-    return groundTrajectory(puppet, surface, frames, {}, {}, nullptr);
+    return groundTrajectory(puppet, surface, frames, {}, settings, nullptr);
   };
-  const auto onRamp = walk(ramp, [](double x) { return 0.25 + std::clamp((x - 0.8) * 0.2, 0.0, 0.2); });
-  const auto onStep = walk(step, [](double x) { return x < 1.5 ? 0.25 : 0.35; });
+  const auto onRamp = walk(ramp, [](double x) { return 0.25 + std::clamp((x - 0.8) * 0.2, 0.0, 0.2); }, {});
+  const auto onStep = walk(step, [](double x) { return x < 1.5 ? 0.25 : 0.35; }, lowestHeld);
   auto at = [](const std::vector<TimedConfiguration>& out, double t) { return out[static_cast<size_t>(std::lround(t * 25))].q; };
   EXPECT_NEAR(at(onRamp, 1.0)[1] - 0.25, stance, 1e-9);              // x = 0.5, level
   EXPECT_NEAR(at(onRamp, 4.0)[1] - (0.25 + 0.2 * 0.3), stance, 1e-6);  // x = 1.1, on the ramp
@@ -797,6 +800,8 @@ TEST(Walking, OverTheTerrainALegSwingingIntoARockOrTheStepStopsWhereItTouches) {
   LegMotionSettings stoppedSettings;  // the swings faired as on legs-15, so that only the contact differs
   stoppedSettings.fairing.clearBisections = 0;
   stoppedSettings.fairing.releasePull = 0;
+  stoppedSettings.highRiserSteps = false;  // and the step up the riser as before legs-18
+  stoppedSettings.stance.riserRiseTo = stoppedSettings.stance.riserRiseFrom;
   LegMotionSettings searchedOut = stoppedSettings;
   searchedOut.stopAtContact = false;
   auto stopped = computeLegMotion(puppet, terrain, frames, stoppedSettings);
@@ -812,6 +817,16 @@ TEST(Walking, OverTheTerrainALegSwingingIntoARockOrTheStepStopsWhereItTouches) {
   EXPECT_GE(m.lowerFootOnSurface, 0.9);
   EXPECT_EQ(stopped->stats.framesWithLegContact, 0);
   EXPECT_TRUE(stopped->stats.framesWithoutFreePose.empty());
+  // legs-18: the pelvis rising up the riser as the front foot goes up, the feet set down clear of
+  // its edge, smoother still, with the contact and the other figures kept.
+  auto now = computeLegMotion(puppet, terrain, frames);
+  ASSERT_TRUE(now.isOk());
+  const WalkMetrics n = measureWalk(puppet, terrain, now->frames, {}, now->stats.plantedFeet);
+  SCOPED_TRACE("legs-18: " + walkMetricsLine(n));
+  EXPECT_LT(n.legSecondDifferenceP99, 0.85 * m.legSecondDifferenceP99);
+  expectStepsKept(n);
+  EXPECT_GE(n.lowerFootOnSurface, 0.9);
+  EXPECT_EQ(now->stats.framesWithLegContact, 0);
 }
 
 }  // namespace

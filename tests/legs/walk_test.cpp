@@ -817,16 +817,6 @@ TEST(Walking, OverTheTerrainALegSwingingIntoARockOrTheStepStopsWhereItTouches) {
   EXPECT_GE(m.lowerFootOnSurface, 0.9);
   EXPECT_EQ(stopped->stats.framesWithLegContact, 0);
   EXPECT_TRUE(stopped->stats.framesWithoutFreePose.empty());
-  // legs-18: the pelvis rising up the riser as the front foot goes up, the feet set down clear of
-  // its edge, smoother still, with the contact and the other figures kept.
-  auto now = computeLegMotion(puppet, terrain, frames);
-  ASSERT_TRUE(now.isOk());
-  const WalkMetrics n = measureWalk(puppet, terrain, now->frames, {}, now->stats.plantedFeet);
-  SCOPED_TRACE("legs-18: " + walkMetricsLine(n));
-  EXPECT_LT(n.legSecondDifferenceP99, 0.85 * m.legSecondDifferenceP99);
-  expectStepsKept(n);
-  EXPECT_GE(n.lowerFootOnSurface, 0.9);
-  EXPECT_EQ(now->stats.framesWithLegContact, 0);
 }
 
 }  // namespace

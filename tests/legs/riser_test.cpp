@@ -104,13 +104,16 @@ TEST(Walking, UpAHighRiserTheFeetStepOntoTheTreadClearOfItsEdge) {
       // A planted foot stands on one side of the edge, clear of it: no foot point within 1 cm of
       // the edge near the surface (its toe against the riser's foot, its heel over the edge).
       if (planted) {
-        for (const Eigen::Vector2d& p : shin)
-          if (p.y() < lowest + 0.02) EXPECT_GT(std::fabs(p.x() - kEdge), 0.01) << "frame " << i << " leg " << l;
+        for (const Eigen::Vector2d& p : shin) {
+          if (p.y() >= lowest + 0.02) continue;
+          EXPECT_GT(std::fabs(p.x() - kEdge), 0.01) << "frame " << i << " leg " << l;
+        }
       }
       if (i + 1 == motion->frames.size()) upBoth = upBoth && lowest > kLower + 0.1;
     }
   }
   EXPECT_TRUE(upBoth);
+  // legs-17 on this walk: 0.340 rad/frame^2 (99th percentile); legs-18: 0.077.
   EXPECT_LE(m.legSecondDifferenceP99, 0.08);
 }
 

@@ -21,6 +21,8 @@ struct GroundStanceSettings {
   double keyBlend = 0.6;      // s: a key frame's own leg pose sets the height this long around it
   double smoothTime = 0.16;   // s: the radius of the smoothing of the grounding
   double slopeTilt = 0.5;     // the share of the slope's angle (under the stride) the pelvis turns by
+  double riserRiseFrom = -0.08;  // m along the walk from a high riser's edge: there the pelvis starts rising onto the tread
+  double riserRiseTo = 0.04;     // m: ... and there it has risen by the riser's height (liftOverHighRisers)
 };
 
 struct GroundStanceStats {
@@ -33,6 +35,11 @@ struct GroundStanceStats {
 // down) stands on it: from the hip to the middle of the sole (the legs have no ankle; the sole
 // rocks from heel to toe).
 double walkingPelvisHeight(const Puppet& puppet, double lean = 0);
+
+// Whether a riser `height` high (m) is high for this puppet's legs: a leg on its tread, under
+// a hip at the stance height over the lower surface, would come within 1 cm of its folded reach
+// (foldReach). The terrain's 11 cm step is, a stair's 5 cm riser is not (for the scholar).
+bool isHighRiser(const Puppet& puppet, double height);
 
 // The pelvis height of ground stance: that of a leg at its hold reach (holdReach: the knee bent
 // by kHoldBend, less the margin) leaning at the friction cone's edge, atan(contact.friction).

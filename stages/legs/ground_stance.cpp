@@ -97,6 +97,7 @@ struct StanceReach {
   double radius = 0;        // m: the farthest the sole's middle is held from the hip
   double leanDistance = 0;  // m: how far ahead of (or behind) the hip a foot holds at the friction cone's lean
   double soleHalf = 0;      // m: half the sole, heel to toe (the nearest its middle stands past an edge)
+  double height = 0;        // m: the pelvis's height over the surface with the leg at hold reach at the lean (stancePelvisHeight)
   // The pelvis's height over a sole's middle `d` from the hip (horizontally) at full hold reach.
   double heightAt(double d) const { return hipDrop + std::sqrt(std::max(0.0, radius * radius - d * d)); }
 };
@@ -104,7 +105,6 @@ struct StanceReach {
 StanceReach stanceReach(const Puppet& puppet) {
   StanceReach best;
   const double lean = std::atan(std::max(0.0, puppet.contact.friction));
-  double height = -1;
   for (const Joint& thigh : puppet.joints) {
     if (!thigh.pendulum || thigh.parent != 1) continue;
     for (const Joint& shin : puppet.joints)
@@ -113,9 +113,10 @@ StanceReach stanceReach(const Puppet& puppet) {
         r.hipDrop = -thigh.pivot.y();
         r.radius = holdReach(shin) - kReachMargin;
         r.leanDistance = r.radius * std::sin(lean);
+        r.height = r.hipDrop + r.radius * std::cos(lean);
         const Sole sole = soleOfShin(shin);
         r.soleHalf = 0.5 * (sole.toe - sole.heel).norm();
-        if (r.heightAt(r.leanDistance) > height) height = r.heightAt(r.leanDistance), best = r;  // the leg stancePelvisHeight takes
+        if (r.height > best.height) best = r;  // the highest-standing leg sets the stance
       }
   }
   return best;
@@ -130,13 +131,14 @@ StanceReach stanceReach(const Puppet& puppet) {
 // as the leg reaches that nearest foothold (a step onto it lands as far out as the leg
 // reaches). So going down stairs the pelvis stays over the upper tread until a step can land on
 // the lower one, and then stands no lower than the reach to it needs. Behind, the trailing foot
-// stands where it was planted, anywhere out to the lean: the lowest point, as before.
+// stands where it was planted, anywhere out to the lean: the lowest point, as before
+// (`lowestUnder`: the lowest point within `span` of x, as the caller has it).
 double footholdFloor(const GroundSurface& surface, double x, double below, double span, int travel,
-                     const StanceReach& reach, double stance) {
+                     const StanceReach& reach, double stance, double lowestUnder) {
   constexpr double kSampleStep = 0.005;  // m
   constexpr double kEdgeRise = 0.01;     // m: a surface changing by this much between samples has an edge there
   const auto under = surface.heightBelow(x, below);
-  if (!under || travel == 0) return surface.lowestHeight(x, span, below, 0.0);
+  if (!under || travel == 0) return lowestUnder;
   bool edged = false;
   double lowest = surface.lowestHeight(x - travel * 0.5 * span, 0.5 * span, below, *under);  // behind: as before
   double previous = *under, edge = -1;  // the distance of the last edge passed ahead (none: -1)
@@ -153,14 +155,11 @@ double footholdFloor(const GroundSurface& surface, double x, double below, doubl
       if (d <= reach.leanDistance) lowest = std::min(lowest, *h + reach.heightAt(d) - stance);
     }
   }
-  return edged ? std::min(lowest, *under) : surface.lowestHeight(x, span, below, 0.0);
+  return edged ? std::min(lowest, *under) : lowestUnder;
 }
 
 // The least rise of the surface within 2 mm that is a riser's edge, m.
 constexpr double kRiserEdge = 0.01;
-// A riser is high where a leg on its tread, under a hip held at the stance height over the
-// lower surface, would come nearer the hip than this much more than its folded reach.
-constexpr double kRiserFoldSpare = 0.01;  // m
 
 // A high riser up (stages/legs, issue 13): the surface under the pelvis follows the lower
 // surface up to the riser (the grounding holds the pelvis down to the lowest point under the
@@ -227,17 +226,7 @@ bool isHighRiser(const Puppet& puppet, double height) {
   return stancePelvisHeight(puppet) - height < folded + kRiserFoldSpare;
 }
 
-double stancePelvisHeight(const Puppet& puppet) {
-  const double lean = std::atan(std::max(0.0, puppet.contact.friction));
-  double height = 0;
-  for (const Joint& thigh : puppet.joints) {
-    if (!thigh.pendulum || thigh.parent != 1) continue;
-    for (const Joint& shin : puppet.joints)
-      if (shin.pendulum && shin.parent == thigh.id)
-        height = std::max(height, -thigh.pivot.y() + (holdReach(shin) - kReachMargin) * std::cos(lean));
-  }
-  return height;
-}
+double stancePelvisHeight(const Puppet& puppet) { return stanceReach(puppet).height; }
 
 std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const NamedPolygons& obstacles,
                                                  const std::vector<TimedConfiguration>& frames,
@@ -247,8 +236,8 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
   const GroundSurface surface(obstacles);
   if (frames.empty() || surface.empty()) return out;
   const size_t n = frames.size();
-  const double walking = stancePelvisHeight(puppet);
   const StanceReach reach = stanceReach(puppet);
+  const double walking = reach.height;  // stancePelvisHeight
   const double frameTime = n > 1 ? (frames.back().t - frames.front().t) / static_cast<double>(n - 1) : 1.0;
   const int radius = std::max(1, static_cast<int>(std::lround(settings.smoothTime / frameTime)));
 
@@ -301,7 +290,7 @@ std::vector<TimedConfiguration> groundTrajectory(const Puppet& puppet, const Nam
     const double slope = std::max(0.0, mean - lowest - 2 * surface.chordDeviation(q[0], settings.footSpan, below));
     const double travel = frames[std::min(i + 1, n - 1)].q[0] - frames[i > 0 ? i - 1 : 0].q[0];
     const int direction = travel > 1e-9 ? 1 : travel < -1e-9 ? -1 : 0;  // the way it walks: steps land that way
-    const double footholds = footholdFloor(surface, q[0], below, settings.footSpan, direction, reach, walking);
+    const double footholds = footholdFloor(surface, q[0], below, settings.footSpan, direction, reach, walking, lowest);
     groundY[i] = std::min(mean, footholds + settings.lowSlack + slope);
   }
   groundY = boxAverage(boxAverage(groundY, radius), radius);

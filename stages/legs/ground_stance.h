@@ -36,6 +36,12 @@ struct GroundStanceStats {
 // rocks from heel to toe).
 double walkingPelvisHeight(const Puppet& puppet, double lean = 0);
 
+// The room beyond a leg's folded reach (foldReach) that a high riser leaves it: a riser is high
+// where a leg on its tread, under a hip at the stance height over the lower surface, comes
+// nearer the hip than this much more than its folded reach, and a step up one lands this much
+// farther from the hip than that reach.
+inline constexpr double kRiserFoldSpare = 0.01;  // m
+
 // Whether a riser `height` high (m) is high for this puppet's legs: a leg on its tread, under
 // a hip at the stance height over the lower surface, would come within 1 cm of its folded reach
 // (foldReach). The terrain's 11 cm step is, a stair's 5 cm riser is not (for the scholar).

@@ -136,11 +136,10 @@ constexpr double kFootDepth = 0.04;     // m: the shin outline's points this far
 constexpr double kSettleDepth = 0.008;   // m: the farthest a held foot comes down below its anchor's level to rest on a falling surface
 constexpr double kEdgeTolerance = 0.01;  // m: a surface this far off straight under a sole has an edge there
 constexpr double kEdgeSetBack = 0.03;    // m: a step's toe comes down at least this far short of an edge ahead of it
-constexpr double kEdgeProbe = 0.002;     // m: the spacing of the look for such an edge
+constexpr double kEdgeProbe = 0.002;     // m: the spacing of the looks for an edge (the set-back's, a riser's)
 constexpr double kRestLookUp = 0.05;     // m: how far above a foot point the surface under it is looked for (heightAbove)
 constexpr double kEdgeClearance = 0.02;  // m: a landing foot keeps this far from an edge either side of it
 constexpr double kEdgeRetreat = 0.15;    // m: the farthest a landing is moved back (or on up a riser) to keep the foot off an edge
-constexpr double kRiserFoldSpare = 0.01;  // m: a foot stepping up a riser lands this much farther from the hip than the folded knee allows
 constexpr long kRateSpan = 10;        // internal steps over which a swing's end rates are taken (10 ms)
 constexpr double kSwingClearance = 0.005;     // m: how far a joint-space swing keeps the foot over the surface at mid-swing
 constexpr int kSwingSamples = 10;             // poses of a planned joint-space swing checked for clearance
@@ -796,12 +795,17 @@ class LegSimulation {
   // (isHighRiser: the terrain's step is, a stair's is not); lowRiserWithin: one that is not.
   template <typename SurfaceAt>
   bool riserWithin(double a, double b, bool high, const SurfaceAt& surfaceAt) const {
-    for (double x = a; x < b; x += 0.002) {
-      const double step = std::fabs(surfaceAt(x + 0.002) - surfaceAt(x));
-      if (step > kEdgeTolerance && isHighRiser(puppet_, std::fabs(surfaceAt(x + 0.004) - surfaceAt(x - 0.002))) == high)
-        return true;
+    for (double x = a; x < b; x += kEdgeProbe) {
+      const double step = std::fabs(surfaceAt(x + kEdgeProbe) - surfaceAt(x));
+      if (step > kEdgeTolerance && isHighRiser(puppet_, std::fabs(riseAcrossEdge(x, 1, surfaceAt))) == high) return true;
     }
     return false;
+  }
+  // How far the surface rises across an edge found between x and x + dir * kEdgeProbe (dir +1
+  // or -1): from a probe behind it to two ahead, so that the whole riser counts.
+  template <typename SurfaceAt>
+  static double riseAcrossEdge(double x, double dir, const SurfaceAt& surfaceAt) {
+    return surfaceAt(x + dir * (2 * kEdgeProbe)) - surfaceAt(x - dir * kEdgeProbe);
   }
   template <typename SurfaceAt>
   bool highRiserWithin(double a, double b, const SurfaceAt& surfaceAt) const { return riserWithin(a, b, true, surfaceAt); }
@@ -834,11 +838,11 @@ class LegSimulation {
     const double ahead = forwards > 0 ? front : -rear, behind = forwards > 0 ? -rear : front;  // along the step
     const double end = forwards * (to.x() - hipThen.x()) + ahead + kEdgeClearance;
     std::optional<double> edge;
-    for (double d = 0; d <= end; d += 0.002) {
+    for (double d = 0; d <= end; d += kEdgeProbe) {
       const double x = hipThen.x() + forwards * d;
-      if (surfaceAt(x + forwards * 0.002) - surfaceAt(x) > kEdgeTolerance &&
-          isHighRiser(puppet_, surfaceAt(x + forwards * 0.004) - surfaceAt(x - forwards * 0.002))) {
-        edge = d + 0.002;
+      if (surfaceAt(x + forwards * kEdgeProbe) - surfaceAt(x) > kEdgeTolerance &&
+          isHighRiser(puppet_, riseAcrossEdge(x, forwards, surfaceAt))) {
+        edge = d + kEdgeProbe;
         break;
       }
     }

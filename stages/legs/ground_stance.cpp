@@ -19,22 +19,6 @@ constexpr double kFootGap = 0.002;  // m: a grounded foot rests this far above t
 constexpr double kTiltCounted = 0.5 * M_PI / 180;  // rad: a pelvis turned by this much or more counts as tilted
 constexpr int kBodyBisections = 12;  // halvings of the share of a grounding or easing that keeps the body free
 
-double smoothStep01(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * (3 - 2 * u);
-}
-
-// A copy of the puppet with outlines only above the legs.
-Puppet bodyOnlyPuppet(const Puppet& puppet) {
-  Puppet copy = puppet;
-  for (Joint& joint : copy.joints)
-    if (joint.pendulum) joint.part.outline.clear();
-  copy.props.erase(std::remove_if(copy.props.begin(), copy.props.end(),
-                                  [&](const ExtraPart& p) { return copy.joint(p.joint).pendulum.has_value(); }),
-                   copy.props.end());
-  return copy;
-}
-
 // How far below the pelvis the lowest sole point of the legs at q lies.
 double soleDepth(const Puppet& puppet, const Configuration& q) {
   const Kinematics kinematics(puppet);
@@ -203,6 +187,21 @@ void liftOverHighRisers(const Puppet& puppet, const GroundSurface& surface, cons
 }
 
 }  // namespace
+
+double smoothStep01(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * (3 - 2 * u);
+}
+
+Puppet bodyOnlyPuppet(const Puppet& puppet) {
+  Puppet copy = puppet;
+  for (Joint& joint : copy.joints)
+    if (joint.pendulum) joint.part.outline.clear();
+  copy.props.erase(std::remove_if(copy.props.begin(), copy.props.end(),
+                                  [&](const ExtraPart& p) { return copy.joint(p.joint).pendulum.has_value(); }),
+                   copy.props.end());
+  return copy;
+}
 
 double walkingPelvisHeight(const Puppet& puppet, double lean) {
   double height = 0;

@@ -47,6 +47,12 @@ inline constexpr double kRiserFoldSpare = 0.01;  // m
 // (foldReach). The terrain's 11 cm step is, a stair's 5 cm riser is not (for the scholar).
 bool isHighRiser(const Puppet& puppet, double height);
 
+// 0 -> 1 over u in [0, 1] with no slope at either end (3 u^2 - 2 u^3), clamped outside.
+double smoothStep01(double u);
+
+// A copy of the puppet with outlines only above the legs (the body the grounding keeps free).
+Puppet bodyOnlyPuppet(const Puppet& puppet);
+
 // The pelvis height of ground stance: that of a leg at its hold reach (holdReach: the knee bent
 // by kHoldBend, less the margin) leaning at the friction cone's edge, atan(contact.friction).
 // Then a planted foot can hold from that lean ahead of the hip to that lean behind it with the

@@ -7,8 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "motion/collision_world.h"
 #include "pipeline/kinematics.h"
 #include "stages/legs/foot_contact.h"
+#include "stages/legs/free_share.h"
 #include "stages/legs/ground_stance.h"
 #include "stages/legs/ground_surface.h"
 #include "stages/legs/swing_fairing.h"
@@ -146,6 +148,9 @@ constexpr int kSwingSamples = 10;             // poses of a planned joint-space 
 constexpr int kEdgeSamples = 40;              // ... and of one over an edge, and of its path's lift (liftOverEdge)
 constexpr double kEdgeLift = 0.15;            // m: the most a step over an edge lifts its foot over the straight line
 constexpr double kShortestJointSwing = 0.5;   // of the leg's half period: a shorter swing follows its foot's path
+constexpr long kHopLengthening = 20;  // internal steps a hop's swing is lengthened by at a time (raiseOverRiser)
+constexpr long kBodyCheckEvery = 40;    // internal steps between the body checks of a hop's rise
+constexpr int kHopBisections = 8;       // halvings of the share of a hop's rise that keeps the body free
 constexpr long kStopEvery = 50;       // internal steps between looks at settings.stop (50 ms of simulated time)
 
 // Wraps an angle near `reference` (within pi).
@@ -280,6 +285,7 @@ class LegSimulation {
     for (const FacingSegment& seg : segments_) {
       surfaces_.push_back(std::make_unique<GroundSurface>(settings.footContact ? seg.obstacles : NamedPolygons{}));
       checkers_.emplace_back();
+      bodies_.push_back(std::make_unique<CollisionWorld>(seg.obstacles, bodyOnlyPuppet(puppet)));
       for (const Leg& leg : legs_)
         checkers_.back().push_back(std::make_unique<LegCollisionChecker>(seg.obstacles, puppet, leg));
     }
@@ -297,6 +303,8 @@ class LegSimulation {
     steps_ = std::max(steps_, 0L);
     base_.reserve(static_cast<size_t>(steps_ + 3));
     for (long k = -1; k <= steps_ + 1; ++k) base_.push_back(sampler_.at(timeOfStep(k)));
+    raised_.assign(base_.size(), 0.0);
+    keyStepped_.assign(keys_.size(), 0);
     history_.assign(legs_.size(), std::vector<LegState>(static_cast<size_t>(steps_ + 1)));
     correctedAt_.assign(static_cast<size_t>(steps_ + 1), 0);
     plantedAt_.assign(static_cast<size_t>(steps_ + 1), 0);
@@ -345,6 +353,15 @@ class LegSimulation {
       writeLeg(q, legs_[l], thigh, shin);
     }
     return q;
+  }
+
+  // How far the simulation raised the pelvis over the trajectory's at time t (raiseOverRiser), m.
+  double raisedAt(double t) const {
+    const double u = (t - sampler_.startTime()) / settings_.internalStep;
+    const long k = std::clamp(static_cast<long>(std::floor(u + 1e-6)), 0L, steps_);
+    const double f = k == steps_ ? 0.0 : std::clamp(u - static_cast<double>(k), 0.0, 1.0);
+    const long k1 = std::min(k + 1, steps_);
+    return (1 - f) * raised_[static_cast<size_t>(k + 1)] + f * raised_[static_cast<size_t>(k1 + 1)];
   }
 
   // The simulated legs at time t under the trajectory's own pelvis there.
@@ -560,28 +577,65 @@ class LegSimulation {
   // it stepped at step k.
   bool keyStep(size_t l, long k) {
     if (legs_.size() != 2 || !feet_[1 - l].planted) return false;
-    const double h = settings_.internalStep;
-    const long swing = std::max(1L, static_cast<long>(std::lround(std::max(puppet_.contact.minSwing, 0.2) / h)));
-    for (const KeyFrame& key : keys_) {
-      const auto& thigh = key.q[static_cast<size_t>(configIndexOfJoint(legs_[l].thigh))];
-      const auto& shin = key.q[static_cast<size_t>(configIndexOfJoint(legs_[l].shin))];
-      if (!thigh || !shin || key.time <= sampler_.startTime() + 1e-9) continue;
-      const long kk = std::min(steps_, stepOfTime(key.time));
+    const long swing = keySwing();
+    for (size_t ki = 0; ki < keys_.size(); ++ki) {
+      long kk = 0;
+      const auto target = keyFoothold(l, keys_[ki], kk);
+      if (!target || (keyStepped_[ki] >> l & 1)) continue;
       const long start = kk - kLandingLead - static_cast<long>(legs_.size() - l) * (swing + kLandingLead);
       if (k != start) continue;
-      const double theta = baseAt(kk)[2];
-      const LegState pose = legAt(theta, 0, *thigh, *shin);
-      Eigen::Vector2d target = soleMiddleWorld(l, kk, pose);
-      target.y() = std::min(cornerWorld(l, kk, pose, false).y(), cornerWorld(l, kk, pose, true).y());
-      auto under = surface_->heightBelow(target.x(), target.y() + 0.05);
-      if (!under) return false;
-      target.y() = std::max(target.y(), *under + kFootGap);
-      if ((target - feet_[l].anchor).norm() < 0.005 || !holdsAt(l, target, kk)) return false;
-      startStep(l, k, target.x() >= feet_[l].anchor.x() ? 1 : -1, &target, swing);
+      if ((*target - feet_[l].anchor).norm() < 0.005 || !holdsAt(l, *target, kk)) return false;
+      keyStepped_[ki] |= 1 << l;
+      startStep(l, k, target->x() >= feet_[l].anchor.x() ? 1 : -1, &*target, swing);
       return true;
     }
     return false;
   }
+  // The swing of a key step: the puppet's min_swing, at least 0.2 s (internal steps).
+  long keySwing() const {
+    return std::max(1L, static_cast<long>(std::lround(std::max(puppet_.contact.minSwing, 0.2) / settings_.internalStep)));
+  }
+  // Where key frame `key` puts leg l's foot (its sole's middle, the lower sole corner's height,
+  // on the surface), with kk its internal step; nothing where it names no angle of this leg (or
+  // is the first frame's) or no surface is under that pose.
+  std::optional<Eigen::Vector2d> keyFoothold(size_t l, const KeyFrame& key, long& kk) const {
+    const auto& thigh = key.q[static_cast<size_t>(configIndexOfJoint(legs_[l].thigh))];
+    const auto& shin = key.q[static_cast<size_t>(configIndexOfJoint(legs_[l].shin))];
+    if (!thigh || !shin || key.time <= sampler_.startTime() + 1e-9) return std::nullopt;
+    kk = std::min(steps_, stepOfTime(key.time));
+    const LegState pose = legAt(baseAt(kk)[2], 0, *thigh, *shin);
+    Eigen::Vector2d target = soleMiddleWorld(l, kk, pose);
+    target.y() = std::min(cornerWorld(l, kk, pose, false).y(), cornerWorld(l, kk, pose, true).y());
+    auto under = surface_->heightBelow(target.x(), target.y() + 0.05);
+    if (!under) return std::nullopt;
+    target.y() = std::max(target.y(), *under + kFootGap);
+    return target;
+  }
+  // A step of leg l from step k that would land (`swing` steps later) after the key steps
+  // before a key frame could begin (both legs' key swings, one after the other) lands where
+  // that key frame puts the foot instead, by the time its own key step would have, if the leg
+  // holds there then and at the key frame: the key step it would have missed (the other foot
+  // was still swinging at its start), so the foot does not slide onto the key pose as the key
+  // frame's angles are blended in. True when it does (target and swing set).
+  bool keyLanding(size_t l, long k, long& swing, Eigen::Vector2d& target) {
+    if (legs_.size() != 2) return false;
+    const long keySteps = keySwing() + kLandingLead;
+    for (size_t ki = 0; ki < keys_.size(); ++ki) {
+      long kk = 0;
+      const auto hold = keyFoothold(l, keys_[ki], kk);
+      if (!hold || (keyStepped_[ki] >> l & 1) || k >= kk || k + swing <= kk - kLandingLead - 2 * keySteps) continue;
+      long otherKk = 0;
+      const bool otherPending = keyFoothold(1 - l, keys_[ki], otherKk) && (keyStepped_[ki] >> (1 - l) & 1) == 0;
+      const long land = std::min(k + swing, kk - kLandingLead - (otherPending ? keySteps : 0));
+      if (land - k < keySwing() || !holdsAt(l, *hold, land) || !holdsAt(l, *hold, kk)) continue;
+      keyStepped_[ki] |= 1 << l;
+      swing = land - k;
+      target = *hold;
+      return true;
+    }
+    return false;
+  }
+
 
   // Moves a held foot's hold (its anchor and the point it rolls about) up by dy.
   static void raiseHold(FootState& foot, double dy) {
@@ -649,39 +703,15 @@ class LegSimulation {
     }
   }
 
-  // Lifts leg l's foot at step k into a step towards `forwards` (+1 or -1 along x). The swing
-  // takes half a pendulum period, shortened (never below the puppet's min_swing) so that it
-  // lands before the other foot, if it holds the body meanwhile, leaves its leg's reach. It
-  // lands where the hip will then be, ahead of it at the friction cone's lean (a foot placed
-  // farther would slip at once), within reach.
-  void startStep(size_t l, long k, double forwards, const Eigen::Vector2d* target = nullptr, long forcedSwing = 0) {
-    const double h = settings_.internalStep;
-    FootState& foot = feet_[l];
-    const long longest = std::max(1L, static_cast<long>(std::lround(swingDuration(l) / h)));
-    const long shortest = std::max(1L, static_cast<long>(std::lround(puppet_.contact.minSwing / h)));
-    long swing = std::max(longest, shortest);
-    const size_t other = 1 - l;
-    if (legs_.size() == 2 && (feet_[other].planted || feet_[other].stepping)) {
-      // The other foot holds from now (planted) or from its landing (stepping) until the body
-      // carries its hold out of reach: this one lands before then.
-      const FootState& support = feet_[other];
-      const Eigen::Vector2d hold = support.planted ? support.anchor : support.to;
-      long j = support.planted ? k + 1
-                               : std::max(k + 1, stepOfTime(support.liftTime + support.swingTime));
-      while (j - k < swing && j <= steps_ && holdsAt(other, hold, j)) ++j;
-      swing = std::clamp(j - k - kLandingLead, std::min(shortest, longest), swing);
-    }
-    if (forcedSwing > 0) swing = forcedSwing;
-    foot.planted = false;
-    foot.stepping = true;
-    foot.pivot = -1;
-    foot.rest.reset();
-    foot.shift.reset();
-    foot.liftTime = timeOfStep(k);
-    foot.swingTime = static_cast<double>(swing) * h;
-    foot.from = foot.anchor;
+  // Where leg l's foot lifting at step k (from its anchor) lands after `swing` steps: ahead of
+  // where the hip will then be (`hipThen`), at the friction cone's lean, within reach, short of
+  // an edge, or `target`; up on a high riser's tread (`riserEdge` then set to its edge's x) or
+  // clear of edges.
+  Eigen::Vector2d landingOf(size_t l, long k, long swing, double forwards, const Eigen::Vector2d* target,
+                            Eigen::Vector2d& hipThen, std::optional<double>& riserEdge) const {
+    const FootState& foot = feet_[l];
     const long landStep = std::min(steps_ + 1, k + swing);
-    const Eigen::Vector2d hipThen = hipAt(landStep, l);
+    hipThen = hipAt(landStep, l);
     const double reach = holdReach(l) - kReachMargin;
     // The farthest point ahead, up to the friction cone's lean, whose surface the leg reaches.
     auto surfaceAt = [&](double x) {
@@ -710,9 +740,9 @@ class LegSimulation {
       if (std::fabs(surfaceAt(x) - landY) <= kEdgeTolerance) landX = x, landY = surfaceAt(x);
       break;
     }
-    foot.to = {landX, landY};
+    Eigen::Vector2d to{landX, landY};
     if (target) {
-      foot.to = *target;
+      to = *target;
     } else {
       // A toe-down sole lands on its toe and rolls about it: the friction cone's lean is the
       // toe's, so the toe comes down where the middle was to, the middle that much behind,
@@ -724,14 +754,53 @@ class LegSimulation {
       const double x = landX - lead, y = surfaceAt(x);
       const double heelY = surfaceAt(x + back), toeY = surfaceAt(x + lead);
       const bool even = std::fabs(heelY + (toeY - heelY) * back / (back - lead) - y) < kEdgeTolerance;
-      if (forwards * lead > 0 && even) foot.to = {x, y};
+      if (forwards * lead > 0 && even) to = {x, y};
       if (!settings_.highRiserSteps) {
-      } else if (auto up = overRiser(l, hipThen, foot.to, forwards, reach, surfaceAt)) {
-        foot.to = *up;
+      } else if (auto up = overRiser(l, hipThen, to, forwards, reach, surfaceAt, riserEdge)) {
+        to = *up;
       } else {
-        foot.to = clearOfEdges(l, foot.to, forwards, surfaceAt);
+        to = clearOfEdges(l, to, forwards, hipThen, surfaceAt);
       }
     }
+    return to;
+  }
+
+  // Lifts leg l's foot at step k into a step towards `forwards` (+1 or -1 along x). The swing
+  // takes half a pendulum period, shortened (never below the puppet's min_swing) so that it
+  // lands before the other foot, if it holds the body meanwhile, leaves its leg's reach. It
+  // lands where the hip will then be, ahead of it at the friction cone's lean (a foot placed
+  // farther would slip at once), within reach.
+  void startStep(size_t l, long k, double forwards, const Eigen::Vector2d* target = nullptr, long forcedSwing = 0) {
+    const double h = settings_.internalStep;
+    FootState& foot = feet_[l];
+    const long longest = std::max(1L, static_cast<long>(std::lround(swingDuration(l) / h)));
+    const long shortest = std::max(1L, static_cast<long>(std::lround(puppet_.contact.minSwing / h)));
+    long swing = std::max(longest, shortest);
+    const size_t other = 1 - l;
+    if (legs_.size() == 2 && (feet_[other].planted || feet_[other].stepping)) {
+      // The other foot holds from now (planted) or from its landing (stepping) until the body
+      // carries its hold out of reach: this one lands before then.
+      const FootState& support = feet_[other];
+      const Eigen::Vector2d hold = support.planted ? support.anchor : support.to;
+      long j = support.planted ? k + 1
+                               : std::max(k + 1, stepOfTime(support.liftTime + support.swingTime));
+      while (j - k < swing && j <= steps_ && holdsAt(other, hold, j)) ++j;
+      swing = std::clamp(j - k - kLandingLead, std::min(shortest, longest), swing);
+    }
+    if (forcedSwing > 0) swing = forcedSwing;
+    Eigen::Vector2d keyTarget;
+    if (!target && keyLanding(l, k, swing, keyTarget)) target = &keyTarget;
+    foot.planted = false;
+    foot.stepping = true;
+    foot.pivot = -1;
+    foot.rest.reset();
+    foot.shift.reset();
+    foot.liftTime = timeOfStep(k);
+    foot.swingTime = static_cast<double>(swing) * h;
+    foot.from = foot.anchor;
+    Eigen::Vector2d hipThen;
+    std::optional<double> riserEdge;  // a step up onto a high riser's tread: the edge's x
+    foot.to = landingOf(l, k, swing, forwards, target, hipThen, riserEdge);
     double highest = std::max(foot.from.y(), foot.to.y());
     for (int i = 1; i < 8; ++i) {
       const double xi = foot.from.x() + (foot.to.x() - foot.from.x()) * i / 8.0;
@@ -740,8 +809,126 @@ class LegSimulation {
     foot.clearance = kStepClearance + highest - std::max(foot.from.y(), foot.to.y());
     foot.overEdge = false;
     if (!target && settings_.highRiserSteps) liftOverEdge(l, hipThen, foot);
+    if (riserEdge && settings_.riserHop && legs_.size() == 2 && feet_[other].planted) {
+      swing = raiseOverRiser(l, k, swing, forwards, *riserEdge, foot);
+      foot.swingTime = static_cast<double>(swing) * h;
+    }
     foot.jointSwing = planJointSwing(l, k, swing);
     ++liftoffs_;
+  }
+
+  // A step up onto a high riser's tread with the other foot still on the lower surface (issue
+  // 13): the puppet hops. A scholar's leg on the tread cannot pass the edge from a hip the foot
+  // below still reaches (the thigh would pass its limit, the knee its stop: the foot was held
+  // against the riser's face and jumped onto the tread at the landing), so the puppeteer lifts
+  // the body as the foot goes up: over the last riserHopRamp before the foot comes over the
+  // edge the pelvis rises smoothly by the least that lets the leg put the sole's middle
+  // kStepClearance over the tread at every point of its way over the edge with the thigh and
+  // the knee kLimitMargin inside their limits; it holds that height until the stance it
+  // follows (liftOverHighRisers) has risen past it (at most kHopHold, then fading over
+  // kHopFade), the corner smoothed over riserHopSettle; the foot behind is carried off and
+  // hangs or steps after it. The swing is lengthened (to at most twice the pendulum's) until
+  // the raised hip still reaches the landing. Where the body above the legs would touch an
+  // obstacle it rises less (bisected). Returns the swing, internal steps.
+  long raiseOverRiser(size_t l, long k, long swing, double forwards, double edge, const FootState& foot) {
+    constexpr double kLimitMargin = 3 * M_PI / 180;  // rad
+    constexpr double kHopHold = 0.6;                 // s
+    constexpr double kHopFade = 0.3;                 // s
+    constexpr double kMostRise = 0.15;               // m
+    const double h = settings_.internalStep;
+    const auto [rear, front] = footExtent(l);
+    const double ahead = forwards > 0 ? front : -rear, behind = forwards > 0 ? -rear : front;
+    const double tread = surface_->heightOr(edge + forwards * kEdgeClearance, foot.to.y() + 0.05, foot.to.y()) + kStepClearance;
+    const Joint &thigh = thighOf(l), &shin = shinOf(l);
+    // The least rise of the hip at step kk that puts the sole's middle on `at` inside the limits.
+    auto riseFor = [&](long kk, const Eigen::Vector2d& at) {
+      const Eigen::Vector2d hip = hipAt(kk, l);
+      const double theta = baseAt(kk)[2];
+      for (double dy = 0; dy <= kMostRise + 1e-9; dy += 0.002) {
+        const LegReach r = reachPoint(hip + Eigen::Vector2d(0, dy), shin.pivot, soleMiddle(l), at);
+        if (!r.reached) return dy;  // higher, it only reaches less
+        const double t = r.thigh - theta, bend = std::remainder(r.shin - r.thigh, 2 * M_PI);
+        if (t <= thigh.maxAngle - kLimitMargin && t >= thigh.minAngle + kLimitMargin &&
+            bend >= shin.minAngle + kLimitMargin && bend <= shin.maxAngle - kLimitMargin)
+          return dy;
+      }
+      return kMostRise;
+    };
+    // The rise a swing of `steps` needs, and the first step at which its foot is over the edge
+    // (the foot's path as footPathPoint goes along it).
+    auto needFor = [&](long steps, long& over) {
+      double need = 0;
+      over = k + steps;
+      for (int i = 1; i <= kEdgeSamples; ++i) {
+        const double u = static_cast<double>(i) / kEdgeSamples;
+        const double along = u * u * u * (10 - 15 * u + 6 * u * u);
+        const double x = foot.from.x() + along * (foot.to.x() - foot.from.x());
+        if (forwards * (x - edge) + ahead < 0 || forwards * (x - edge) - behind > kEdgeClearance) continue;
+        const long kk = k + steps * i / kEdgeSamples;
+        over = std::min(over, kk);
+        need = std::max(need, riseFor(kk, {x, tread}));
+      }
+      return need;
+    };
+    const long longest = 2 * std::max(1L, static_cast<long>(std::lround(swingDuration(l) / h)));
+    const double reach = holdReach(l) - kReachMargin;
+    long over = k + swing;
+    double need = needFor(swing, over);
+    while (swing < longest && k + swing < steps_ && (foot.to - hipAt(k + swing, l) - Eigen::Vector2d(0, need)).norm() > reach) {
+      swing += kHopLengthening;
+      need = needFor(swing, over);
+    }
+    if (!(need > 1e-4) || over <= k) return swing;
+    const long rampFrom = std::max(k, over - static_cast<long>(std::lround(settings_.riserHopRamp / h)));
+    const long holdEnd = std::min(steps_ + 1, over + static_cast<long>(std::lround(kHopHold / h)));
+    const long end = std::min(steps_ + 1, holdEnd + static_cast<long>(std::lround(kHopFade / h)));
+    const double overY = baseAt(over)[1];  // the pelvis height where the foot comes over, before the rise
+    // The rise at steps k + 1 .. end with `share` of the need: up to `over` a smoothstep from
+    // rampFrom; after it, the held height over the stance, fading after holdEnd, smoothed.
+    auto riseWith = [&](double share) {
+      std::vector<double> rise;
+      for (long kk = k + 1; kk <= end; ++kk) {
+        if (kk <= over) {
+          rise.push_back(share * need * smoothStep01(static_cast<double>(kk - rampFrom) / static_cast<double>(std::max(1L, over - rampFrom))));
+          continue;
+        }
+        const double fade = 1 - smoothStep01(static_cast<double>(kk - holdEnd) / static_cast<double>(std::max(1L, end - holdEnd)));
+        rise.push_back(fade * std::max(0.0, overY + share * need - baseAt(kk)[1]));
+      }
+      // After `over` the corner where the stance rises past the held height is rounded (a box
+      // average, twice, over riserHopSettle either side; nothing is raised past `end`).
+      const long r = std::max(1L, static_cast<long>(std::lround(settings_.riserHopSettle / h)));
+      const long m = static_cast<long>(rise.size()), first = over - k;  // rise[first] is step over + 1
+      for (int pass = 0; pass < 2 && first < m; ++pass) {
+        std::vector<double> sum(rise.size() + 1, 0.0);
+        for (long i = 0; i < m; ++i) sum[static_cast<size_t>(i + 1)] = sum[static_cast<size_t>(i)] + rise[static_cast<size_t>(i)];
+        std::vector<double> smoothed = rise;
+        for (long i = first; i < m; ++i) {
+          const long a = std::max(first - 1, i - r), b = std::min(m - 1, i + r);
+          const double past = static_cast<double>(std::max(0L, i + r - (m - 1)));  // zeros beyond the end
+          smoothed[static_cast<size_t>(i)] = (sum[static_cast<size_t>(b + 1)] - sum[static_cast<size_t>(a)]) / (static_cast<double>(b - a + 1) + past);
+        }
+        rise = smoothed;
+      }
+      return rise;
+    };
+    auto bodyFreeWith = [&](double share) {
+      const std::vector<double> rise = riseWith(share);
+      for (long kk = k + 1; kk <= end; kk += kBodyCheckEvery) {
+        Configuration q = baseAt(kk);
+        q[1] += rise[static_cast<size_t>(kk - k - 1)];
+        if (bodies_[segment_]->touches(q)) return false;
+      }
+      return true;
+    };
+    const double share = bodyFreeWith(1.0) ? 1.0 : lastFreeShare(0.0, 1.0, kHopBisections, bodyFreeWith);
+    const std::vector<double> rise = riseWith(share);
+    for (long kk = k + 1; kk <= end; ++kk) {
+      const double dy = rise[static_cast<size_t>(kk - k - 1)];
+      base_[static_cast<size_t>(kk + 1)][1] += dy;
+      raised_[static_cast<size_t>(kk + 1)] += dy;
+    }
+    return swing;
   }
 
   // A step over an edge (a riser, a rock's side: the surface along the way more than
@@ -778,12 +965,18 @@ class LegSimulation {
   // rock's side): a foot set down with its toe against a riser's face or its heel over a tread's
   // edge would have the stance drive the boot into the riser as the shin turns over it (the leg
   // then was pushed out of the obstacle, its planted foot dragged back 10 cm). At most
-  // kEdgeRetreat back; the point unchanged where no position within that is clear.
+  // kEdgeRetreat back, and never behind where the hip will be (`hipThen`): a foot set down
+  // behind the hip (the rock's side ahead, legs-20 moved a landing back beside the other foot)
+  // is carried out of reach at once, and the step after it, forced short, jolts the leg up onto
+  // the rock; the point unchanged where no position within that is clear (the foot then lands
+  // on the rock's slope, and the stance lifts the pelvis over it: supportLift).
   template <typename SurfaceAt>
-  Eigen::Vector2d clearOfEdges(size_t l, const Eigen::Vector2d& to, double forwards, const SurfaceAt& surfaceAt) const {
+  Eigen::Vector2d clearOfEdges(size_t l, const Eigen::Vector2d& to, double forwards, const Eigen::Vector2d& hipThen,
+                               const SurfaceAt& surfaceAt) const {
     const auto [rear, front] = footExtent(l);
     for (double back = 0; back <= kEdgeRetreat + 1e-9; back += 0.002) {
       const double x = to.x() - forwards * back;
+      if (forwards * (x - hipThen.x()) < 0) break;
       if (evenUnderFoot(l, x, surfaceAt) || lowRiserWithin(x + rear - kEdgeClearance, x + front + kEdgeClearance, surfaceAt))
         return {x, back > 0 ? surfaceAt(x) : to.y()};
     }
@@ -830,10 +1023,12 @@ class LegSimulation {
   // little higher over the tread than the leg is long folded), the first such point whose
   // surface is even under the foot and which the leg reaches from where the hip will be. A
   // puppeteer puts the front foot well up on a high step and lifts the body over it.
-  // Nothing when there is no rise ahead or no such point within kEdgeRetreat.
+  // Nothing when there is no rise ahead or no such point within kEdgeRetreat; else `edgeAt` is
+  // set to the edge's x.
   template <typename SurfaceAt>
   std::optional<Eigen::Vector2d> overRiser(size_t l, const Eigen::Vector2d& hipThen, const Eigen::Vector2d& to,
-                                           double forwards, double reach, const SurfaceAt& surfaceAt) const {
+                                           double forwards, double reach, const SurfaceAt& surfaceAt,
+                                           std::optional<double>& edgeAt) const {
     const auto [rear, front] = footExtent(l);
     const double ahead = forwards > 0 ? front : -rear, behind = forwards > 0 ? -rear : front;  // along the step
     const double end = forwards * (to.x() - hipThen.x()) + ahead + kEdgeClearance;
@@ -859,6 +1054,7 @@ class LegSimulation {
       const double distance = (at - hipThen).norm();
       if (distance > reach) break;
       if (distance < fold || !evenUnderFoot(l, x, surfaceAt)) continue;
+      edgeAt = hipThen.x() + forwards * *edge;
       return at;
     }
     return std::nullopt;
@@ -1192,10 +1388,13 @@ class LegSimulation {
   std::vector<FacingSegment> segments_;
   std::vector<std::unique_ptr<GroundSurface>> surfaces_;                   // per segment
   std::vector<std::vector<std::unique_ptr<LegCollisionChecker>>> checkers_;  // per segment, per leg
+  std::vector<std::unique_ptr<CollisionWorld>> bodies_;                     // per segment: the body above the legs
   size_t segment_ = 0;                     // the segment of the step being simulated
   const GroundSurface* surface_ = nullptr;  // its surface
   long steps_ = 0;
-  std::vector<Configuration> base_;               // sampled trajectory at steps -1 .. steps + 1
+  std::vector<Configuration> base_;               // sampled trajectory at steps -1 .. steps + 1 (raised where raiseOverRiser lifts the body)
+  std::vector<double> raised_;                    // per base_ entry: how far raiseOverRiser raised the pelvis there, m
+  std::vector<int> keyStepped_;                   // per key frame: the legs that stepped to its pose (bit l)
   std::vector<std::vector<LegState>> history_;    // per leg, per step
   std::vector<char> correctedAt_, unresolvedAt_;  // per step
   std::vector<int> plantedAt_;                    // per step: bit l set while leg l's foot is planted
@@ -1426,6 +1625,7 @@ StatusOr<LegMotion> computeLegMotion(const Puppet& puppet, const NamedPolygons& 
   }
   LegSimulation sim(puppet, *legs, segments, trajectory, settings, keys);
   if (!sim.run()) return Status::interrupted("legs: interrupted");
+  for (TimedConfiguration& f : trajectory) f.q[1] += sim.raisedAt(f.t);  // the hops up high risers
 
   stats.frames = static_cast<long>(trajectory.size());
   stats.footfalls = sim.footfalls();

@@ -25,6 +25,9 @@ struct LegMotionSettings {
   int contactEvery = 10;       // internal steps between collision corrections (10 ms)
   LegSearchSettings search;
   bool highRiserSteps = true;          // up a high riser (isHighRiser) a step lands clear of its edge or up on its tread, and lifts the whole foot over the edge; off: as legs-17
+  bool riserHop = true;                // ... and the body rises as that foot goes over the edge, as far as its leg's limits need (raiseOverRiser); off: as legs-20
+  double riserHopRamp = 0.3;           // s: the rise's longest run up to where the foot comes over the edge
+  double riserHopSettle = 0.1;         // s: the radius of the smoothing from the raised height onto the tread's stance
   bool stopAtContact = true;           // a leg swinging into an obstacle from a free pose stops where it touches; off: searched out (the paper's BFS alone)
   Eigen::Vector2d gravity = kGravity;
   bool footContact = true;             // feet plant on the same-layer surface (issue 13); off: free pendulums

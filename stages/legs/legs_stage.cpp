@@ -28,6 +28,7 @@ std::string settingsText(const LegMotionSettings& s) {
               {"max_depth", s.search.maxDepth},
               {"stop_at_contact", s.stopAtContact},
               {"high_riser_steps", s.highRiserSteps},
+              {"riser_hop", {s.riserHop, s.riserHopRamp, s.riserHopSettle}},
               {"gravity", {s.gravity.x(), s.gravity.y()}},
               {"foot_contact", s.footContact},
               {"soft_zone", s.softZone},

@@ -20,7 +20,7 @@ std::vector<double> leastAccelerationFill(const std::vector<double>& values, con
 
 struct SwingFairingSettings {
   double pull = 3000;     // 1/s^4: how hard a lifted frame is pulled towards its own angles (times the frame interval^4)
-  double longest = 0.8;   // s: a lifted run longer than this (a free pendulum, a climb) is not faired
+  double longest = 1.2;   // s: a lifted run longer than this (a free pendulum, a climb) is not faired (a hop up a high riser is faired)
   int heldSides = 2;      // planted frames held on each side of a swing (its end angles and rates)
   int holdRounds = 20;    // rounds of holding a frame that touches an obstacle harder
   double harder = 10;     // how much harder each round holds it

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
-#include <numeric>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
@@ -166,15 +165,7 @@ TEST(LegsStage, TheScholarWalksDownTheShippedStairsWithoutCrouchingAndWithinTheI
       }
   }
   ASSERT_GT(nearThigh.size(), 40u);
-  auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); };
-  const double mn = mean(nearThigh), mf = mean(farThigh);
-  double sab = 0, saa = 0, sbb = 0;
-  for (size_t i = 0; i < nearThigh.size(); ++i) {
-    sab += (nearThigh[i] - mn) * (farThigh[i] - mf);
-    saa += (nearThigh[i] - mn) * (nearThigh[i] - mn);
-    sbb += (farThigh[i] - mf) * (farThigh[i] - mf);
-  }
-  EXPECT_LE(sab / std::sqrt(saa * sbb), -0.3);
+  EXPECT_LE(legs_testing::correlation(nearThigh, farThigh), -0.3);
   EXPECT_LE(nearStop, 10);
   // A planted foot rests on its tread: none hooked on a nose with its toe, hanging over the tread
   // below (the frames at either end of a stance, its soft landing and lift-off, may rise a little).
@@ -195,6 +186,49 @@ TEST(LegsStage, TheScholarWalksDownTheShippedStairsWithoutCrouchingAndWithinTheI
       if (lowest > 0.01) ++hanging;
     }
   EXPECT_EQ(hanging, 0);
+}
+
+TEST(LegsStage, TheScholarWalksTheShippedTerrainWithinTheIssuesTargets) {
+  // Issue 13 on scenes/terrain.yaml (two rocks, then an 11 cm step). legs-20: leg 2nd diff p99
+  // 0.109 (the foot walked into the riser's face and jumped onto the tread at the landing; a
+  // step set down beside the other foot before the first rock, then forced up onto it), planted
+  // slip p95 3.8 mm, a planted foot sliding up to 12 mm a frame onto the last key frame's pose.
+  // legs-21: the puppet hops up the step (raiseOverRiser), no landing is moved behind the hip, a
+  // step that would miss the key steps lands on the key frame's foothold: 0.069, 2.7 mm.
+  const std::string dir = makeTempDir();
+  std::vector<StageOutcome> outcomes;
+  Status status = buildLegs("terrain", dir, outcomes);
+  ASSERT_TRUE(status.isOk()) << status.message();
+  const json motion = json::parse(readAll(dir + "/motion.json"))["actors"][0];
+  const json& walk = motion["walk"];
+  SCOPED_TRACE(walk.dump());
+  EXPECT_GE(walk["lower_foot_on_surface"].get<double>(), 0.9);
+  EXPECT_LE(walk["lower_foot_clearance_p95"].get<double>(), 0.01);
+  EXPECT_LE(walk["planted_slip_p95"].get<double>(), 0.004);
+  EXPECT_LE(walk["thigh_correlation"].get<double>(), -0.3);
+  EXPECT_GE(walk["near_thigh_range"].get<double>(), 15 * M_PI / 180);
+  EXPECT_LE(walk["leg_second_difference_p99"].get<double>(), 0.08);
+  EXPECT_LE(walk["pelvis_step_ratio_p99"].get<double>(), 0.5);
+  EXPECT_EQ(motion["stats"]["frames_with_leg_contact"], 0);
+  // Over the last second, onto the key frame's pose (j7 40, j8 -80 on both legs at t = 9 s): a
+  // planted foot's lowest point (as the walk's slip measures it) moves at most 4 mm a frame.
+  const json& frames = motion["frames"];
+  const std::vector<int> planted = motion["stats"]["planted_feet"].get<std::vector<int>>();
+  ASSERT_EQ(planted.size(), frames.size());
+  double largest = 0;
+  for (int leg = 0; leg < 2; ++leg)
+    for (size_t i = frames.size() - 25; i < frames.size(); ++i) {
+      if ((planted[i - 1] & planted[i]) >> leg & 1) {
+        const json& was = frames[i - 1]["parts"][leg == 0 ? "near_shin" : "far_shin"];
+        const json& now = frames[i]["parts"][leg == 0 ? "near_shin" : "far_shin"];
+        size_t lowest = 0;
+        for (size_t v = 0; v < was.size(); ++v)
+          if (was[v][1].get<double>() < was[lowest][1].get<double>()) lowest = v;
+        largest = std::max(largest, std::hypot(now[lowest][0].get<double>() - was[lowest][0].get<double>(),
+                                               now[lowest][1].get<double>() - was[lowest][1].get<double>()));
+      }
+    }
+  EXPECT_LE(largest, 0.004);
 }
 
 TEST(LegsStage, IsCachedAndGivesTheSameBytesInAFreshFolder) {

@@ -90,7 +90,18 @@ TEST(Walking, UpAHighRiserTheFeetStepOntoTheTreadClearOfItsEdge) {
   EXPECT_EQ(motion->stats.framesWithLegContact, 0);
   EXPECT_GE(m.lowerFootOnSurface, 0.9);
   EXPECT_LE(m.plantedSlipP95, 0.004);
-  EXPECT_LE(m.thighCorrelation, -0.3);
+  // The legs step in opposition on the level before and after the riser (the pelvis over 20 cm
+  // from its edge). Across it the puppet hops (legs-21: UpAHighRiserThePuppetHops below) and
+  // both thighs rise together, so over the whole of this short walk the correlation is only
+  // -0.08 (legs-20, which walked the foot into the riser's face: -0.73); the shipped terrain's
+  // whole walk is asserted in legs_stage_test.
+  std::vector<double> nearThigh, farThigh;
+  for (const TimedConfiguration& f : motion->frames) {
+    if (std::fabs(f.q[0] - kEdge) < 0.2) continue;
+    nearThigh.push_back(f.q[static_cast<size_t>(configIndexOfJoint(7))]);
+    farThigh.push_back(f.q[static_cast<size_t>(configIndexOfJoint(9))]);
+  }
+  EXPECT_LE(legs_testing::correlation(nearThigh, farThigh), -0.3);
   const Kinematics kinematics(puppet);
   const int shins[2] = {8, 10};
   bool upBoth = true;
@@ -113,8 +124,68 @@ TEST(Walking, UpAHighRiserTheFeetStepOntoTheTreadClearOfItsEdge) {
     }
   }
   EXPECT_TRUE(upBoth);
-  // legs-17 on this walk: 0.340 rad/frame^2 (99th percentile); legs-18: 0.077.
-  EXPECT_LE(m.legSecondDifferenceP99, 0.08);
+  // legs-17 on this walk: 0.340 rad/frame^2 (99th percentile); legs-18: 0.077; legs-21: 0.059.
+  EXPECT_LE(m.legSecondDifferenceP99, 0.07);
+}
+
+// The frame at which a foot of `frames` first has a point past the riser's edge while its
+// lowest point is over the tread's height (its sole passing over the edge); -1 if none does.
+long firstFrameOverTheEdge(const Puppet& puppet, const std::vector<TimedConfiguration>& frames, double rise) {
+  const Kinematics kinematics(puppet);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const std::vector<Polygon> outlines = kinematics.worldOutlines(frames[i].q);
+    for (int shin : {8, 10}) {
+      const Polygon& foot = outlines[static_cast<size_t>(shin - 1)];
+      double lowest = foot[0].y(), front = foot[0].x();
+      for (const Eigen::Vector2d& p : foot) lowest = std::min(lowest, p.y()), front = std::max(front, p.x());
+      if (front > kEdge && lowest > kLower + rise) return static_cast<long>(i);
+    }
+  }
+  return -1;
+}
+
+TEST(Walking, UpAHighRiserThePuppetHopsItsBodyRisingAsTheFrontFootGoesOver) {
+  // From a hip the lower foot still reaches, the scholar's leg cannot carry its foot over an
+  // 11 cm edge inside its joint limits (the thigh would pass 70 deg): legs-20 held the foot
+  // against the riser's face and it jumped onto the tread at the landing. Now the body rises as
+  // the foot goes over: at the first frame a foot is over the edge the pelvis is higher than
+  // the stance alone puts it, and no leg is at its thigh limit or its knee stop on the way up.
+  const Puppet puppet = shippedScene("bridge").actors[0].puppet;
+  const NamedPolygons ground = riser(0.11);
+  const auto frames = walkOverRiser(puppet);
+  LegMotionSettings walked;
+  walked.riserHop = false;
+  auto hop = computeLegMotion(puppet, ground, frames);
+  auto walk = computeLegMotion(puppet, ground, frames, walked);
+  ASSERT_TRUE(hop.isOk() && walk.isOk());
+  const WalkMetrics m = measureWalk(puppet, ground, hop->frames, {}, hop->stats.plantedFeet);
+  const WalkMetrics before = measureWalk(puppet, ground, walk->frames, {}, walk->stats.plantedFeet);
+  SCOPED_TRACE(walkMetricsLine(m) + " | without the hop: " + walkMetricsLine(before));
+  EXPECT_EQ(hop->stats.framesWithLegContact, 0);
+  const long over = firstFrameOverTheEdge(puppet, hop->frames, 0.11);
+  ASSERT_GE(over, 0);
+  const auto grounded = groundTrajectory(puppet, ground, frames, {}, {}, nullptr);
+  EXPECT_GT(hop->frames[static_cast<size_t>(over)].q[1], grounded[static_cast<size_t>(over)].q[1] + 0.02);
+  // From a second before the foot goes over until both feet are up: no thigh at its limit, no
+  // knee at its stop (within 1 deg).
+  long atLimit = 0, atLimitWalked = 0;
+  auto limits = [&](const Configuration& q) {
+    for (int thigh : {7, 9})
+      if (q[static_cast<size_t>(configIndexOfJoint(thigh))] > puppet.joint(thigh).maxAngle - M_PI / 180) return true;
+    for (int knee : {8, 10})
+      if (q[static_cast<size_t>(configIndexOfJoint(knee))] < puppet.joint(knee).minAngle + M_PI / 180) return true;
+    return false;
+  };
+  for (size_t i = static_cast<size_t>(std::max(0L, over - 25)); i < hop->frames.size(); ++i) {
+    if (hop->frames[i].q[0] > kEdge + 0.15) break;
+    atLimit += limits(hop->frames[i].q);
+    atLimitWalked += limits(walk->frames[i].q);
+  }
+  EXPECT_EQ(atLimit, 0);
+  EXPECT_GT(atLimitWalked, 0);  // (legs-20: 2 frames; the pelvis at the first frame over the edge 5 cm above the stance)
+  // The pelvis stays smooth through the hop, and the legs smoother than walking into the riser.
+  EXPECT_LE(m.pelvisStepRatioP99, 0.5);
+  EXPECT_LT(m.legSecondDifferenceP99, before.legSecondDifferenceP99);
 }
 
 }  // namespace

@@ -124,6 +124,27 @@ TEST(LegsStage, OnTheBridgesFallingDeckASteppingFootSettlesOntoItsRest) {
   EXPECT_LE(over, 3);
 }
 
+// Builds `sceneName` through legs and expects its first actor's walking figures (motion.json
+// `walk`) to meet every target of issue 13; returns that actor's entry.
+json walkWithinTheIssuesTargets(const std::string& sceneName) {
+  const std::string dir = makeTempDir();
+  std::vector<StageOutcome> outcomes;
+  Status status = buildLegs(sceneName, dir, outcomes);
+  EXPECT_TRUE(status.isOk()) << status.message();
+  if (!status.isOk()) return json::object();
+  const json motion = json::parse(readAll(dir + "/motion.json"))["actors"][0];
+  const json& walk = motion["walk"];
+  SCOPED_TRACE(sceneName + ": " + walk.dump());
+  EXPECT_GE(walk["lower_foot_on_surface"].get<double>(), 0.9);
+  EXPECT_LE(walk["lower_foot_clearance_p95"].get<double>(), 0.01);
+  EXPECT_LE(walk["planted_slip_p95"].get<double>(), 0.004);
+  EXPECT_LE(walk["thigh_correlation"].get<double>(), -0.3);
+  EXPECT_GE(walk["near_thigh_range"].get<double>(), 15 * M_PI / 180);
+  EXPECT_LE(walk["leg_second_difference_p99"].get<double>(), 0.08);
+  EXPECT_LE(walk["pelvis_step_ratio_p99"].get<double>(), 0.5);
+  return motion;
+}
+
 TEST(LegsStage, TheScholarWalksDownTheShippedStairsWithoutCrouchingAndWithinTheIssuesTargets) {
   // Issue 13 on scenes/stairs.yaml at its steady `walk` pace. legs-17 held the pelvis over the
   // lowest point within 12 cm of it, so going down it sank to the next tread before any step
@@ -132,20 +153,8 @@ TEST(LegsStage, TheScholarWalksDownTheShippedStairsWithoutCrouchingAndWithinTheI
   // frames over the flights down (j7/j9 correlation -0.22 there, -0.12 over the walk; leg 2nd
   // diff p99 0.081), and planted feet hung by the toe over a nose, up to 5 cm over the tread
   // below (7 foot-frames mid-stance). legs-19: 4 frames, -0.42 there, -0.49 over the walk, 0.059, none.
-  const std::string dir = makeTempDir();
-  std::vector<StageOutcome> outcomes;
-  Status status = buildLegs("stairs", dir, outcomes);
-  ASSERT_TRUE(status.isOk()) << status.message();
-  const json motion = json::parse(readAll(dir + "/motion.json"))["actors"][0];
-  const json& walk = motion["walk"];
-  SCOPED_TRACE(walk.dump());
-  EXPECT_GE(walk["lower_foot_on_surface"].get<double>(), 0.9);
-  EXPECT_LE(walk["lower_foot_clearance_p95"].get<double>(), 0.01);
-  EXPECT_LE(walk["planted_slip_p95"].get<double>(), 0.004);
-  EXPECT_LE(walk["thigh_correlation"].get<double>(), -0.3);
-  EXPECT_GE(walk["near_thigh_range"].get<double>(), 15 * M_PI / 180);
-  EXPECT_LE(walk["leg_second_difference_p99"].get<double>(), 0.08);
-  EXPECT_LE(walk["pelvis_step_ratio_p99"].get<double>(), 0.5);
+  const json motion = walkWithinTheIssuesTargets("stairs");
+  ASSERT_FALSE(motion.empty());
   // Over the flights down (the pelvis from the landing's edge at x = 1.9 to the foot of the
   // stairs at 2.5): the knees clear of their stops, the thighs in opposition.
   const Scene scene = legs_testing::shippedScene("stairs");
@@ -195,20 +204,8 @@ TEST(LegsStage, TheScholarWalksTheShippedTerrainWithinTheIssuesTargets) {
   // slip p95 3.8 mm, a planted foot sliding up to 12 mm a frame onto the last key frame's pose.
   // legs-21: the puppet hops up the step (raiseOverRiser), no landing is moved behind the hip, a
   // step that would miss the key steps lands on the key frame's foothold: 0.069, 2.7 mm.
-  const std::string dir = makeTempDir();
-  std::vector<StageOutcome> outcomes;
-  Status status = buildLegs("terrain", dir, outcomes);
-  ASSERT_TRUE(status.isOk()) << status.message();
-  const json motion = json::parse(readAll(dir + "/motion.json"))["actors"][0];
-  const json& walk = motion["walk"];
-  SCOPED_TRACE(walk.dump());
-  EXPECT_GE(walk["lower_foot_on_surface"].get<double>(), 0.9);
-  EXPECT_LE(walk["lower_foot_clearance_p95"].get<double>(), 0.01);
-  EXPECT_LE(walk["planted_slip_p95"].get<double>(), 0.004);
-  EXPECT_LE(walk["thigh_correlation"].get<double>(), -0.3);
-  EXPECT_GE(walk["near_thigh_range"].get<double>(), 15 * M_PI / 180);
-  EXPECT_LE(walk["leg_second_difference_p99"].get<double>(), 0.08);
-  EXPECT_LE(walk["pelvis_step_ratio_p99"].get<double>(), 0.5);
+  const json motion = walkWithinTheIssuesTargets("terrain");
+  ASSERT_FALSE(motion.empty());
   EXPECT_EQ(motion["stats"]["frames_with_leg_contact"], 0);
   // Over the last second, onto the key frame's pose (j7 40, j8 -80 on both legs at t = 9 s): a
   // planted foot's lowest point (as the walk's slip measures it) moves at most 4 mm a frame.

@@ -6,6 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <tuple>
 
 #include "motion/collision_world.h"
 #include "pipeline/kinematics.h"
@@ -153,6 +154,10 @@ constexpr long kBodyCheckEvery = 40;    // internal steps between the body check
 constexpr int kHopBisections = 8;       // halvings of the share of a hop's rise that keeps the body free
 constexpr long kStopEvery = 50;       // internal steps between looks at settings.stop (50 ms of simulated time)
 
+// The minimum-jerk ease 10u^3 - 15u^4 + 6u^5: from 0 to 1 over the phase u with no speed and no
+// acceleration at either end (a step's way along its path).
+double minimumJerk(double u) { return u * u * u * (10 - 15 * u + 6 * u * u); }
+
 // Wraps an angle near `reference` (within pi).
 double near(double angle, double reference) { return reference + std::remainder(angle - reference, 2 * M_PI); }
 
@@ -285,7 +290,6 @@ class LegSimulation {
     for (const FacingSegment& seg : segments_) {
       surfaces_.push_back(std::make_unique<GroundSurface>(settings.footContact ? seg.obstacles : NamedPolygons{}));
       checkers_.emplace_back();
-      bodies_.push_back(std::make_unique<CollisionWorld>(seg.obstacles, bodyOnlyPuppet(puppet)));
       for (const Leg& leg : legs_)
         checkers_.back().push_back(std::make_unique<LegCollisionChecker>(seg.obstacles, puppet, leg));
     }
@@ -304,6 +308,7 @@ class LegSimulation {
     base_.reserve(static_cast<size_t>(steps_ + 3));
     for (long k = -1; k <= steps_ + 1; ++k) base_.push_back(sampler_.at(timeOfStep(k)));
     raised_.assign(base_.size(), 0.0);
+    bodies_.resize(segments_.size());
     keyStepped_.assign(keys_.size(), 0);
     history_.assign(legs_.size(), std::vector<LegState>(static_cast<size_t>(steps_ + 1)));
     correctedAt_.assign(static_cast<size_t>(steps_ + 1), 0);
@@ -339,10 +344,7 @@ class LegSimulation {
   // The legs at an output time, before any output correction: world angles interpolated
   // between the internal steps around t, as relative angles under the frame's pelvis angle.
   Configuration legsAtTime(double t, Configuration q) const {
-    const double u = (t - sampler_.startTime()) / settings_.internalStep;
-    long k = std::clamp(static_cast<long>(std::floor(u + 1e-6)), 0L, steps_);
-    const double f = k == steps_ ? 0.0 : std::clamp(u - static_cast<double>(k), 0.0, 1.0);
-    const long k1 = std::min(k + 1, steps_);
+    const auto [k, k1, f] = stepsAround(t);
     for (size_t l = 0; l < legs_.size(); ++l) {
       const LegState& a = history_[l][static_cast<size_t>(k)];
       const LegState& b = history_[l][static_cast<size_t>(k1)];
@@ -357,10 +359,7 @@ class LegSimulation {
 
   // How far the simulation raised the pelvis over the trajectory's at time t (raiseOverRiser), m.
   double raisedAt(double t) const {
-    const double u = (t - sampler_.startTime()) / settings_.internalStep;
-    const long k = std::clamp(static_cast<long>(std::floor(u + 1e-6)), 0L, steps_);
-    const double f = k == steps_ ? 0.0 : std::clamp(u - static_cast<double>(k), 0.0, 1.0);
-    const long k1 = std::min(k + 1, steps_);
+    const auto [k, k1, f] = stepsAround(t);
     return (1 - f) * raised_[static_cast<size_t>(k + 1)] + f * raised_[static_cast<size_t>(k1 + 1)];
   }
 
@@ -381,6 +380,14 @@ class LegSimulation {
   SearchTally& tally() { return tally_; }
 
  private:
+  // The internal steps k <= t < k1 around time t (clamped to the simulation) and t's share of
+  // the way from k to k1.
+  std::tuple<long, long, double> stepsAround(double t) const {
+    const double u = (t - sampler_.startTime()) / settings_.internalStep;
+    const long k = std::clamp(static_cast<long>(std::floor(u + 1e-6)), 0L, steps_);
+    const double f = k == steps_ ? 0.0 : std::clamp(u - static_cast<double>(k), 0.0, 1.0);
+    return {k, std::min(k + 1, steps_), f};
+  }
   double timeOfStep(long k) const { return sampler_.startTime() + static_cast<double>(k) * settings_.internalStep; }
   // The first internal step at or after time t.
   long stepOfTime(double t) const {
@@ -392,6 +399,12 @@ class LegSimulation {
     surface_ = surfaces_[segment_].get();
   }
   const Configuration& baseAt(long k) const { return base_[static_cast<size_t>(k + 1)]; }
+  // The collision world of the body above the legs in the current segment.
+  const CollisionWorld& bodyWorld() {
+    auto& world = bodies_[segment_];
+    if (!world) world = std::make_unique<CollisionWorld>(segments_[segment_].obstacles, bodyOnlyPuppet(puppet_));
+    return *world;
+  }
 
   const Joint& thighOf(size_t l) const { return puppet_.joint(legs_[l].thigh); }
   const Joint& shinOf(size_t l) const { return puppet_.joint(legs_[l].shin); }
@@ -579,11 +592,12 @@ class LegSimulation {
     if (legs_.size() != 2 || !feet_[1 - l].planted) return false;
     const long swing = keySwing();
     for (size_t ki = 0; ki < keys_.size(); ++ki) {
-      long kk = 0;
-      const auto target = keyFoothold(l, keys_[ki], kk);
-      if (!target || (keyStepped_[ki] >> l & 1)) continue;
-      const long start = kk - kLandingLead - static_cast<long>(legs_.size() - l) * (swing + kLandingLead);
-      if (k != start) continue;
+      const long kk = std::min(steps_, stepOfTime(keys_[ki].time));
+      if (k != kk - kLandingLead - static_cast<long>(legs_.size() - l) * (swing + kLandingLead) || (keyStepped_[ki] >> l & 1))
+        continue;  // (checked first: this runs at every internal step of a planted leg)
+      long at = 0;
+      const auto target = keyFoothold(l, keys_[ki], at);
+      if (!target) continue;
       if ((*target - feet_[l].anchor).norm() < 0.005 || !holdsAt(l, *target, kk)) return false;
       keyStepped_[ki] |= 1 << l;
       startStep(l, k, target->x() >= feet_[l].anchor.x() ? 1 : -1, &*target, swing);
@@ -861,7 +875,7 @@ class LegSimulation {
       over = k + steps;
       for (int i = 1; i <= kEdgeSamples; ++i) {
         const double u = static_cast<double>(i) / kEdgeSamples;
-        const double along = u * u * u * (10 - 15 * u + 6 * u * u);
+        const double along = minimumJerk(u);
         const double x = foot.from.x() + along * (foot.to.x() - foot.from.x());
         if (forwards * (x - edge) + ahead < 0 || forwards * (x - edge) - behind > kEdgeClearance) continue;
         const long kk = k + steps * i / kEdgeSamples;
@@ -917,7 +931,7 @@ class LegSimulation {
       for (long kk = k + 1; kk <= end; kk += kBodyCheckEvery) {
         Configuration q = baseAt(kk);
         q[1] += rise[static_cast<size_t>(kk - k - 1)];
-        if (bodies_[segment_]->touches(q)) return false;
+        if (bodyWorld().touches(q)) return false;
       }
       return true;
     };
@@ -948,7 +962,7 @@ class LegSimulation {
     double lift = foot.clearance;
     for (int i = 1; i < kEdgeSamples; ++i) {
       const double u = static_cast<double>(i) / kEdgeSamples;
-      const double along = u * u * u * (10 - 15 * u + 6 * u * u);
+      const double along = minimumJerk(u);
       const double x = foot.from.x() + along * (foot.to.x() - foot.from.x());
       const double base = foot.from.y() + along * (foot.to.y() - foot.from.y());
       double top = -std::numeric_limits<double>::infinity();
@@ -969,7 +983,7 @@ class LegSimulation {
   // behind the hip (the rock's side ahead, legs-20 moved a landing back beside the other foot)
   // is carried out of reach at once, and the step after it, forced short, jolts the leg up onto
   // the rock; the point unchanged where no position within that is clear (the foot then lands
-  // on the rock's slope, and the stance lifts the pelvis over it: supportLift).
+  // on the rock's slope).
   template <typename SurfaceAt>
   Eigen::Vector2d clearOfEdges(size_t l, const Eigen::Vector2d& to, double forwards, const Eigen::Vector2d& hipThen,
                                const SurfaceAt& surfaceAt) const {
@@ -1042,11 +1056,8 @@ class LegSimulation {
       }
     }
     if (!edge) return std::nullopt;
-    // Half way through the swing the foot must be over the edge, kStepClearance above the tread:
-    // a hip still low over the lower surface holds it there only with the knee past its fold or
-    // the thigh past its limit, and the swing would be stopped against the riser's face. Then the
-    // foot lands short of the riser, and the other foot, coming from behind under the rising
-    // hip, steps up first.
+    // (Only the landing is chosen here; from a hip held low for the lower foot the leg cannot
+    // pass the edge inside its limits on the way there: the step becomes a hop, raiseOverRiser.)
     const double fold = foldReach(l) + kRiserFoldSpare;
     for (double d = *edge + behind + kEdgeClearance; d <= *edge + behind + kEdgeClearance + kEdgeRetreat; d += 0.002) {
       const double x = hipThen.x() + forwards * d;
@@ -1079,7 +1090,7 @@ class LegSimulation {
   // no speed and no acceleration (a cosine's is largest just there, where the leg is near its
   // full reach and its angles follow the foot fastest).
   Eigen::Vector2d footPathPoint(const FootState& foot, double u) const {
-    const double along = u * u * u * (10 - 15 * u + 6 * u * u);
+    const double along = minimumJerk(u);
     const double x = foot.from.x() + along * (foot.to.x() - foot.from.x());
     const double base = foot.from.y() + along * (foot.to.y() - foot.from.y());
     const double ground = surface_->heightOr(x, std::max(base, foot.to.y()) + 0.2, base) + kFootGap;
@@ -1388,7 +1399,7 @@ class LegSimulation {
   std::vector<FacingSegment> segments_;
   std::vector<std::unique_ptr<GroundSurface>> surfaces_;                   // per segment
   std::vector<std::vector<std::unique_ptr<LegCollisionChecker>>> checkers_;  // per segment, per leg
-  std::vector<std::unique_ptr<CollisionWorld>> bodies_;                     // per segment: the body above the legs
+  std::vector<std::unique_ptr<CollisionWorld>> bodies_;                     // per segment: the body above the legs (built when a hop first needs it)
   size_t segment_ = 0;                     // the segment of the step being simulated
   const GroundSurface* surface_ = nullptr;  // its surface
   long steps_ = 0;
